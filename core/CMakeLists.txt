@@ -1,0 +1,15 @@
+# core/: the physics, controllers, references and metrics. No Qt, no threads, no I/O.
+add_library(hil_core STATIC
+  format.cpp
+  parameters.cpp
+  kinematics.cpp
+  plant_model.cpp
+  integrator.cpp
+  reference.cpp
+  controller.cpp
+  metrics.cpp
+  simulation.cpp
+)
+add_library(hil::core ALIAS hil_core)
+target_include_directories(hil_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hil_core PUBLIC GSL::gsl Eigen3::Eigen)

@@ -1,0 +1,28 @@
+#include "metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace hil {
+
+void MetricsAccumulator::add(const Sample& sample) {
+    const double error_deg = std::abs(sample.error_rad) * 180.0 / std::numbers::pi;
+    sum_squared_deg_ += error_deg * error_deg;
+    metrics_.max_error_deg = std::max(metrics_.max_error_deg, error_deg);
+    // Half a period of slack so t_ss = 2 s includes the sample at 2 s despite rounding.
+    if (sample.t_s >= t_ss_s_ - 0.5 * period_s_) {
+        metrics_.ss_max_error_deg = std::max(metrics_.ss_max_error_deg, error_deg);
+    }
+    if (sample.endstop_hit) ++metrics_.endstop_hits;
+    if (sample.command_clipped) metrics_.clipped_time_s += period_s_;
+    ++metrics_.samples;
+}
+
+RunMetrics MetricsAccumulator::result() const {
+    RunMetrics out = metrics_;
+    out.rms_error_deg = out.samples ? std::sqrt(sum_squared_deg_ / out.samples) : 0.0;
+    return out;
+}
+
+}  // namespace hil

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <cstdint>
+
+#include "sample.h"
+
+namespace hil {
+
+struct RunMetrics {
+    double rms_error_deg = 0.0;
+    double max_error_deg = 0.0;
+    double ss_max_error_deg = 0.0;  // max |e| over t ≥ t_ss
+    std::uint64_t endstop_hits = 0;
+    double clipped_time_s = 0.0;
+    std::uint64_t samples = 0;
+};
+
+// Accumulates MODEL.md section 5's figures one sample at a time (no allocation).
+class MetricsAccumulator {
+public:
+    MetricsAccumulator(double period_s, double t_ss_s) : period_s_(period_s), t_ss_s_(t_ss_s) {}
+    void add(const Sample& sample);
+    RunMetrics result() const;
+
+private:
+    double period_s_;
+    double t_ss_s_;
+    double sum_squared_deg_ = 0.0;
+    RunMetrics metrics_;
+};
+
+}  // namespace hil

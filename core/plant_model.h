@@ -1,0 +1,80 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <span>
+#include <string_view>
+
+#include "measurement.h"
+#include "parameters.h"
+
+namespace hil {
+
+enum class PlantKind { TwoChamber, Reduced };
+
+// A plant state vector. Both models keep θ at index 0 and θ̇ at index 1; the reduced
+// model uses five entries and leaves the sixth at zero.
+using PlantState = Eigen::Matrix<double, 6, 1>;
+
+// The joint as a system of first-order ODEs, x' = f(x, u), with the end stops applied
+// between steps. Construction computes the derived parameters once.
+class PlantModel {
+public:
+    explicit PlantModel(const PlantParameters& parameters);
+    virtual ~PlantModel() = default;
+
+    virtual PlantKind kind() const = 0;
+    virtual int dimension() const = 0;
+    virtual std::span<const std::string_view> state_names() const = 0;
+    // f(x, u): x and dxdt point to dimension() doubles. Must not allocate.
+    virtual void derivatives(const double* x, double u_a, double* dxdt) const = 0;
+    // MODEL.md section 3: at rest with the valve closed, pressures holding gravity.
+    virtual PlantState initial_state() const = 0;
+    virtual Measurement measure(const PlantState& x) const = 0;
+
+    // Holds θ inside [θ_min, θ_max]; on contact a θ̇ pointing outward becomes 0.
+    // Returns true when the state touched an end stop.
+    bool enforce_end_stops(PlantState& x) const;
+    bool at_end_stop(const PlantState& x) const;
+
+    const PlantParameters& parameters() const { return parameters_; }
+    const DerivedParameters& derived() const { return derived_; }
+
+protected:
+    // J θ̈ = h F − τ_g − τ_f with F the piston force; shared by both models.
+    double joint_acceleration(double theta, double theta_dot, double piston_force_n) const;
+
+    PlantParameters parameters_;
+    DerivedParameters derived_;
+};
+
+// Six states [θ, θ̇, p_1, p_2, x_v, ẋ_v], eqs. 2–5: the default HIL plant.
+class TwoChamberPlant final : public PlantModel {
+public:
+    using PlantModel::PlantModel;
+    PlantKind kind() const override { return PlantKind::TwoChamber; }
+    int dimension() const override { return 6; }
+    std::span<const std::string_view> state_names() const override;
+    void derivatives(const double* x, double u_a, double* dxdt) const override;
+    PlantState initial_state() const override;
+    Measurement measure(const PlantState& x) const override;
+};
+
+// Five states [θ, θ̇, p_L, x_v, ẋ_v], eq. 38.
+class ReducedPlant final : public PlantModel {
+public:
+    using PlantModel::PlantModel;
+    PlantKind kind() const override { return PlantKind::Reduced; }
+    int dimension() const override { return 5; }
+    std::span<const std::string_view> state_names() const override;
+    void derivatives(const double* x, double u_a, double* dxdt) const override;
+    PlantState initial_state() const override;
+    Measurement measure(const PlantState& x) const override;
+};
+
+std::unique_ptr<PlantModel> make_plant(PlantKind kind, const PlantParameters& parameters);
+
+// Signed square root s(Δ) = sign(Δ)·√|Δ| of eq. 4.
+double signed_root(double delta);
+
+}  // namespace hil
