@@ -9,6 +9,7 @@ add_library(hil_core STATIC
   controller.cpp
   metrics.cpp
   simulation.cpp
+  run_config.cpp
 )
 add_library(hil::core ALIAS hil_core)
 target_include_directories(hil_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

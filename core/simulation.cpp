@@ -39,7 +39,7 @@ StepStatus Simulation::step(Sample& out) {
     if (!std::isfinite(u_raw)) {
         failed_variable_ = "u";
         failed_time_s_ = t;
-        return failure_ = StepStatus::NonFinite;
+        return failure_ = StepStatus::NonFiniteCommand;
     }
     const double u = std::clamp(u_raw, -i_max, i_max);
     const double u_valve = signal_path_->actuate(u);
@@ -73,7 +73,7 @@ StepStatus Simulation::step(Sample& out) {
         if (!std::isfinite(state_[i])) {
             failed_variable_ = plant_->state_names()[i].data();
             failed_time_s_ = time_s();
-            return failure_ = StepStatus::NonFinite;
+            return failure_ = StepStatus::NonFiniteState;
         }
     }
     return StepStatus::Ok;
@@ -85,7 +85,11 @@ std::string Simulation::failure_message() const {
                       "tolerance)",
                       shortest(failed_time_s_).c_str());
     }
-    if (failure_ == StepStatus::NonFinite) {
+    if (failure_ == StepStatus::NonFiniteCommand) {
+        return format("the controller's command u became non-finite at t = %s s",
+                      shortest(failed_time_s_).c_str());
+    }
+    if (failure_ == StepStatus::NonFiniteState) {
         return format("state %s became non-finite at t = %s s", failed_variable_,
                       shortest(failed_time_s_).c_str());
     }

@@ -24,7 +24,9 @@ struct SimulationSetup {
     std::unique_ptr<SignalPath> signal_path;  // null: ideal wires
 };
 
-enum class StepStatus { Ok, NonFinite, IntegratorFailed };
+// NonFiniteCommand leaves `out` unfilled (the controller produced no usable u); the other
+// failures fill `out` with the valid row for t_k and fail while advancing past it.
+enum class StepStatus { Ok, NonFiniteCommand, NonFiniteState, IntegratorFailed };
 
 // The one control/plant loop of DESIGN.md: GUI, batch and nodes all drive this step.
 // step() allocates nothing, takes no lock and does no I/O.

@@ -1,0 +1,26 @@
+# app/: the command line, config files (JSON), wiring. Qt Core for JSON and resources.
+
+# The config/JSON layer and the batch runner, shared by the command line, the GUI and tests.
+add_library(hil_app STATIC
+  json_reader.cpp
+  config_overrides.cpp
+  config_json.cpp
+  config_save.cpp
+  trajectory_file.cpp
+  csv_writer.cpp
+  batch_run.cpp
+  batch_command.cpp
+  paper_command.cpp
+  bench_command.cpp
+)
+add_library(hil::app ALIAS hil_app)
+target_link_libraries(hil_app PUBLIC hil::core Qt6::Core)
+# The presets are compiled in (":/presets/NAME.json"), so the binary runs from anywhere.
+# qt_add_resources on a static library makes an object library that every consumer links.
+file(GLOB preset_files ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
+qt_add_resources(hil_app presets PREFIX / BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${preset_files})
+
+add_executable(hilbench main.cpp)
+target_link_libraries(hilbench PRIVATE hil::app)
+set_target_properties(hilbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,81 @@
+#include <QFileInfo>
+#include <cstdio>
+
+#include "batch_run.h"
+#include "commands.h"
+#include "config_json.h"
+
+namespace hil::app {
+
+namespace {
+
+void error_line(const QString& line) { std::fprintf(stderr, "hilbench: %s\n", qPrintable(line)); }
+
+}  // namespace
+
+int batch_command(const QStringList& args) {
+    QString config_path, csv_path;
+    QStringList sets;
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& arg = args[i];
+        auto value = [&](const char* option) -> QString {
+            if (i + 1 >= args.size()) {
+                error_line(QString("%1 needs a value").arg(option));
+                return {};
+            }
+            return args[++i];
+        };
+        if (arg == "--csv") {
+            csv_path = value("--csv");
+            if (csv_path.isEmpty()) return kExitBadInput;
+        } else if (arg == "--set") {
+            const QString line = value("--set");
+            if (line.isEmpty()) return kExitBadInput;
+            sets.append(line);
+        } else if (arg.startsWith("--set=")) {
+            sets.append(arg.mid(6));
+        } else if (arg.startsWith("--csv=")) {
+            csv_path = arg.mid(6);
+        } else if (arg.startsWith("-")) {
+            error_line("unknown option " + arg + " for --batch (allowed: --csv FILE, --set key=value)");
+            return kExitBadInput;
+        } else if (config_path.isEmpty()) {
+            config_path = arg;
+        } else {
+            error_line("only one CONFIG file may be given; got " + config_path + " and " + arg);
+            return kExitBadInput;
+        }
+    }
+    if (config_path.isEmpty()) config_path = preset_path("paper_backstepping_2");
+
+    QStringList errors;
+    const auto config = load_config(config_path, sets, &errors);
+    if (!config) {
+        for (const QString& line : errors) error_line(line);
+        return kExitBadInput;
+    }
+    if (!csv_path.isEmpty() && QFileInfo(csv_path).isDir()) {
+        error_line("--csv " + csv_path + ": is a directory, expected a file name");
+        return kExitBadInput;
+    }
+    const RunSummary summary = run_batch(*config, csv_path.toStdString());
+    if (summary.outcome == RunOutcome::CsvFailed && summary.periods == 0) {
+        error_line("--csv " + QString::fromStdString(summary.message));
+        return kExitBadInput;
+    }
+    std::printf("%s\n", summary_json(*config, summary).c_str());
+    std::fflush(stdout);
+    switch (summary.outcome) {
+        case RunOutcome::Completed: return kExitOk;
+        case RunOutcome::NonFinite:
+            error_line(QString::fromStdString(summary.message) +
+                       (csv_path.isEmpty() ? QString() : QString("; %1 keeps the %2 rows before it").arg(csv_path).arg(summary.csv_rows)));
+            return kExitNonFinite;
+        case RunOutcome::CsvFailed:
+            error_line(QString::fromStdString(summary.message));
+            return kExitFailure;
+    }
+    return kExitFailure;
+}
+
+}  // namespace hil::app

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <QStringList>
+
+namespace hil::app {
+
+// Exit statuses of the command line (README "Exit status").
+enum ExitStatus { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitNonFinite = 3 };
+
+int batch_command(const QStringList& args);  // hilbench --batch [CONFIG] [--csv OUT] [--set k=v]...
+int paper_command(const QStringList& args);  // hilbench paper
+int bench_command(const QStringList& args);  // hilbench bench [--periods N]
+void print_usage();
+
+}  // namespace hil::app

@@ -1,0 +1,240 @@
+#include "config_json.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <numbers>
+
+#include "config_overrides.h"
+#include "json_reader.h"
+#include "trajectory_file.h"
+
+namespace hil::app {
+
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+const QStringList kPlantModels{"two_chamber", "reduced"};
+const QStringList kControllers{"pid", "backstepping", "open_loop"};
+const QStringList kWaveKinds{"sine", "step", "square", "chirp", "csv"};
+const QStringList kIntegrators{"rk4", "gsl_rk4", "rk8pd", "rkf45"};
+const QStringList kDaqBackends{"ideal", "sim"};
+
+// Units of a waveform's values: degrees for the reference (stored in rad), A for a stimulus.
+struct WaveUnits {
+    QString suffix;  // key suffix: "_deg" or "_A"
+    QString unit;
+    double scale;    // stored value = JSON value × scale
+    Range amplitude;
+};
+
+void read_parameters(ObjectReader& parent, const QString& key, PlantParameters& p) {
+    const QJsonObject object = parent.object(key);
+    ObjectReader reader(object, parent.path_of(key), parent.errors());
+    for (const ParameterInfo& info : parameter_table()) {
+        const QString name = QString::fromUtf8(info.key.data(), info.key.size());
+        p.*info.member = reader.number(name, p.*info.member, {info.min, info.max},
+                                       QString::fromUtf8(info.unit.data(), info.unit.size()));
+    }
+    reader.finish("the plant parameters");
+}
+
+void read_overrides(ObjectReader& parent, const QString& key, RunConfig& config) {
+    const QJsonObject object = parent.object(key);
+    ObjectReader reader(object, parent.path_of(key), parent.errors());
+    const PlantParameters& scratch = config.plant;
+    for (const ParameterInfo& info : parameter_table()) {
+        const QString name = QString::fromUtf8(info.key.data(), info.key.size());
+        if (!reader.has(name)) continue;
+        const double value = reader.number(name, scratch.*info.member, {info.min, info.max},
+                                           QString::fromUtf8(info.unit.data(), info.unit.size()));
+        config.controller_model_overrides.emplace_back(std::string(info.key), value);
+    }
+    reader.finish("the controller model");
+}
+
+WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig& fallback,
+                     const WaveUnits& units, const QString& base_dir) {
+    WaveConfig w = fallback;
+    const QJsonObject object = parent.object(key);
+    ObjectReader r(object, parent.path_of(key), parent.errors());
+    const QString type = r.choice("type", kWaveKinds[static_cast<int>(w.kind)], kWaveKinds);
+    w.kind = static_cast<WaveKind>(kWaveKinds.indexOf(type));
+    const Range offset_range{-units.amplitude.max, units.amplitude.max};
+    auto value = [&](const QString& name, double current, Range range) {
+        return r.number(name + units.suffix, current / units.scale, range, units.unit) * units.scale;
+    };
+    switch (w.kind) {
+        case WaveKind::Sine:
+            w.amplitude = value("amplitude", w.amplitude, units.amplitude);
+            w.frequency_hz = r.number("frequency_hz", w.frequency_hz, kFrequencyRange, "Hz");
+            w.phase_rad = r.number("phase_deg", w.phase_rad / kRadPerDeg, {-360, 360}, "deg") * kRadPerDeg;
+            w.offset = value("offset", w.offset, offset_range);
+            break;
+        case WaveKind::Step:
+            w.amplitude = value("amplitude", w.amplitude, units.amplitude);
+            w.step_time_s = r.number("step_time_s", w.step_time_s, {0.0, kDurationRange.max}, "s");
+            w.initial = value("initial", w.initial, offset_range);
+            break;
+        case WaveKind::Square:
+            w.amplitude = value("amplitude", w.amplitude, units.amplitude);
+            w.frequency_hz = r.number("frequency_hz", w.frequency_hz, kFrequencyRange, "Hz");
+            w.offset = value("offset", w.offset, offset_range);
+            break;
+        case WaveKind::Chirp:
+            w.amplitude = value("amplitude", w.amplitude, units.amplitude);
+            w.f0_hz = r.number("f0_hz", w.f0_hz, kFrequencyRange, "Hz");
+            w.f1_hz = r.number("f1_hz", w.f1_hz, kFrequencyRange, "Hz");
+            w.sweep_duration_s = r.number("sweep_duration_s", w.sweep_duration_s, kSweepDurationRange, "s");
+            break;
+        case WaveKind::Table: {
+            const QString file = r.string("file", QString::fromStdString(w.table_file));
+            if (file.isEmpty()) {
+                parent.errors().add(r.path_of("file"), "a csv reference needs \"file\": the path of a CSV of (t_s, theta_deg)");
+                break;
+            }
+            const QString resolved = QDir(base_dir).filePath(file);
+            QString error;
+            if (!load_trajectory(resolved, units.scale, w.table, &error)) {
+                parent.errors().add(r.path_of("file"), error);
+            }
+            w.table_file = file.toStdString();
+            break;
+        }
+    }
+    r.finish("a " + type + " waveform");
+    return w;
+}
+
+}  // namespace
+
+std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& base_dir,
+                                      ConfigErrors& errors) {
+    RunConfig c;
+    ObjectReader top(json, {}, errors);
+    c.description = top.string("description", {}).toStdString();
+
+    {
+        const QJsonObject plant = top.object("plant");
+        ObjectReader r(plant, "plant", errors);
+        c.plant_model = static_cast<PlantKind>(kPlantModels.indexOf(r.choice("model", "two_chamber", kPlantModels)));
+        read_parameters(r, "parameters", c.plant);
+        r.finish();
+    }
+    {
+        const QJsonObject controller = top.object("controller");
+        ObjectReader r(controller, "controller", errors);
+        const QString type = r.choice("type", "backstepping", kControllers);
+        c.controller = static_cast<ControllerKind>(kControllers.indexOf(type));
+        const QJsonObject gains = r.object("gains");
+        ObjectReader g(gains, "controller.gains", errors);
+        if (c.controller == ControllerKind::Pid) {
+            c.pid.k_P = g.number("k_P", c.pid.k_P, kGainRange, "A/rad");
+            c.pid.k_I = g.number("k_I", c.pid.k_I, kGainRange, "A/(rad·s)");
+            c.pid.k_D = g.number("k_D", c.pid.k_D, kGainRange, "A·s/rad");
+        } else if (c.controller == ControllerKind::Backstepping) {
+            auto& b = c.backstepping;
+            b.k_1 = g.number("k_1", b.k_1, kGainRange, "1/s");
+            b.k_2 = g.number("k_2", b.k_2, kGainRange, "1/s");
+            b.k_3 = g.number("k_3", b.k_3, kGainRange, "1/s");
+            b.k_4 = g.number("k_4", b.k_4, kGainRange, "1/s");
+            b.k_5 = g.number("k_5", b.k_5, kGainRange, "1/s");
+        }
+        g.finish("a " + type + " controller");
+        if (c.controller == ControllerKind::OpenLoop) {
+            c.stimulus = read_wave(r, "stimulus", c.stimulus, {"_A", "A", 1.0, kStimulusRange}, base_dir);
+        }
+        if (c.controller != ControllerKind::OpenLoop) read_overrides(r, "model_overrides", c);
+        r.finish("a " + type + " controller");
+    }
+    c.reference = read_wave(top, "reference", c.reference, {"_deg", "deg", kRadPerDeg, {0.0, 89.0}}, base_dir);
+    {
+        const QJsonObject daq = top.object("daq");
+        ObjectReader r(daq, "daq", errors);
+        c.daq.backend = r.choice("backend", "ideal", kDaqBackends).toStdString();
+        c.daq.input_profile = r.string("input_profile", QString::fromStdString(c.daq.input_profile)).toStdString();
+        c.daq.output_profile = r.string("output_profile", QString::fromStdString(c.daq.output_profile)).toStdString();
+        c.daq.noise_v = r.number("noise_V", c.daq.noise_v, kNoiseRange, "V");
+        c.daq.delay_periods = r.integer("delay_periods", c.daq.delay_periods, kDelayPeriodsRange);
+        c.daq.seed = static_cast<unsigned long long>(r.integer("seed", 1, {0, 2147483647.0}));
+        r.finish();
+    }
+    {
+        const QJsonObject sim = top.object("simulation");
+        ObjectReader r(sim, "simulation", errors);
+        c.control_period_s = r.number("control_period_s", c.control_period_s, kControlPeriodRange, "s");
+        c.integrator.substeps = r.integer("substeps", c.integrator.substeps, kSubstepRange);
+        c.integrator.kind = static_cast<IntegratorKind>(kIntegrators.indexOf(r.choice("integrator", "rk4", kIntegrators)));
+        c.integrator.tolerance = r.number("tolerance", c.integrator.tolerance, kToleranceRange, {});
+        c.duration_s = r.number("duration_s", c.duration_s, kDurationRange, "s");
+        c.t_ss_s = r.number("t_ss_s", c.t_ss_s, {0.0, c.duration_s}, "s");
+        r.finish();
+    }
+    top.finish();
+
+    if (errors.empty()) {
+        for (const ParameterProblem& problem : validate(c.plant)) {
+            errors.add("plant.parameters." + QString::fromStdString(problem.key), QString::fromStdString(problem.message));
+        }
+        if (errors.empty() && !c.controller_model_overrides.empty()) {
+            for (const ParameterProblem& problem : validate(controller_model(c))) {
+                errors.add("controller.model_overrides." + QString::fromStdString(problem.key),
+                           "the controller's model: " + QString::fromStdString(problem.message));
+            }
+        }
+    }
+    if (!errors.empty()) return std::nullopt;
+    return c;
+}
+
+QStringList preset_names() {
+    QStringList names;
+    for (const QString& file : QDir(":/presets").entryList({"*.json"}, QDir::Files, QDir::Name)) {
+        names.append(QFileInfo(file).completeBaseName());
+    }
+    return names;
+}
+
+QString preset_path(const QString& name) { return ":/presets/" + name + ".json"; }
+
+std::optional<RunConfig> load_config(const QString& path, const QStringList& set_lines,
+                                     QStringList* errors) {
+    ConfigErrors collected(path);
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        errors->append(path + ": cannot read the config file: " + file.errorString());
+        return std::nullopt;
+    }
+    const QByteArray bytes = file.readAll();
+    QJsonParseError parse_error;
+    const QJsonDocument document = QJsonDocument::fromJson(bytes, &parse_error);
+    if (parse_error.error != QJsonParseError::NoError || !document.isObject()) {
+        const QByteArray before = bytes.left(parse_error.offset);
+        const int line = before.count('\n') + 1;
+        const int column = parse_error.offset - (before.lastIndexOf('\n') + 1) + 1;
+        const QString why = parse_error.error != QJsonParseError::NoError
+                                ? parse_error.errorString()
+                                : QString("the top level must be an object {...}");
+        errors->append(QString("%1:%2:%3: malformed JSON: %4").arg(path).arg(line).arg(column).arg(why));
+        return std::nullopt;
+    }
+    QJsonObject json = document.object();
+    for (const QString& line : set_lines) {
+        QString error;
+        const QString key = apply_override(json, line, &error);
+        if (!error.isEmpty()) {
+            errors->append("--set " + line + ": " + error);
+            return std::nullopt;
+        }
+        collected.add_override(key, line);
+    }
+    const QString base_dir = path.startsWith(":") ? QDir::currentPath() : QFileInfo(path).absolutePath();
+    auto config = parse_config(json, base_dir, collected);
+    if (!config) *errors = collected.lines();
+    return config;
+}
+
+}  // namespace hil::app

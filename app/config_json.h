@@ -1,0 +1,29 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+#include <optional>
+
+#include "core/run_config.h"
+
+namespace hil::app {
+
+// JSON ↔ RunConfig. The key paths are the ones `--set` takes (README "Config keys").
+// `base_dir` resolves a reference trajectory file given relative to the config.
+std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& base_dir,
+                                      class ConfigErrors& errors);
+QJsonObject config_to_json(const RunConfig& config);
+
+// Reads a config file (or a built-in preset ":/presets/NAME.json"), applies `--set` lines,
+// validates everything. On failure returns nullopt and fills `errors` with one line per
+// problem, each naming the file (or --set), the key path, the value and what is allowed.
+std::optional<RunConfig> load_config(const QString& path, const QStringList& set_lines,
+                                     QStringList* errors);
+bool save_config(const RunConfig& config, const QString& path, QString* error);
+
+// The built-in presets (resources/presets), by name without ".json".
+QStringList preset_names();
+QString preset_path(const QString& name);
+
+}  // namespace hil::app

@@ -1,0 +1,68 @@
+#include "config_overrides.h"
+
+#include <QJsonDocument>
+#include <QRegularExpression>
+#include <charconv>
+#include <string>
+
+namespace hil::app {
+
+namespace {
+
+QJsonValue parse_value(const QString& text) {
+    // from_chars reads '.' decimals whatever the process locale (Qt sets it from the user's).
+    const std::string bytes = text.trimmed().toStdString();
+    double number = 0.0;
+    const char* end = bytes.data() + bytes.size();
+    const auto [ptr, status] = std::from_chars(bytes.data(), end, number);
+    if (!bytes.empty() && status == std::errc() && ptr == end) return QJsonValue(number);
+    if (text == "true") return QJsonValue(true);
+    if (text == "false") return QJsonValue(false);
+    if (text.startsWith('{') || text.startsWith('[')) {
+        const QJsonDocument document = QJsonDocument::fromJson(("{\"v\":" + text + "}").toUtf8());
+        if (document.isObject()) return document.object().value("v");
+    }
+    return QJsonValue(text);
+}
+
+QJsonObject with_value(QJsonObject object, const QStringList& keys, int index, const QJsonValue& value,
+                       QString* error) {
+    const QString& key = keys[index];
+    if (index == keys.size() - 1) {
+        object.insert(key, value);
+        return object;
+    }
+    const QJsonValue existing = object.value(key);
+    if (!existing.isUndefined() && !existing.isObject()) {
+        *error = keys.mid(0, index + 1).join('.') + " is not an object in the config, so it has no key " +
+                 keys[index + 1];
+        return object;
+    }
+    object.insert(key, with_value(existing.toObject(), keys, index + 1, value, error));
+    return object;
+}
+
+}  // namespace
+
+QString apply_override(QJsonObject& config, const QString& line, QString* error) {
+    const int equals = line.indexOf('=');
+    static const QRegularExpression path_pattern("^[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)*$");
+    if (equals <= 0) {
+        *error = "expected key.path=value (for example controller.gains.k_1=250)";
+        return {};
+    }
+    const QString path = line.left(equals).trimmed();
+    if (!path_pattern.match(path).hasMatch()) {
+        *error = "\"" + path + "\" is not a key path: dot-separated names of letters, digits and _";
+        return {};
+    }
+    const QString text = line.mid(equals + 1);
+    if (text.trimmed().isEmpty()) {
+        *error = "no value after '=' for " + path;
+        return {};
+    }
+    config = with_value(config, path.split('.'), 0, parse_value(text), error);
+    return error->isEmpty() ? path : QString();
+}
+
+}  // namespace hil::app

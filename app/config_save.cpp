@@ -1,0 +1,105 @@
+// RunConfig → JSON: the inverse of parse_config, so a saved config reads back the same run.
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <numbers>
+
+#include "config_json.h"
+
+namespace hil::app {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+const char* const kPlantModels[] = {"two_chamber", "reduced"};
+const char* const kControllers[] = {"pid", "backstepping", "open_loop"};
+const char* const kWaveKinds[] = {"sine", "step", "square", "chirp", "csv"};
+const char* const kIntegrators[] = {"rk4", "gsl_rk4", "rk8pd", "rkf45"};
+
+QJsonObject wave_json(const WaveConfig& w, const QString& suffix, double scale) {
+    QJsonObject o{{"type", kWaveKinds[static_cast<int>(w.kind)]}};
+    switch (w.kind) {
+        case WaveKind::Sine:
+            o["amplitude" + suffix] = w.amplitude * scale;
+            o["frequency_hz"] = w.frequency_hz;
+            o["phase_deg"] = w.phase_rad * kDegPerRad;
+            o["offset" + suffix] = w.offset * scale;
+            break;
+        case WaveKind::Step:
+            o["amplitude" + suffix] = w.amplitude * scale;
+            o["step_time_s"] = w.step_time_s;
+            o["initial" + suffix] = w.initial * scale;
+            break;
+        case WaveKind::Square:
+            o["amplitude" + suffix] = w.amplitude * scale;
+            o["frequency_hz"] = w.frequency_hz;
+            o["offset" + suffix] = w.offset * scale;
+            break;
+        case WaveKind::Chirp:
+            o["amplitude" + suffix] = w.amplitude * scale;
+            o["f0_hz"] = w.f0_hz;
+            o["f1_hz"] = w.f1_hz;
+            o["sweep_duration_s"] = w.sweep_duration_s;
+            break;
+        case WaveKind::Table:
+            o["file"] = QString::fromStdString(w.table_file);
+            break;
+    }
+    return o;
+}
+
+}  // namespace
+
+QJsonObject config_to_json(const RunConfig& c) {
+    QJsonObject parameters;
+    for (const ParameterInfo& info : parameter_table()) {
+        parameters[QString::fromUtf8(info.key.data(), info.key.size())] = c.plant.*info.member;
+    }
+    QJsonObject controller{{"type", kControllers[static_cast<int>(c.controller)]}};
+    if (c.controller == ControllerKind::Pid) {
+        controller["gains"] = QJsonObject{{"k_P", c.pid.k_P}, {"k_I", c.pid.k_I}, {"k_D", c.pid.k_D}};
+    } else if (c.controller == ControllerKind::Backstepping) {
+        const auto& b = c.backstepping;
+        controller["gains"] = QJsonObject{{"k_1", b.k_1}, {"k_2", b.k_2}, {"k_3", b.k_3}, {"k_4", b.k_4}, {"k_5", b.k_5}};
+    } else {
+        controller["stimulus"] = wave_json(c.stimulus, "_A", 1.0);
+    }
+    if (c.controller != ControllerKind::OpenLoop) {
+        QJsonObject overrides;
+        for (const auto& [key, value] : c.controller_model_overrides) overrides[QString::fromStdString(key)] = value;
+        controller["model_overrides"] = overrides;
+    }
+    return QJsonObject{
+        {"description", QString::fromStdString(c.description)},
+        {"plant", QJsonObject{{"model", kPlantModels[static_cast<int>(c.plant_model)]}, {"parameters", parameters}}},
+        {"controller", controller},
+        {"reference", wave_json(c.reference, "_deg", kDegPerRad)},
+        {"daq", QJsonObject{{"backend", QString::fromStdString(c.daq.backend)},
+                            {"input_profile", QString::fromStdString(c.daq.input_profile)},
+                            {"output_profile", QString::fromStdString(c.daq.output_profile)},
+                            {"noise_V", c.daq.noise_v},
+                            {"delay_periods", c.daq.delay_periods},
+                            {"seed", static_cast<double>(c.daq.seed)}}},
+        {"simulation", QJsonObject{{"control_period_s", c.control_period_s},
+                                   {"substeps", c.integrator.substeps},
+                                   {"integrator", kIntegrators[static_cast<int>(c.integrator.kind)]},
+                                   {"tolerance", c.integrator.tolerance},
+                                   {"duration_s", c.duration_s},
+                                   {"t_ss_s", c.t_ss_s}}},
+    };
+}
+
+bool save_config(const RunConfig& config, const QString& path, QString* error) {
+    QSaveFile file(path);  // written whole or not at all
+    if (!file.open(QIODevice::WriteOnly)) {
+        *error = "cannot write " + path + ": " + file.errorString();
+        return false;
+    }
+    file.write(QJsonDocument(config_to_json(config)).toJson(QJsonDocument::Indented));
+    if (!file.commit()) {
+        *error = "cannot write " + path + ": " + file.errorString();
+        return false;
+    }
+    return true;
+}
+
+}  // namespace hil::app

@@ -1,0 +1,111 @@
+#include "json_reader.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <cmath>
+
+#include "core/format.h"
+
+namespace hil::app {
+
+void ConfigErrors::add(const QString& path, const QString& message) {
+    QString source = source_;
+    for (const auto& [set_path, text] : overrides_) {
+        if (path == set_path || path.startsWith(set_path + ".") || set_path.startsWith(path + ".")) {
+            source = "--set " + text;
+        }
+    }
+    lines_.append(path.isEmpty() ? source + ": " + message : source + ": " + path + ": " + message);
+}
+
+QString number_text(double value) { return QString::fromStdString(shortest(value)); }
+
+QString describe(const QJsonValue& value) {
+    switch (value.type()) {
+        case QJsonValue::Double: return number_text(value.toDouble());
+        case QJsonValue::String: return "\"" + value.toString() + "\" (a string)";
+        case QJsonValue::Bool: return value.toBool() ? "true (a boolean)" : "false (a boolean)";
+        case QJsonValue::Null: return "null";
+        case QJsonValue::Array: return "an array";
+        case QJsonValue::Object: return "an object";
+        default: return "nothing";
+    }
+}
+
+bool ObjectReader::present(const QString& key) {
+    allowed_.append(key);
+    return object_.contains(key);
+}
+
+double ObjectReader::number(const QString& key, double fallback, Range range, const QString& unit) {
+    if (!present(key)) return fallback;
+    const QJsonValue value = object_.value(key);
+    const QString suffix = unit.isEmpty() ? QString() : " " + unit;
+    const QString allowed = "[" + number_text(range.min) + ", " + number_text(range.max) + "]" + suffix;
+    if (!value.isDouble()) {
+        errors_.add(path_of(key), "expected a number in " + allowed + ", got " + describe(value));
+        return fallback;
+    }
+    const double v = value.toDouble();
+    if (!std::isfinite(v)) {
+        errors_.add(path_of(key), "value " + number_text(v) + " is not finite (allowed: " + allowed + ")");
+        return fallback;
+    }
+    if (!range.contains(v)) {
+        errors_.add(path_of(key), "value " + number_text(v) + suffix + " is outside the allowed range " + allowed);
+        return fallback;
+    }
+    return v;
+}
+
+int ObjectReader::integer(const QString& key, int fallback, Range range) {
+    const int errors_before = errors_.lines().size();
+    const double v = number(key, fallback, range, {});
+    if (errors_.lines().size() != errors_before) return fallback;
+    if (v != std::floor(v)) {
+        errors_.add(path_of(key), "value " + number_text(v) + " must be a whole number in [" +
+                                      number_text(range.min) + ", " + number_text(range.max) + "]");
+        return fallback;
+    }
+    return static_cast<int>(v);
+}
+
+QString ObjectReader::string(const QString& key, const QString& fallback) {
+    if (!present(key)) return fallback;
+    const QJsonValue value = object_.value(key);
+    if (!value.isString()) {
+        errors_.add(path_of(key), "expected a string, got " + describe(value));
+        return fallback;
+    }
+    return value.toString();
+}
+
+QString ObjectReader::choice(const QString& key, const QString& fallback, const QStringList& allowed) {
+    if (!present(key)) return fallback;
+    const QJsonValue value = object_.value(key);
+    if (!value.isString() || !allowed.contains(value.toString())) {
+        errors_.add(path_of(key), describe(value) + " is not one of: " + allowed.join(", "));
+        return fallback;
+    }
+    return value.toString();
+}
+
+QJsonObject ObjectReader::object(const QString& key) {
+    if (!present(key)) return {};
+    const QJsonValue value = object_.value(key);
+    if (!value.isObject()) {
+        errors_.add(path_of(key), "expected an object ({...}), got " + describe(value));
+        return {};
+    }
+    return value.toObject();
+}
+
+void ObjectReader::finish(const QString& what) {
+    for (const QString& key : object_.keys()) {
+        if (allowed_.contains(key)) continue;
+        const QString context = what.isEmpty() ? QString() : " by " + what;
+        errors_.add(path_of(key), "unknown key" + context + " (allowed here: " + allowed_.join(", ") + ")");
+    }
+}
+
+}  // namespace hil::app

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QSet>
+#include <QString>
+#include <QStringList>
+
+#include "core/run_config.h"
+
+namespace hil::app {
+
+// Collects every problem of one config, each a full line naming where, what and what is allowed.
+class ConfigErrors {
+public:
+    explicit ConfigErrors(QString source) : source_(std::move(source)) {}
+    // Paths set from the command line are reported as coming from --set, not from the file.
+    void add_override(const QString& path, const QString& text) { overrides_.append({path, text}); }
+    void add(const QString& path, const QString& message);
+    bool empty() const { return lines_.isEmpty(); }
+    const QStringList& lines() const { return lines_; }
+
+private:
+    QString source_;
+    QList<QPair<QString, QString>> overrides_;
+    QStringList lines_;
+};
+
+// Reads one JSON object against a schema that the calls themselves spell out: each getter
+// names a key it allows; finish() reports every key nobody asked for.
+class ObjectReader {
+public:
+    ObjectReader(const QJsonObject& object, QString path, ConfigErrors& errors)
+        : object_(object), path_(std::move(path)), errors_(errors) {}
+
+    double number(const QString& key, double fallback, Range range, const QString& unit);
+    int integer(const QString& key, int fallback, Range range);
+    QString choice(const QString& key, const QString& fallback, const QStringList& allowed);
+    QString string(const QString& key, const QString& fallback);
+    // The sub-object at key (empty if absent); a non-object is reported.
+    QJsonObject object(const QString& key);
+    // Whether the key is there; either way it is an allowed key from now on.
+    bool has(const QString& key) { return present(key); }
+    // Every key of the object, for maps whose keys are data (e.g. parameter overrides).
+    QStringList keys() const { return object_.keys(); }
+    void finish(const QString& what = {});
+
+    QString path_of(const QString& key) const { return path_.isEmpty() ? key : path_ + "." + key; }
+    ConfigErrors& errors() { return errors_; }
+
+private:
+    bool present(const QString& key);
+
+    QJsonObject object_;
+    QString path_;
+    ConfigErrors& errors_;
+    QStringList allowed_;
+};
+
+// How a JSON value reads in a message: numbers shortest round-trip, strings quoted.
+QString describe(const QJsonValue& value);
+QString number_text(double value);
+
+}  // namespace hil::app

@@ -1,0 +1,42 @@
+// hilbench: the command line. Without arguments it will open the workbench window (ui/).
+#include <QCoreApplication>
+#include <cstdio>
+
+#include "commands.h"
+#include "config_json.h"
+
+namespace hil::app {
+
+void print_usage() {
+    std::printf(
+        "usage:\n"
+        "  hilbench --batch [CONFIG.json] [--csv OUT.csv] [--set key.path=value ...]\n"
+        "      run without a display; prints one line of JSON. Without CONFIG: the Table 6 preset.\n"
+        "  hilbench paper      the paper's three cases against what the paper reports\n"
+        "  hilbench bench [--periods N]   cost of one control period per model and controller\n"
+        "  hilbench presets    list the built-in presets (usable as :/presets/NAME.json)\n"
+        "exit status: 0 ok, 1 failure, 2 bad input, 3 the run turned non-finite\n");
+}
+
+}  // namespace hil::app
+
+int main(int argc, char** argv) {
+    QCoreApplication application(argc, argv);
+    QStringList args = QCoreApplication::arguments().mid(1);
+    using namespace hil::app;
+    if (args.isEmpty() || args[0] == "--help" || args[0] == "-h") {
+        print_usage();
+        return args.isEmpty() ? kExitBadInput : kExitOk;
+    }
+    const QString command = args.takeFirst();
+    if (command == "--batch") return batch_command(args);
+    if (command == "paper") return paper_command(args);
+    if (command == "bench") return bench_command(args);
+    if (command == "presets") {
+        for (const QString& name : preset_names()) std::printf(":/presets/%s.json\n", qPrintable(name));
+        return kExitOk;
+    }
+    std::fprintf(stderr, "hilbench: unknown command %s\n", qPrintable(command));
+    print_usage();
+    return kExitBadInput;
+}

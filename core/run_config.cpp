@@ -1,0 +1,62 @@
+#include "run_config.h"
+
+#include <cmath>
+
+namespace hil {
+
+PlantParameters controller_model(const RunConfig& config) {
+    PlantParameters model = config.plant;
+    for (const auto& [key, value] : config.controller_model_overrides) {
+        if (const ParameterInfo* info = find_parameter(key)) model.*info->member = value;
+    }
+    return model;
+}
+
+unsigned long long period_count(const RunConfig& config) {
+    return static_cast<unsigned long long>(std::llround(config.duration_s / config.control_period_s));
+}
+
+std::unique_ptr<Waveform> make_waveform(const WaveConfig& w) {
+    switch (w.kind) {
+        case WaveKind::Step:
+            return make_waveform(StepWave{w.amplitude, w.step_time_s, w.initial});
+        case WaveKind::Square:
+            return make_waveform(SquareWave{w.amplitude, w.frequency_hz, w.offset});
+        case WaveKind::Chirp:
+            return make_waveform(ChirpWave{w.amplitude, w.f0_hz, w.f1_hz, w.sweep_duration_s});
+        case WaveKind::Table: {
+            std::string error;
+            return make_waveform(w.table, &error);
+        }
+        case WaveKind::Sine:
+            break;
+    }
+    return make_waveform(SineWave{w.amplitude, w.frequency_hz, w.phase_rad, w.offset});
+}
+
+std::unique_ptr<Controller> make_controller(const RunConfig& config) {
+    switch (config.controller) {
+        case ControllerKind::Pid:
+            return std::make_unique<PidController>(config.pid, controller_model(config),
+                                                   config.control_period_s);
+        case ControllerKind::OpenLoop:
+            return std::make_unique<OpenLoopController>(make_waveform(config.stimulus));
+        case ControllerKind::Backstepping:
+            break;
+    }
+    return std::make_unique<BacksteppingController>(config.backstepping, controller_model(config),
+                                                    config.control_period_s);
+}
+
+SimulationSetup make_setup(const RunConfig& config) {
+    SimulationSetup setup;
+    setup.plant_kind = config.plant_model;
+    setup.plant_parameters = config.plant;
+    setup.integrator = config.integrator;
+    setup.period_s = config.control_period_s;
+    setup.controller = make_controller(config);
+    setup.reference = make_waveform(config.reference);
+    return setup;
+}
+
+}  // namespace hil

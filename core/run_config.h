@@ -1,0 +1,100 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "controller.h"
+#include "integrator.h"
+#include "parameters.h"
+#include "plant_model.h"
+#include "reference.h"
+#include "simulation.h"
+
+namespace hil {
+
+// An allowed closed interval [min, max] for a configuration value.
+struct Range {
+    double min;
+    double max;
+    bool contains(double v) const { return v >= min && v <= max; }  // false for NaN
+};
+
+enum class WaveKind { Sine, Step, Square, Chirp, Table };
+
+// One waveform in the units of its use: rad for the reference θ_d, A for the stimulus u.
+struct WaveConfig {
+    WaveKind kind = WaveKind::Sine;
+    double amplitude = 0.0;
+    double frequency_hz = 1.0;
+    double phase_rad = 0.0;
+    double offset = 0.0;
+    double step_time_s = 0.0;
+    double initial = 0.0;
+    double f0_hz = 0.1;
+    double f1_hz = 5.0;
+    double sweep_duration_s = 5.0;
+    std::string table_file;  // WaveKind::Table: where the samples came from (for saving)
+    TableWave table;         // WaveKind::Table: the samples, loaded by the caller
+};
+
+// The paper's reference: θ_d = 10° sin(2π · 1 Hz · t).
+inline WaveConfig paper_reference() {
+    WaveConfig w;
+    w.amplitude = 10.0 * 3.14159265358979323846 / 180.0;
+    return w;
+}
+
+// The DAQ between plant and controller (MODEL/DESIGN: "ideal" keeps the wires perfect).
+struct DaqConfig {
+    std::string backend = "ideal";
+    std::string input_profile = "USB-5817";
+    std::string output_profile = "USB-5820";
+    double noise_v = 0.0;
+    int delay_periods = 0;
+    unsigned long long seed = 1;
+};
+
+// A whole run, as one JSON config describes it (app/config_json.* reads and writes it).
+struct RunConfig {
+    std::string description;
+    PlantKind plant_model = PlantKind::TwoChamber;
+    PlantParameters plant;
+    ControllerKind controller = ControllerKind::Backstepping;
+    PidGains pid;
+    BacksteppingGains backstepping = kTable6Gains;
+    // The controller's own model: the plant's parameters with these replaced.
+    std::vector<std::pair<std::string, double>> controller_model_overrides;
+    WaveConfig stimulus;  // open loop only, in A
+    WaveConfig reference = paper_reference();  // in rad
+    DaqConfig daq;
+    IntegratorSettings integrator;
+    double control_period_s = 1e-3;
+    double duration_s = 5.0;
+    double t_ss_s = 2.0;
+};
+
+inline constexpr Range kControlPeriodRange{1e-4, 1e-2};
+inline constexpr Range kSubstepRange{1, 1000};
+inline constexpr Range kDurationRange{1e-3, 86400.0};
+inline constexpr Range kToleranceRange{1e-14, 1e-2};
+inline constexpr Range kGainRange{0.0, 1e6};
+inline constexpr Range kFrequencyRange{1e-3, 100.0};
+inline constexpr Range kSweepDurationRange{1e-3, 86400.0};
+inline constexpr Range kStimulusRange{-1.0, 1.0};  // A
+inline constexpr Range kDelayPeriodsRange{0, 1000};
+inline constexpr Range kNoiseRange{0.0, 10.0};  // V
+
+// The plant's parameters with the controller's overrides applied (keys already validated).
+PlantParameters controller_model(const RunConfig& config);
+
+// Number of control periods the run lasts (duration rounded to whole periods).
+unsigned long long period_count(const RunConfig& config);
+
+std::unique_ptr<Waveform> make_waveform(const WaveConfig& wave);
+std::unique_ptr<Controller> make_controller(const RunConfig& config);
+
+// The simulation of a validated config, with ideal wires; callers add a DAQ path.
+SimulationSetup make_setup(const RunConfig& config);
+
+}  // namespace hil
