@@ -1,0 +1,21 @@
+# hil_daq: DAQ channels, card profiles, the sensor/command wiring, the simulated DAQ backend and
+# the UDP link of the split HIL setup. C++ standard library and POSIX sockets only (no Qt).
+add_library(hil_daq STATIC
+  card_profile.cpp
+  channel.cpp
+  channel_map.cpp
+  gaussian_noise.cpp
+  signal_path_factory.cpp
+  sim_signal_path.cpp
+  udp_datagram.cpp
+  udp_link.cpp
+  validation.cpp
+)
+add_library(hil::daq ALIAS hil_daq)
+target_compile_features(hil_daq PUBLIC cxx_std_20)
+# Headers are included as "daq/..." and "core/..." from the repository root.
+target_include_directories(hil_daq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# Only core's headers (measurement.h, signal_path.h) are used; link core when it exists.
+if(TARGET hil::core)
+  target_link_libraries(hil_daq PUBLIC hil::core)
+endif()

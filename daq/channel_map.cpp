@@ -1,0 +1,211 @@
+#include "daq/channel_map.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "daq/validation.h"
+
+namespace hil::daq {
+
+namespace {
+
+constexpr std::array<Sensor, 6> kChamberSensors = {
+    Sensor::theta, Sensor::p1, Sensor::p2, Sensor::x_v, Sensor::theta_dot, Sensor::x_v_dot};
+constexpr std::array<Sensor, 5> kLoadSensors = {Sensor::theta, Sensor::p_L, Sensor::x_v,
+                                                Sensor::theta_dot, Sensor::x_v_dot};
+static_assert(kChamberSensors.size() <= ChannelMap::kMaxAi);
+
+const WiringParams& validated(const WiringParams& w) {
+    using detail::require;
+    constexpr std::string_view what = "DAQ wiring";
+    require(std::isfinite(w.k_v_m_per_a) && w.k_v_m_per_a > 0, what, "k_v", w.k_v_m_per_a, "m/A",
+            "(0, inf)");
+    require(std::isfinite(w.i_max_a) && w.i_max_a > 0, what, "i_max", w.i_max_a, "A", "(0, inf)");
+    require(std::isfinite(w.omega_v_rad_s) && w.omega_v_rad_s > 0, what, "omega_v", w.omega_v_rad_s,
+            "rad/s", "(0, inf)");
+    require(std::isfinite(w.alpha) && w.alpha > 0 && w.alpha <= 1, what, "alpha", w.alpha, "",
+            "(0, 1] (A2/A1 of a single-rod cylinder)");
+    return w;
+}
+
+std::string card_set_name(std::span<const CardProfile> cards) {
+    std::string name;
+    for (const CardProfile& card : cards) name += (name.empty() ? "" : "+") + card.name;
+    return name;
+}
+
+ChannelConfig sensor_channel(Sensor sensor, const AnalogBank& bank, const WiringParams& w) {
+    const double fs = scale::kFullScaleV;
+    auto symmetric = [&](std::string unit, double eng_full_scale) {
+        return scaled_channel(std::string(to_string(sensor)), std::move(unit), bank.v_min,
+                              bank.v_max, bank.bits, -eng_full_scale, -fs, eng_full_scale, fs);
+    };
+    switch (sensor) {
+        case Sensor::theta:
+            return symmetric("rad", scale::kThetaRad);
+        case Sensor::theta_dot:
+            return symmetric("rad/s", scale::kThetaDotRadS);
+        case Sensor::p_L:
+            return symmetric("Pa", scale::kLoadPressurePa);
+        case Sensor::x_v:
+            return symmetric("m", w.k_v_m_per_a * w.i_max_a);
+        case Sensor::x_v_dot:
+            return symmetric("m/s", w.k_v_m_per_a * w.i_max_a * w.omega_v_rad_s);
+        case Sensor::p1:
+        case Sensor::p2:
+            return scaled_channel(std::string(to_string(sensor)), "Pa", bank.v_min, bank.v_max,
+                                  bank.bits, 0.0, 0.0, scale::kChamberPressurePa, fs);
+    }
+    throw std::logic_error("unhandled sensor");
+}
+
+// Checks that the cards can carry the wiring and says everything that is missing at once.
+std::vector<CardProfile> checked_cards(std::span<const CardProfile> cards, const WiringParams& w) {
+    const std::span<const Sensor> wanted = ChannelMap::wired_sensors(w.pressures);
+    std::string problems;
+    if (total_ai(cards) < wanted.size()) {
+        std::string list;
+        for (Sensor s : wanted) list += (list.empty() ? "" : ", ") + std::string(to_string(s));
+        problems += "has " + std::to_string(total_ai(cards)) +
+                    " analog inputs but the wiring needs " + std::to_string(wanted.size()) + " (" +
+                    list +
+                    "); the paper's 4-AI USB-5817 needs a second card, e.g. "
+                    "'usb-5817+usb-4704'";
+    }
+    if (total_ao(cards) == 0) {
+        problems += std::string(problems.empty() ? "" : "; and it ") +
+                    "has no analog output for the valve command u (needs 1 AO), e.g. usb-5820";
+    }
+    if (!problems.empty()) {
+        throw std::invalid_argument("DAQ card set '" + card_set_name(cards) + "' " + problems +
+                                    "; or use 'sim'");
+    }
+    return {cards.begin(), cards.end()};
+}
+
+// The command u on the first AO of the first card that has one (checked_cards ensured one).
+AnalogChannel command_channel(std::span<const CardProfile> cards, const WiringParams& w,
+                              ChannelSlot& slot) {
+    std::size_t c = 0;
+    while (cards[c].ao.count == 0) ++c;
+    slot = {c, 0};
+    const AnalogBank& bank = cards[c].ao;
+    return AnalogChannel(scaled_channel("u", "A", bank.v_min, bank.v_max, bank.bits, -w.i_max_a,
+                                        -scale::kFullScaleV, w.i_max_a, scale::kFullScaleV));
+}
+
+}  // namespace
+
+std::string_view to_string(Sensor sensor) noexcept {
+    switch (sensor) {
+        case Sensor::theta:
+            return "theta";
+        case Sensor::theta_dot:
+            return "theta_dot";
+        case Sensor::p1:
+            return "p1";
+        case Sensor::p2:
+            return "p2";
+        case Sensor::p_L:
+            return "p_L";
+        case Sensor::x_v:
+            return "x_v";
+        case Sensor::x_v_dot:
+            return "x_v_dot";
+    }
+    return "?";
+}
+
+std::span<const Sensor> ChannelMap::wired_sensors(PressureWiring pressures) noexcept {
+    if (pressures == PressureWiring::chambers) return kChamberSensors;
+    return kLoadSensors;
+}
+
+std::size_t ChannelMap::ai_channels_needed(PressureWiring pressures) noexcept {
+    return wired_sensors(pressures).size();
+}
+
+ChannelMap::ChannelMap(std::span<const CardProfile> cards, const WiringParams& wiring)
+    : cards_(checked_cards(cards, validated(wiring))),
+      wiring_(wiring),
+      ao_(command_channel(cards_, wiring_, ao_slot_)) {
+    const std::span<const Sensor> wanted = wired_sensors(wiring_.pressures);
+    ai_.reserve(wanted.size());
+    ai_slots_.reserve(wanted.size());
+    std::size_t card = 0;
+    std::size_t channel = 0;
+    for (std::size_t i = 0; i < wanted.size(); ++i) {
+        while (channel >= cards_[card].ai.count) {  // skip full or AI-less cards
+            ++card;
+            channel = 0;
+        }
+        sensors_[i] = wanted[i];
+        ai_.emplace_back(sensor_channel(wanted[i], cards_[card].ai, wiring_));
+        ai_slots_.push_back({card, channel});
+        ++channel;
+    }
+}
+
+std::string ChannelMap::describe() const {
+    std::string text;
+    auto line = [&](const AnalogChannel& ch, const char* kind, const ChannelSlot& slot) {
+        const ChannelConfig& c = ch.config();
+        char buffer[256];
+        std::snprintf(buffer, sizeof buffer, "%-9s %s %s%zu  [%g, %g] V  %d bit  [%g, %g] %s\n",
+                      c.name.c_str(), cards_[slot.card].name.c_str(), kind, slot.channel, c.v_min,
+                      c.v_max, c.bits, c.eng_min, c.eng_max, c.unit.c_str());
+        text += buffer;
+    };
+    for (std::size_t i = 0; i < ai_.size(); ++i) line(ai_[i], "AI", ai_slots_[i]);
+    line(ao_, "AO", ao_slot_);
+    return text;
+}
+
+double sensor_value(const Measurement& m, Sensor sensor) noexcept {
+    switch (sensor) {
+        case Sensor::theta:
+            return m.theta_rad;
+        case Sensor::theta_dot:
+            return m.theta_dot_rad_s;
+        case Sensor::p1:
+            return m.p1_pa;
+        case Sensor::p2:
+            return m.p2_pa;
+        case Sensor::p_L:
+            return m.p_L_pa;
+        case Sensor::x_v:
+            return m.x_v_m;
+        case Sensor::x_v_dot:
+            return m.x_v_dot_m_s;
+    }
+    return 0.0;
+}
+
+void set_sensor_value(Measurement& m, Sensor sensor, double value) noexcept {
+    switch (sensor) {
+        case Sensor::theta:
+            m.theta_rad = value;
+            return;
+        case Sensor::theta_dot:
+            m.theta_dot_rad_s = value;
+            return;
+        case Sensor::p1:
+            m.p1_pa = value;
+            return;
+        case Sensor::p2:
+            m.p2_pa = value;
+            return;
+        case Sensor::p_L:
+            m.p_L_pa = value;
+            return;
+        case Sensor::x_v:
+            m.x_v_m = value;
+            return;
+        case Sensor::x_v_dot:
+            m.x_v_dot_m_s = value;
+            return;
+    }
+}
+
+}  // namespace hil::daq

@@ -1,0 +1,16 @@
+# Qt Test suites for daq/ (hil::daq). Each suite is one executable and one CTest test "daq_*".
+# Enabled from tests/CMakeLists.txt with: add_subdirectory(daq)
+function(hil_daq_add_test name)
+  add_executable(test_${name} ${ARGN})
+  set_target_properties(test_${name} PROPERTIES AUTOMOC ON)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${name} PRIVATE hil::daq Qt6::Test)
+  add_test(NAME daq_${name} COMMAND test_${name})
+  set_tests_properties(daq_${name} PROPERTIES TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+hil_daq_add_test(channel test_channel.cpp)
+hil_daq_add_test(channel_map test_channel_map.cpp)
+hil_daq_add_test(sim_signal_path test_sim_signal_path.cpp alloc_counter.cpp)
+hil_daq_add_test(udp_datagram test_udp_datagram.cpp)
+hil_daq_add_test(udp_link test_udp_link.cpp alloc_counter.cpp)
