@@ -22,14 +22,12 @@ double PidController::update(const Measurement& y, const ReferenceSample& refere
     first_ = false;
     previous_error_ = e;
 
-    const double candidate = integral_ + e * period_s_;
-    const double u = gains_.k_P * e + gains_.k_I * candidate + gains_.k_D * e_dot;
-    const bool winding_up = std::abs(u) > i_max_ && e * u > 0.0;
-    if (winding_up) {
-        return gains_.k_P * e + gains_.k_I * integral_ + gains_.k_D * e_dot;
-    }
-    integral_ = candidate;
-    return u;
+    // Conditional integration: while the command is already in the clip and e pushes it
+    // further, the integral holds; otherwise it integrates.
+    const double held = gains_.k_P * e + gains_.k_I * integral_ + gains_.k_D * e_dot;
+    if (std::abs(held) >= i_max_ && e * held > 0.0) return held;
+    integral_ += e * period_s_;
+    return gains_.k_P * e + gains_.k_I * integral_ + gains_.k_D * e_dot;
 }
 
 BacksteppingController::BacksteppingController(const BacksteppingGains& gains,
