@@ -103,7 +103,7 @@ QJsonObject ObjectReader::object(const QString& key) {
 void ObjectReader::finish(const QString& what) {
     for (const QString& key : object_.keys()) {
         if (allowed_.contains(key)) continue;
-        const QString context = what.isEmpty() ? QString() : " by " + what;
+        const QString context = what.isEmpty() ? QString() : " for " + what;
         errors_.add(path_of(key), "unknown key" + context + " (allowed here: " + allowed_.join(", ") + ")");
     }
 }

@@ -16,6 +16,11 @@ double moment_arm(const PlantParameters& p, double theta_rad) {
     return p.l_1 * p.l_2 * std::cos(theta_rad) / cylinder_length(p, theta_rad);
 }
 
+CylinderGeometry cylinder_geometry(const PlantParameters& p, double x_0_m, double theta_rad) {
+    const double length = cylinder_length(p, theta_rad);
+    return {length - x_0_m, p.l_1 * p.l_2 * std::cos(theta_rad) / length};
+}
+
 double joint_angle(const PlantParameters& p, double piston_position_m) {
     const double length = std::sqrt(p.l_1 * p.l_1 + p.l_2 * p.l_2) + piston_position_m;
     return std::asin((length * length - p.l_1 * p.l_1 - p.l_2 * p.l_2) / (2.0 * p.l_1 * p.l_2));

@@ -15,6 +15,13 @@ double piston_position(const PlantParameters& p, double theta_rad);
 // Moment arm h(θ) = dx_p/dθ = l_1 l_2 cos θ / L_c(θ), m.
 double moment_arm(const PlantParameters& p, double theta_rad);
 
+// x_p and h together, with one sin, one cos and one √ (the plant's hot path).
+struct CylinderGeometry {
+    double x_p_m;
+    double h_m;
+};
+CylinderGeometry cylinder_geometry(const PlantParameters& p, double x_0_m, double theta_rad);
+
 // Inverse: θ(x_p) = asin(((x_0 + x_p)² − l_1² − l_2²) / (2 l_1 l_2)), rad.
 double joint_angle(const PlantParameters& p, double piston_position_m);
 

@@ -15,9 +15,8 @@ double signed_root(double delta) {
 PlantModel::PlantModel(const PlantParameters& parameters)
     : parameters_(parameters), derived_(derive(parameters)) {}
 
-double PlantModel::joint_acceleration(double theta, double theta_dot,
+double PlantModel::joint_acceleration(double theta, double theta_dot, double h,
                                       double piston_force_n) const {
-    const double h = moment_arm(parameters_, theta);
     return (h * piston_force_n - gravity_torque(parameters_, theta) -
             friction_torque(parameters_, theta_dot)) /
            derived_.J;
@@ -52,8 +51,7 @@ std::span<const std::string_view> TwoChamberPlant::state_names() const {
 void TwoChamberPlant::derivatives(const double* x, double u_a, double* dxdt) const {
     const PlantParameters& p = parameters_;
     const double theta = x[0], theta_dot = x[1], p1 = x[2], p2 = x[3], x_v = x[4];
-    const double h = moment_arm(p, theta);
-    const double x_p = piston_position(p, theta);
+    const auto [x_p, h] = cylinder_geometry(p, derived_.x_0, theta);
     const double x_p_dot = h * theta_dot;
     const double V1 = p.V_h1 + derived_.A_1 * x_p;
     const double V2 = p.V_h2 - derived_.A_2 * x_p;
@@ -69,7 +67,7 @@ void TwoChamberPlant::derivatives(const double* x, double u_a, double* dxdt) con
     const double leak = p.c_li * (p1 - p2);
 
     dxdt[0] = theta_dot;
-    dxdt[1] = joint_acceleration(theta, theta_dot, derived_.A_1 * p1 - derived_.A_2 * p2);
+    dxdt[1] = joint_acceleration(theta, theta_dot, h, derived_.A_1 * p1 - derived_.A_2 * p2);
     dxdt[2] = p.beta_e / V1 * (q1 - derived_.A_1 * x_p_dot - leak);
     dxdt[3] = p.beta_e / V2 * (-q2 + derived_.A_2 * x_p_dot + leak);
     dxdt[4] = x[5];
@@ -106,7 +104,7 @@ void ReducedPlant::derivatives(const double* x, double u_a, double* dxdt) const 
     const double g = x_v > 0.0 ? signed_root((p.p_s - p_L) / (1.0 + a3))
                                : signed_root((a * p.p_s + p_L) / (1.0 + a3));
     dxdt[0] = theta_dot;
-    dxdt[1] = joint_acceleration(theta, theta_dot, derived_.A_1 * p_L);
+    dxdt[1] = joint_acceleration(theta, theta_dot, h, derived_.A_1 * p_L);
     dxdt[2] = -derived_.phi_3 * h * theta_dot + derived_.psi_3 * g * x_v;
     dxdt[3] = x[4];
     dxdt[4] = valve_acceleration(p, x_v, x[4], u_a);

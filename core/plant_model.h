@@ -41,8 +41,8 @@ public:
     const DerivedParameters& derived() const { return derived_; }
 
 protected:
-    // J θ̈ = h F − τ_g − τ_f with F the piston force; shared by both models.
-    double joint_acceleration(double theta, double theta_dot, double piston_force_n) const;
+    // J θ̈ = h F − τ_g − τ_f with F the piston force and h the moment arm; both models use it.
+    double joint_acceleration(double theta, double theta_dot, double h, double piston_force_n) const;
 
     PlantParameters parameters_;
     DerivedParameters derived_;

@@ -13,3 +13,14 @@ hil_add_test(core_plant core/test_plant.cpp)
 hil_add_test(core_integrators core/test_integrators.cpp)
 hil_add_test(core_controllers core/test_controllers.cpp)
 hil_add_test(core_references core/test_references.cpp)
+
+# Through the real binary (QProcess), as a user runs it.
+function(hil_add_cli_test name)
+  hil_add_test(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE HILBENCH_BINARY="$<TARGET_FILE:hilbench>")
+  add_dependencies(${name} hilbench)
+endfunction()
+
+hil_add_test(app_config app/test_config.cpp)
+hil_add_cli_test(app_cli_batch app/test_cli_batch.cpp)
+hil_add_cli_test(app_cli_errors app/test_cli_errors.cpp)

@@ -1,0 +1,82 @@
+// The config layer in-process: save → load gives the same run; --set paths; presets.
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "app/batch_run.h"
+#include "app/config_json.h"
+#include "app/json_reader.h"
+
+using namespace hil;
+using namespace hil::app;
+
+class TestConfig : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+
+private slots:
+    void presets_are_there_and_valid() {
+        const QStringList names = preset_names();
+        for (const char* name : {"paper_pid", "paper_backstepping_1", "paper_backstepping_2", "open_loop_sine"}) {
+            QVERIFY2(names.contains(name), name);
+            QStringList errors;
+            QVERIFY2(load_config(preset_path(name), {}, &errors), qPrintable(errors.join('\n')));
+        }
+        QStringList errors;
+        const auto pid = load_config(preset_path("paper_pid"), {}, &errors);
+        QCOMPARE(pid->controller, ControllerKind::Pid);
+        QCOMPARE(pid->pid.k_I, 265.0);
+        const auto t5 = load_config(preset_path("paper_backstepping_1"), {}, &errors);
+        QCOMPARE(t5->backstepping.k_4, 280.0);
+        const auto open = load_config(preset_path("open_loop_sine"), {}, &errors);
+        QCOMPARE(open->stimulus.amplitude, 1e-4);
+        QCOMPARE(open->duration_s, 5.0);
+    }
+
+    void save_and_load_give_the_same_run() {
+        QStringList errors;
+        const QString source = dir_.filePath("chirp.json");
+        QFile file(source);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"reference": {"type": "chirp", "amplitude_deg": 5, "f0_hz": 0.2, "f1_hz": 3, "sweep_duration_s": 1}})");
+        file.close();
+        auto config = load_config(source, {"plant.parameters.m=7.5", "controller.model_overrides.m=6.4",
+                                           "simulation.duration_s=1", "simulation.t_ss_s=0.5"}, &errors);
+        QVERIFY2(config, qPrintable(errors.join('\n')));
+        QCOMPARE(config->plant.m, 7.5);
+        QCOMPARE(controller_model(*config).m, 6.4);
+        const QString path = dir_.filePath("saved.json");
+        QString error;
+        QVERIFY2(save_config(*config, path, &error), qPrintable(error));
+        const auto again = load_config(path, {}, &errors);
+        QVERIFY2(again, qPrintable(errors.join('\n')));
+        const RunSummary a = run_batch(*config, {}), b = run_batch(*again, {});
+        QCOMPARE(b.metrics.samples, a.metrics.samples);
+        QCOMPARE(b.metrics.rms_error_deg, a.metrics.rms_error_deg);
+        QCOMPARE(b.metrics.ss_max_error_deg, a.metrics.ss_max_error_deg);
+        QCOMPARE(again->reference.kind, WaveKind::Chirp);
+        QCOMPARE(again->controller_model_overrides.size(), size_t(1));
+    }
+
+    void changing_the_waveform_type_leaves_its_keys_to_check() {
+        QStringList errors;
+        QVERIFY(!load_config(preset_path("paper_backstepping_2"), {"reference.type=chirp"}, &errors));
+        QVERIFY2(errors.join('\n').contains("reference.frequency_hz: unknown key for a chirp waveform"), qPrintable(errors.join('\n')));
+    }
+
+    void errors_name_the_set_origin() {
+        QStringList errors;
+        QVERIFY(!load_config(preset_path("paper_pid"), {"controller.gains.k_P=-1"}, &errors));
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors[0].startsWith("--set controller.gains.k_P=-1: controller.gains.k_P: value -1"), qPrintable(errors[0]));
+        QVERIFY(errors[0].contains("[0, 1e+06]"));
+    }
+
+    void every_problem_is_reported_at_once() {
+        QStringList errors;
+        QVERIFY(!load_config(preset_path("paper_pid"), {"plant.parameters.m=-1", "plant.parameters.g=99", "simulation.substeps=0.5"}, &errors));
+        QCOMPARE(errors.size(), 3);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestConfig)
+#include "test_config.moc"
