@@ -45,8 +45,9 @@ std::string known_profile_names();
 // the known names.
 const CardProfile& find_profile(std::string_view name);
 
-// A set of cards used together, written "usb-5817+usb-4704+usb-5820" (order matters: AI
-// channels are assigned in card order). Throws like find_profile, or for an empty spec.
+// A set of cards used together, written "usb-5817+usb-5820+usb-4704" (order matters: AI
+// channels, then the first AO, are assigned in card order). Throws like find_profile, or for an
+// empty spec.
 std::vector<CardProfile> parse_card_set(std::string_view spec);
 
 // Total channels of a bank over several cards (saturating at AnalogBank::kUnlimited).

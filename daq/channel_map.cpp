@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "daq/validation.h"
 
@@ -70,8 +71,8 @@ std::vector<CardProfile> checked_cards(std::span<const CardProfile> cards, const
         problems += "has " + std::to_string(total_ai(cards)) +
                     " analog inputs but the wiring needs " + std::to_string(wanted.size()) + " (" +
                     list +
-                    "); the paper's 4-AI USB-5817 needs a second card, e.g. "
-                    "'usb-5817+usb-4704'";
+                    "); one 4-AI card such as the paper's USB-5817 is not enough, add a "
+                    "second, e.g. 'usb-5817+usb-5820+usb-4704'";
     }
     if (total_ao(cards) == 0) {
         problems += std::string(problems.empty() ? "" : "; and it ") +

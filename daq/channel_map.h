@@ -62,10 +62,11 @@ struct ChannelSlot {
 
 // The sensor/command wiring over a set of cards. AI channels are handed out in card order, in
 // this priority: θ, p1, p2 (or p_L), x_v, θ̇, ẋ_v, so that on a mixed set the first (finer)
-// card carries the position and pressures. The wiring needs 6 AI (chambers) or 5 AI (load) and
-// 1 AO. The paper's single USB-5817 has 4 AI, so its one-card setup cannot carry every sensor:
-// it needs a second card ("usb-5817+usb-4704": 8 AI, θ̇ and ẋ_v then read at 11 bit) or the
-// "sim" profile, which has as many AI channels as needed.
+// card carries the position and pressures. The command u goes on AO0 of the first card in the
+// set that has an AO. The wiring needs 6 AI (chambers) or 5 AI (load) and 1 AO. The paper's
+// single USB-5817 has 4 AI, so its one-card setup cannot carry every sensor: it needs a second
+// AI card ("usb-5817+usb-5820+usb-4704": 8 AI, θ̇ and ẋ_v then read at 11 bit, u at 16 bit on
+// the 5820) or the "sim" profile, which has as many AI channels as needed.
 class ChannelMap {
   public:
     static constexpr std::size_t kMaxAi = 6;

@@ -13,7 +13,7 @@ namespace hil::daq {
 //   backend "ideal": hil::IdealSignalPath (no scaling, clipping, quantization or delay);
 //                    the profile and options are ignored.
 //   backend "sim":   SimSignalPath over the card set `profile` ("sim", "usb-4704",
-//                    "usb-5817+usb-4704+usb-5820", ...; see parse_card_set) with `options`.
+//                    "usb-5817+usb-5820+usb-4704", ...; see parse_card_set) with `options`.
 // Names are case-insensitive. Throws std::invalid_argument for an unknown backend (listing
 // the known ones), an unknown profile, or options/cards the backend rejects.
 std::unique_ptr<hil::SignalPath> make_signal_path(std::string_view backend,

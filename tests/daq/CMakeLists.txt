@@ -1,11 +1,11 @@
 # Qt Test suites for daq/ (hil::daq). Each suite is one executable and one CTest test "daq_*".
 # Enabled from tests/CMakeLists.txt with: add_subdirectory(daq)
 function(hil_daq_add_test name)
-  add_executable(test_${name} ${ARGN})
-  set_target_properties(test_${name} PROPERTIES AUTOMOC ON)
-  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_${name} PRIVATE hil::daq Qt6::Test)
-  add_test(NAME daq_${name} COMMAND test_${name})
+  add_executable(test_daq_${name} ${ARGN})
+  set_target_properties(test_daq_${name} PROPERTIES AUTOMOC ON)
+  target_include_directories(test_daq_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_daq_${name} PRIVATE hil::daq Qt6::Test)
+  add_test(NAME daq_${name} COMMAND test_daq_${name})
   set_tests_properties(daq_${name} PROPERTIES TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 

@@ -87,7 +87,7 @@ class TestChannelMap : public QObject {
         // One USB-5817 (plus the 5820 for the command) cannot carry every sensor.
         std::string e = error_of([] { ChannelMap(parse_card_set("usb-5817+usb-5820"), {}); });
         QVERIFY2(contains(e, "has 4 analog inputs but the wiring needs 6"), e.c_str());
-        QVERIFY2(contains(e, "usb-5817+usb-4704"), e.c_str());
+        QVERIFY2(contains(e, "usb-5817+usb-5820+usb-4704"), e.c_str());
         e = error_of([&] { ChannelMap(parse_card_set("usb-4704"), load); });
         QVERIFY2(contains(e, "has 4 analog inputs but the wiring needs 5"), e.c_str());
         e = error_of([] { ChannelMap(parse_card_set("usb-5817+usb-5817"), {}); });
@@ -116,6 +116,14 @@ class TestChannelMap : public QObject {
         QVERIFY2(contains(text, "theta     usb-5817 AI0"), text.c_str());
         QVERIFY2(contains(text, "x_v_dot   usb-4704 AI1"), text.c_str());
         QVERIFY2(contains(text, "u         usb-4704 AO0"), text.c_str());
+    }
+
+    void commandGoesOnTheFirstCardWithAnOutput() {
+        const ChannelMap map(parse_card_set("usb-5817+usb-5820+usb-4704"), WiringParams{});
+        QCOMPARE(map.ao_slot().card, std::size_t{1});
+        QCOMPARE(map.ao().config().bits, 16);
+        QCOMPARE(map.ai_slot(4).card, std::size_t{2});  // θ̇ skips the AI-less 5820
+        QCOMPARE(map.ai(4).config().bits, 11);
     }
 
     void usb4704Resolutions() {
