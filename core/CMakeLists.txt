@@ -8,6 +8,8 @@ add_library(hil_core STATIC
   reference.cpp
   controller.cpp
   metrics.cpp
+  plant_stage.cpp
+  control_stage.cpp
   simulation.cpp
   run_config.cpp
 )

@@ -4,10 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "controller.h"
-#include "integrator.h"
-#include "plant_model.h"
-#include "reference.h"
+#include "control_stage.h"
+#include "plant_stage.h"
 #include "sample.h"
 #include "signal_path.h"
 
@@ -20,52 +18,47 @@ struct SimulationSetup {
     IntegratorSettings integrator;
     double period_s = 1e-3;
     std::unique_ptr<Controller> controller;
-    std::unique_ptr<Waveform> reference;  // θ_d in rad
+    std::unique_ptr<Waveform> reference;      // θ_d in rad
     std::unique_ptr<SignalPath> signal_path;  // null: ideal wires
 };
 
-// NonFiniteCommand leaves `out` unfilled (the controller produced no usable u); the other
-// failures fill `out` with the valid row for t_k and fail while advancing past it.
-enum class StepStatus { Ok, NonFiniteCommand, NonFiniteState, IntegratorFailed };
+// Fills the row for t_k from the true plant outputs and the controller's output.
+void fill_sample(Sample& out, std::uint64_t sequence, double t_s, const Measurement& truth,
+                 const ControlOutput& control);
 
-// The one control/plant loop of DESIGN.md: GUI, batch and nodes all drive this step.
-// step() allocates nothing, takes no lock and does no I/O.
+// The one control/plant loop of DESIGN.md: GUI, batch and nodes all drive these stages;
+// this class runs both halves in one process. step() allocates nothing, takes no lock and
+// does no I/O. NonFiniteCommand leaves `out` unfilled; the other failures fill `out` with
+// the valid row for t_k and fail while advancing past it.
 class Simulation {
 public:
     explicit Simulation(SimulationSetup setup);
 
     // One control period: sense, control, clip, actuate, advance the plant.
-    // `out` receives the row for t_k (state at t_k, command held over the period).
     StepStatus step(Sample& out);
-
     // Back to the initial state at t = 0 with the controller's memory cleared.
     void reset();
 
     double time_s() const { return static_cast<double>(period_index_) * period_s_; }
     std::uint64_t period_index() const { return period_index_; }
     double period_s() const { return period_s_; }
-    const PlantState& state() const { return state_; }
-    const PlantModel& plant() const { return *plant_; }
-    Controller& controller() { return *controller_; }
-    // After a failed step: which state turned non-finite (or "u" for the command).
-    const char* failed_variable() const { return failed_variable_; }
-    double failed_time_s() const { return failed_time_s_; }
-    // A readable description of the failure, for the caller to print (allocates).
+    const PlantState& state() const { return plant_.state(); }
+    const PlantModel& plant() const { return plant_.plant(); }
+    ControlStage& control() { return control_; }
+    Controller& controller() { return control_.controller(); }
+    SignalPath& signal_path() { return *signal_path_; }
+    // A readable description of the last failure, for the caller to print (allocates).
     std::string failure_message() const;
 
 private:
-    std::unique_ptr<PlantModel> plant_;
-    std::unique_ptr<Integrator> integrator_;
-    std::unique_ptr<Controller> controller_;
-    std::unique_ptr<Waveform> reference_;
+    PlantStage plant_;
+    ControlStage control_;
     std::unique_ptr<SignalPath> signal_path_;
     double period_s_;
-    PlantState state_;
     std::uint64_t period_index_ = 0;
-    bool in_contact_ = false;
+    StepStatus failure_ = StepStatus::Ok;
     const char* failed_variable_ = nullptr;
     double failed_time_s_ = 0.0;
-    StepStatus failure_ = StepStatus::Ok;
 };
 
 }  // namespace hil
