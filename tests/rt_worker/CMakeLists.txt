@@ -1,0 +1,29 @@
+# Qt Test suites for rt_worker/, each one thing, registered with CTest as rt_<name>.
+# Included from tests/CMakeLists.txt with add_subdirectory(rt_worker).
+
+# rt_probe: a plain (Qt-free) program that starts a PeriodicThread for a while and prints what it
+# got; the fallback test runs it without privileges, scripts/cyclictest_compare.sh runs it beside
+# cyclictest.
+add_executable(rt_probe rt_probe.cpp)
+target_link_libraries(rt_probe PRIVATE hil::rt_worker)
+
+function(hil_rt_test name)
+  add_executable(tst_rt_${name} tst_rt_${name}.cpp)
+  set_target_properties(tst_rt_${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(tst_rt_${name} PRIVATE hil::rt_worker Qt6::Core Qt6::Test)
+  add_test(NAME rt_${name} COMMAND tst_rt_${name})
+  set_tests_properties(rt_${name} PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen;TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+endfunction()
+
+hil_rt_test(sample_ring)
+hil_rt_test(mailbox)
+hil_rt_test(timing_stats)
+hil_rt_test(periodic_thread)
+hil_rt_test(no_allocation)
+hil_rt_test(recorder)
+hil_rt_test(fallback)
+hil_rt_test(waveform_timer)
+
+target_compile_definitions(tst_rt_fallback PRIVATE RT_PROBE_PATH="$<TARGET_FILE:rt_probe>")
+add_dependencies(tst_rt_fallback rt_probe)
