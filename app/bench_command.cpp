@@ -50,7 +50,7 @@ int bench_command(const QStringList& args) {
             RunConfig config;
             config.plant_model = plant;
             config.controller = controller;
-            config.stimulus.amplitude = 1e-4;
+            config.stimulus.shape.amplitude = 1e-4;
             const double us = microseconds_per_period(config, periods, repeats);
             if (plant == PlantKind::TwoChamber && controller == ControllerKind::Backstepping) target_us = us;
             std::printf("%-12s %-13s %12.3f %14.0f\n", plant_model_name(plant), controller_name(controller), us,

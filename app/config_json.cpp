@@ -58,7 +58,8 @@ void read_overrides(ObjectReader& parent, const QString& key, RunConfig& config)
 
 WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig& fallback,
                      const WaveUnits& units, const QString& base_dir) {
-    WaveConfig w = fallback;
+    WaveConfig out = fallback;
+    WaveShape& w = out.shape;
     const QJsonObject object = parent.object(key);
     ObjectReader r(object, parent.path_of(key), parent.errors());
     const QString type = r.choice("type", kWaveKinds[static_cast<int>(w.kind)], kWaveKinds);
@@ -91,22 +92,22 @@ WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig&
             w.sweep_duration_s = r.number("sweep_duration_s", w.sweep_duration_s, kSweepDurationRange, "s");
             break;
         case WaveKind::Table: {
-            const QString file = r.string("file", QString::fromStdString(w.table_file));
+            const QString file = r.string("file", QString::fromStdString(out.table_file));
             if (file.isEmpty()) {
                 parent.errors().add(r.path_of("file"), "a csv reference needs \"file\": the path of a CSV of (t_s, theta_deg)");
                 break;
             }
             const QString resolved = QDir(base_dir).filePath(file);
             QString error;
-            if (!load_trajectory(resolved, units.scale, w.table, &error)) {
+            if (!load_trajectory(resolved, units.scale, out.table, &error)) {
                 parent.errors().add(r.path_of("file"), error);
             }
-            w.table_file = file.toStdString();
+            out.table_file = file.toStdString();
             break;
         }
     }
     r.finish("a " + type + " waveform");
-    return w;
+    return out;
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ const char* const kControllers[] = {"pid", "backstepping", "open_loop"};
 const char* const kWaveKinds[] = {"sine", "step", "square", "chirp", "csv"};
 const char* const kIntegrators[] = {"rk4", "gsl_rk4", "rk8pd", "rkf45"};
 
-QJsonObject wave_json(const WaveConfig& w, const QString& suffix, double scale) {
+QJsonObject wave_json(const WaveConfig& config, const QString& suffix, double scale) {
+    const WaveShape& w = config.shape;
     QJsonObject o{{"type", kWaveKinds[static_cast<int>(w.kind)]}};
     switch (w.kind) {
         case WaveKind::Sine:
@@ -41,7 +42,7 @@ QJsonObject wave_json(const WaveConfig& w, const QString& suffix, double scale) 
             o["sweep_duration_s"] = w.sweep_duration_s;
             break;
         case WaveKind::Table:
-            o["file"] = QString::fromStdString(w.table_file);
+            o["file"] = QString::fromStdString(config.table_file);
             break;
     }
     return o;

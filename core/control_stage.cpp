@@ -5,13 +5,15 @@
 
 namespace hil {
 
-ControlStage::ControlStage(std::unique_ptr<Controller> controller, std::unique_ptr<Waveform> reference,
-                           double i_max_a)
-    : controller_(std::move(controller)), reference_(std::move(reference)), i_max_a_(i_max_a) {}
+ControlStage::ControlStage(std::unique_ptr<Controller> controller, const WaveShape& reference,
+                           std::unique_ptr<Waveform> table, double i_max_a)
+    : controller_(std::move(controller)), shape_(reference), table_(std::move(table)), i_max_a_(i_max_a) {}
 
 ControlOutput ControlStage::compute(const Measurement& seen, double t_s) {
     ControlOutput out;
-    const WaveSample wave = reference_->at(t_s);
+    const WaveSample wave = shape_.kind != WaveKind::Table ? evaluate(shape_, t_s)
+                            : table_                       ? table_->at(t_s)
+                                                           : WaveSample{};
     out.reference = {wave.value, wave.first_derivative, wave.second_derivative};
     const double u_raw = controller_->update(seen, out.reference, t_s);
     out.errors = controller_->errors();
@@ -19,16 +21,6 @@ ControlOutput ControlStage::compute(const Measurement& seen, double t_s) {
     out.u_a = out.finite ? std::clamp(u_raw, -i_max_a_, i_max_a_) : 0.0;
     out.clipped = out.finite && out.u_a != u_raw;
     return out;
-}
-
-std::unique_ptr<Controller> ControlStage::swap_controller(std::unique_ptr<Controller> next) {
-    std::swap(controller_, next);
-    return next;
-}
-
-std::unique_ptr<Waveform> ControlStage::swap_reference(std::unique_ptr<Waveform> next) {
-    std::swap(reference_, next);
-    return next;
 }
 
 }  // namespace hil

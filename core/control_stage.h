@@ -21,18 +21,23 @@ struct ControlOutput {
 // limit. A split HIL's controller node runs only this half.
 class ControlStage {
 public:
-    ControlStage(std::unique_ptr<Controller> controller, std::unique_ptr<Waveform> reference, double i_max_a);
+    // `table` is the sampled reference when shape.kind is Table (null otherwise).
+    ControlStage(std::unique_ptr<Controller> controller, const WaveShape& reference,
+                 std::unique_ptr<Waveform> table, double i_max_a);
 
     ControlOutput compute(const Measurement& seen, double t_s);
     void reset() { controller_->reset(); }
     Controller& controller() { return *controller_; }
-    // Replaces the controller (a whole new one, built outside the loop); returns the old one.
-    std::unique_ptr<Controller> swap_controller(std::unique_ptr<Controller> next);
-    std::unique_ptr<Waveform> swap_reference(std::unique_ptr<Waveform> next);
+    // Live changes, whole and without allocation. A Table shape keeps the loaded samples
+    // (or, with none loaded, holds θ_d = 0).
+    void set_reference(const WaveShape& shape) { shape_ = shape; }
+    void set_current_limit(double i_max_a) { i_max_a_ = i_max_a; }
+    const WaveShape& reference() const { return shape_; }
 
 private:
     std::unique_ptr<Controller> controller_;
-    std::unique_ptr<Waveform> reference_;
+    WaveShape shape_;
+    std::unique_ptr<Waveform> table_;
     double i_max_a_;
 };
 

@@ -34,6 +34,12 @@ BacksteppingController::BacksteppingController(const BacksteppingGains& gains,
                                                const PlantParameters& model, double period_s)
     : gains_(gains), model_(model), derived_(derive(model)), period_s_(period_s) {}
 
+void BacksteppingController::apply(const ControllerSettings& settings) {
+    gains_ = settings.backstepping;
+    model_ = settings.model;
+    derived_ = derive(settings.model);
+}
+
 void BacksteppingController::reset() {
     previous_x3d_ = previous_x4d_ = previous_x5d_ = 0.0;
     first_ = true;

@@ -30,6 +30,13 @@ struct BacksteppingGains {  // Table 6 (the paper's good set)
 constexpr BacksteppingGains kTable5Gains{200.0, 80.0, 100.0, 280.0, 80.0};
 constexpr BacksteppingGains kTable6Gains{200.0, 200.0, 400.0, 400.0, 40.0};
 
+// What may change in a controller while it runs (through the loop's mailbox): plain data.
+struct ControllerSettings {
+    PidGains pid;
+    BacksteppingGains backstepping = kTable6Gains;
+    PlantParameters model;  // the controller's own model of the plant
+};
+
 // A sampled controller: called once per control period with what came through the wires.
 // Returns the command u in A before the loop clips it to ±i_max. Must not allocate.
 class Controller {
@@ -39,6 +46,8 @@ public:
     virtual double update(const Measurement& y, const ReferenceSample& reference, double t_s) = 0;
     // Forget all memory (integrals, previous samples): the next update is a first sample.
     virtual void reset() = 0;
+    // Takes the gains and model that apply to this kind, keeping its memory. No allocation.
+    virtual void apply(const ControllerSettings& settings) = 0;
     // The backstepping errors e_1..e_5 of the last update (NaN for other controllers).
     virtual std::array<double, 5> errors() const {
         const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -54,7 +63,10 @@ public:
     ControllerKind kind() const override { return ControllerKind::Pid; }
     double update(const Measurement& y, const ReferenceSample& reference, double t_s) override;
     void reset() override;
-    void set_gains(const PidGains& gains) { gains_ = gains; }
+    void apply(const ControllerSettings& settings) override {
+        gains_ = settings.pid;
+        i_max_ = settings.model.i_max;
+    }
     const PidGains& gains() const { return gains_; }
 
 private:
@@ -76,7 +88,7 @@ public:
     double update(const Measurement& y, const ReferenceSample& reference, double t_s) override;
     void reset() override;
     std::array<double, 5> errors() const override { return errors_; }
-    void set_gains(const BacksteppingGains& gains) { gains_ = gains; }
+    void apply(const ControllerSettings& settings) override;
     const BacksteppingGains& gains() const { return gains_; }
 
 private:
@@ -96,6 +108,7 @@ public:
     ControllerKind kind() const override { return ControllerKind::OpenLoop; }
     double update(const Measurement& y, const ReferenceSample& reference, double t_s) override;
     void reset() override {}
+    void apply(const ControllerSettings&) override {}
 
 private:
     std::unique_ptr<Waveform> stimulus_;

@@ -37,6 +37,11 @@ public:
     bool enforce_end_stops(PlantState& x) const;
     bool at_end_stop(const PlantState& x) const;
 
+    // New parameters for the running model (validated by the caller); the state stays.
+    void set_parameters(const PlantParameters& parameters) {
+        parameters_ = parameters;
+        derived_ = derive(parameters);
+    }
     const PlantParameters& parameters() const { return parameters_; }
     const DerivedParameters& derived() const { return derived_; }
 

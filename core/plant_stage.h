@@ -21,6 +21,7 @@ public:
     // Advances one period with u held; `endstop_hit` tells whether a contact began.
     StepStatus advance(double u_a, double period_s, bool& endstop_hit);
     void reset();
+    void set_parameters(const PlantParameters& parameters) { plant_->set_parameters(parameters); }
 
     const PlantState& state() const { return state_; }
     const PlantModel& plant() const { return *plant_; }

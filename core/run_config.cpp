@@ -17,21 +17,9 @@ unsigned long long period_count(const RunConfig& config) {
 }
 
 std::unique_ptr<Waveform> make_waveform(const WaveConfig& w) {
-    switch (w.kind) {
-        case WaveKind::Step:
-            return make_waveform(StepWave{w.amplitude, w.step_time_s, w.initial});
-        case WaveKind::Square:
-            return make_waveform(SquareWave{w.amplitude, w.frequency_hz, w.offset});
-        case WaveKind::Chirp:
-            return make_waveform(ChirpWave{w.amplitude, w.f0_hz, w.f1_hz, w.sweep_duration_s});
-        case WaveKind::Table: {
-            std::string error;
-            return make_waveform(w.table, &error);
-        }
-        case WaveKind::Sine:
-            break;
-    }
-    return make_waveform(SineWave{w.amplitude, w.frequency_hz, w.phase_rad, w.offset});
+    if (w.shape.kind != WaveKind::Table) return make_waveform(w.shape);
+    std::string error;
+    return make_waveform(w.table, &error);
 }
 
 std::unique_ptr<Controller> make_controller(const RunConfig& config) {
@@ -55,8 +43,13 @@ SimulationSetup make_setup(const RunConfig& config) {
     setup.integrator = config.integrator;
     setup.period_s = config.control_period_s;
     setup.controller = make_controller(config);
-    setup.reference = make_waveform(config.reference);
+    setup.reference = config.reference.shape;
+    if (config.reference.shape.kind == WaveKind::Table) setup.reference_table = make_waveform(config.reference);
     return setup;
+}
+
+LiveSettings live_settings(const RunConfig& config) {
+    return {{config.pid, config.backstepping, controller_model(config)}, config.reference.shape, config.plant};
 }
 
 }  // namespace hil

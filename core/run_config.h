@@ -20,20 +20,9 @@ struct Range {
     bool contains(double v) const { return v >= min && v <= max; }  // false for NaN
 };
 
-enum class WaveKind { Sine, Step, Square, Chirp, Table };
-
 // One waveform in the units of its use: rad for the reference θ_d, A for the stimulus u.
 struct WaveConfig {
-    WaveKind kind = WaveKind::Sine;
-    double amplitude = 0.0;
-    double frequency_hz = 1.0;
-    double phase_rad = 0.0;
-    double offset = 0.0;
-    double step_time_s = 0.0;
-    double initial = 0.0;
-    double f0_hz = 0.1;
-    double f1_hz = 5.0;
-    double sweep_duration_s = 5.0;
+    WaveShape shape;
     std::string table_file;  // WaveKind::Table: where the samples came from (for saving)
     TableWave table;         // WaveKind::Table: the samples, loaded by the caller
 };
@@ -41,7 +30,7 @@ struct WaveConfig {
 // The paper's reference: θ_d = 10° sin(2π · 1 Hz · t).
 inline WaveConfig paper_reference() {
     WaveConfig w;
-    w.amplitude = 10.0 * 3.14159265358979323846 / 180.0;
+    w.shape.amplitude = 10.0 * 3.14159265358979323846 / 180.0;
     return w;
 }
 
@@ -93,6 +82,9 @@ unsigned long long period_count(const RunConfig& config);
 
 std::unique_ptr<Waveform> make_waveform(const WaveConfig& wave);
 std::unique_ptr<Controller> make_controller(const RunConfig& config);
+
+// The live part of a config: what the running loop can take through its mailbox.
+LiveSettings live_settings(const RunConfig& config);
 
 // The simulation of a validated config, with ideal wires; callers add a DAQ path.
 SimulationSetup make_setup(const RunConfig& config);

@@ -21,6 +21,7 @@ struct Sample {
     double x_v_dot_m_s = 0.0;
     double u_a = 0.0;                         // command after clipping to ±i_max
     std::array<double, 5> backstepping_e{};  // e_1..e_5 (NaN for other controllers)
+    std::uint32_t settings_generation = 0;  // counts live changes applied before this row
     bool command_clipped = false;
     bool endstop_hit = false;  // an end-stop contact began during this period
 };

@@ -25,7 +25,8 @@ void fill_sample(Sample& out, std::uint64_t sequence, double t_s, const Measurem
 
 Simulation::Simulation(SimulationSetup setup)
     : plant_(setup.plant_kind, setup.plant_parameters, setup.integrator),
-      control_(std::move(setup.controller), std::move(setup.reference), setup.plant_parameters.i_max),
+      control_(std::move(setup.controller), setup.reference, std::move(setup.reference_table),
+               setup.plant_parameters.i_max),
       signal_path_(setup.signal_path ? std::move(setup.signal_path) : std::make_unique<IdealSignalPath>()),
       period_s_(setup.period_s) {}
 
@@ -35,6 +36,14 @@ void Simulation::reset() {
     period_index_ = 0;
     failure_ = StepStatus::Ok;
     failed_variable_ = nullptr;
+}
+
+void Simulation::apply(const LiveSettings& settings) {
+    control_.controller().apply(settings.controller);
+    control_.set_reference(settings.reference);
+    control_.set_current_limit(settings.plant.i_max);
+    plant_.set_parameters(settings.plant);
+    ++settings_generation_;
 }
 
 StepStatus Simulation::step(Sample& out) {
@@ -47,6 +56,7 @@ StepStatus Simulation::step(Sample& out) {
         return failure_ = StepStatus::NonFiniteCommand;
     }
     fill_sample(out, period_index_, t, truth, control);
+    out.settings_generation = settings_generation_;
     const StepStatus status = plant_.advance(signal_path_->actuate(control.u_a), period_s_, out.endstop_hit);
     ++period_index_;
     if (status != StepStatus::Ok) {

@@ -18,8 +18,16 @@ struct SimulationSetup {
     IntegratorSettings integrator;
     double period_s = 1e-3;
     std::unique_ptr<Controller> controller;
-    std::unique_ptr<Waveform> reference;      // θ_d in rad
+    WaveShape reference;                      // θ_d in rad
+    std::unique_ptr<Waveform> reference_table;  // when reference.kind is Table
     std::unique_ptr<SignalPath> signal_path;  // null: ideal wires
+};
+
+// Everything that may change while a run goes on, crossing into the loop whole.
+struct LiveSettings {
+    ControllerSettings controller;
+    WaveShape reference;
+    PlantParameters plant;
 };
 
 // Fills the row for t_k from the true plant outputs and the controller's output.
@@ -38,6 +46,10 @@ public:
     StepStatus step(Sample& out);
     // Back to the initial state at t = 0 with the controller's memory cleared.
     void reset();
+    // Applies live changes at this period boundary; the next sample carries the new
+    // generation. No allocation. The caller validated the parameters.
+    void apply(const LiveSettings& settings);
+    std::uint32_t settings_generation() const { return settings_generation_; }
 
     double time_s() const { return static_cast<double>(period_index_) * period_s_; }
     std::uint64_t period_index() const { return period_index_; }
@@ -56,6 +68,7 @@ private:
     std::unique_ptr<SignalPath> signal_path_;
     double period_s_;
     std::uint64_t period_index_ = 0;
+    std::uint32_t settings_generation_ = 0;
     StepStatus failure_ = StepStatus::Ok;
     const char* failed_variable_ = nullptr;
     double failed_time_s_ = 0.0;

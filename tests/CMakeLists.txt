@@ -24,3 +24,6 @@ endfunction()
 hil_add_test(app_config app/test_config.cpp)
 hil_add_cli_test(app_cli_batch app/test_cli_batch.cpp)
 hil_add_cli_test(app_cli_errors app/test_cli_errors.cpp)
+
+# The DAQ layer's own suites (daq_*).
+add_subdirectory(daq)

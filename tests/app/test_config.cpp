@@ -28,7 +28,7 @@ private slots:
         const auto t5 = load_config(preset_path("paper_backstepping_1"), {}, &errors);
         QCOMPARE(t5->backstepping.k_4, 280.0);
         const auto open = load_config(preset_path("open_loop_sine"), {}, &errors);
-        QCOMPARE(open->stimulus.amplitude, 1e-4);
+        QCOMPARE(open->stimulus.shape.amplitude, 1e-4);
         QCOMPARE(open->duration_s, 5.0);
     }
 
@@ -53,7 +53,7 @@ private slots:
         QCOMPARE(b.metrics.samples, a.metrics.samples);
         QCOMPARE(b.metrics.rms_error_deg, a.metrics.rms_error_deg);
         QCOMPARE(b.metrics.ss_max_error_deg, a.metrics.ss_max_error_deg);
-        QCOMPARE(again->reference.kind, WaveKind::Chirp);
+        QCOMPARE(again->reference.shape.kind, WaveKind::Chirp);
         QCOMPARE(again->controller_model_overrides.size(), size_t(1));
     }
 

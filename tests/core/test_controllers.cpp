@@ -75,7 +75,7 @@ private slots:
     }
 
     void open_loop_passes_the_stimulus() {
-        WaveConfig wave;
+        WaveShape wave;
         wave.amplitude = 1e-4;
         OpenLoopController open(make_waveform(wave));
         QVERIFY(std::abs(open.update({}, {}, 0.25) - 1e-4) < 1e-15);
@@ -95,6 +95,32 @@ private slots:
         QVERIFY2(m5.ss_max_error_deg < m_pid.ss_max_error_deg,
                  qPrintable(QString("%1 vs %2").arg(m5.ss_max_error_deg).arg(m_pid.ss_max_error_deg)));
         QCOMPARE(m6.endstop_hits, 0ull);
+    }
+
+    void live_change_takes_effect_at_the_next_period_whole() {
+        RunConfig config;
+        Simulation steady(make_setup(config)), changed(make_setup(config));
+        Sample a, b;
+        for (int k = 0; k < 1000; ++k) {
+            QCOMPARE(steady.step(a), StepStatus::Ok);
+            QCOMPARE(changed.step(b), StepStatus::Ok);
+            QCOMPARE(b.u_a, a.u_a);
+        }
+        LiveSettings live = live_settings(config);
+        live.controller.backstepping.k_5 = 80.0;
+        changed.apply(live);
+        QCOMPARE(steady.step(a), StepStatus::Ok);
+        QCOMPARE(changed.step(b), StepStatus::Ok);
+        QCOMPARE(b.settings_generation, 1u);
+        QCOMPARE(a.settings_generation, 0u);
+        QVERIFY(b.u_a != a.u_a);  // the row right after the change already uses it
+        QCOMPARE(b.theta_rad, a.theta_rad);  // and the state before it is the same
+        // A live reference change moves θ_d in the same period.
+        live.reference.amplitude *= 0.5;
+        changed.apply(live);
+        QCOMPARE(changed.step(b), StepStatus::Ok);
+        QCOMPARE(steady.step(a), StepStatus::Ok);
+        QVERIFY(std::abs(b.theta_ref_rad - 0.5 * a.theta_ref_rad) < 1e-15);
     }
 
     void controller_model_mismatch_changes_the_result() {

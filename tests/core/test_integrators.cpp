@@ -17,7 +17,7 @@ std::vector<double> theta_trace(IntegratorSettings integrator, PlantKind kind, d
     RunConfig config;
     config.plant_model = kind;
     config.controller = controller;
-    config.stimulus.amplitude = 1e-4;
+    config.stimulus.shape.amplitude = 1e-4;
     config.integrator = integrator;
     Simulation simulation(make_setup(config));
     std::vector<double> trace;

@@ -22,29 +22,44 @@ void check_derivatives(const Waveform& w, double t0, double t1) {
     }
 }
 
+WaveShape chirp(double amplitude, double f0, double f1, double sweep) {
+    WaveShape s{WaveKind::Chirp, amplitude};
+    s.f0_hz = f0;
+    s.f1_hz = f1;
+    s.sweep_duration_s = sweep;
+    return s;
+}
+
+WaveShape step_at(double amplitude, double at, double initial) {
+    WaveShape s{WaveKind::Step, amplitude};
+    s.step_time_s = at;
+    s.initial = initial;
+    return s;
+}
+
 }  // namespace
 
 class TestReferences : public QObject {
     Q_OBJECT
 private slots:
     void sine_is_the_papers() {
-        const auto w = make_waveform(SineWave{0.1745, 1.0});
+        const auto w = make_waveform(WaveShape{WaveKind::Sine, 0.1745, 1.0});
         QVERIFY(std::abs(w->at(0.25).value - 0.1745) < 1e-12);
         QVERIFY(std::abs(w->at(0.5).value) < 1e-12);
         check_derivatives(*w, 0.0, 2.0);
     }
 
     void chirp_derivatives() {
-        const auto w = make_waveform(ChirpWave{0.1, 0.5, 3.0, 2.0});
+        const auto w = make_waveform(chirp(0.1, 0.5, 3.0, 2.0));
         check_derivatives(*w, 0.01, 1.99);
         check_derivatives(*w, 2.01, 3.0);
     }
 
     void step_and_square() {
-        const auto step = make_waveform(StepWave{0.2, 1.0, 0.05});
+        const auto step = make_waveform(step_at(0.2, 1.0, 0.05));
         QCOMPARE(step->at(0.999).value, 0.05);
         QCOMPARE(step->at(1.0).value, 0.25);
-        const auto square = make_waveform(SquareWave{0.1, 2.0, 0.0});
+        const auto square = make_waveform(WaveShape{WaveKind::Square, 0.1, 2.0});
         QCOMPARE(square->at(0.1).value, 0.1);
         QCOMPARE(square->at(0.3).value, -0.1);
         QCOMPARE(square->at(0.6).value, 0.1);
