@@ -5,7 +5,8 @@
 
 namespace hil::rt {
 
-LatencyHistogram::LatencyHistogram(std::size_t cap_us) : buckets_(std::max<std::size_t>(cap_us, 1), 0) {}
+LatencyHistogram::LatencyHistogram(std::size_t cap_us)
+    : buckets_(std::max<std::size_t>(cap_us, 1), 0) {}
 
 void LatencyHistogram::record(std::int64_t value_ns) noexcept {
     value_ns = std::max<std::int64_t>(value_ns, 0);

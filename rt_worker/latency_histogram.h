@@ -24,7 +24,7 @@ struct ChannelSummary {
 // A fixed histogram of 1 µs buckets over [0, cap_us) plus exact min, max, sum and an overflow
 // count. All storage is allocated (and touched) in the constructor; record() never allocates.
 class LatencyHistogram {
-public:
+  public:
     static constexpr std::int64_t kBucketNs = 1'000;
 
     explicit LatencyHistogram(std::size_t cap_us = 10'000);
@@ -42,7 +42,7 @@ public:
     std::int64_t percentile_ns(double q) const noexcept;
     ChannelSummary summary() const noexcept;
 
-private:
+  private:
     std::vector<std::uint64_t> buckets_;
     std::uint64_t count_ = 0;
     std::uint64_t overflow_ = 0;

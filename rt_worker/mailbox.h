@@ -17,7 +17,7 @@ template <class T>
 class Mailbox {
     static_assert(std::is_trivially_copyable_v<T>, "Mailbox<T> copies T as plain data");
 
-public:
+  public:
     Mailbox() = default;
     explicit Mailbox(const T& initial) {
         for (auto& slot : slots_) slot.value = initial;
@@ -28,7 +28,8 @@ public:
     // Writer only.
     void post(const T& value) noexcept {
         slots_[write_index_].value = value;
-        const std::uint8_t previous = middle_.exchange(write_index_ | kFresh, std::memory_order_acq_rel);
+        const std::uint8_t previous =
+            middle_.exchange(write_index_ | kFresh, std::memory_order_acq_rel);
         write_index_ = previous & kIndexMask;
     }
 
@@ -41,7 +42,7 @@ public:
         return true;
     }
 
-private:
+  private:
     static constexpr std::uint8_t kIndexMask = 0x3;
     static constexpr std::uint8_t kFresh = 0x4;
 

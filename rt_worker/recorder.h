@@ -15,8 +15,8 @@ namespace hil::rt {
 
 // What a recorder saw, once it has stopped.
 struct RecorderReport {
-    std::uint64_t rows = 0;           // samples taken from the ring
-    std::uint64_t lost = 0;           // sequences never seen (ring overruns show up here)
+    std::uint64_t rows = 0;  // samples taken from the ring
+    std::uint64_t lost = 0;  // sequences never seen (ring overruns show up here)
     std::uint64_t gaps = 0;
     std::uint64_t out_of_order = 0;
     std::uint64_t ring_overruns = 0;  // as counted by the producer side of the ring
@@ -31,7 +31,7 @@ struct RecorderReport {
 // writer, say), sleeping idle_sleep whenever the ring is empty, and checks with a SequenceChecker
 // that it lost nothing. stop() drains the ring fully before it returns, so stop the producer first.
 class Recorder {
-public:
+  public:
     using Sink = std::function<void(const hil::Sample&)>;
 
     Recorder(SampleRing& ring, Sink sink,
@@ -49,7 +49,7 @@ public:
     std::uint64_t rows() const noexcept { return rows_.load(std::memory_order_relaxed); }  // live
     const RecorderReport& report() const noexcept { return report_; }  // valid after stop()
 
-private:
+  private:
     void run();
     void deliver(const hil::Sample& sample);
 

@@ -13,7 +13,8 @@ namespace {
 
 std::string errno_text(int error_number) {
     const char* name = strerrorname_np(error_number);
-    return std::string(std::strerror(error_number)) + " (" + (name ? name : "errno " + std::to_string(error_number)) + ")";
+    return std::string(std::strerror(error_number)) + " (" +
+           (name ? name : "errno " + std::to_string(error_number)) + ")";
 }
 
 std::string limit_text(rlim_t value, const char* unit) {
@@ -40,7 +41,8 @@ long long vm_size_kib() {
 }
 
 std::string who_am_i() {
-    return geteuid() == 0 ? "running as root (euid 0)" : "running as uid " + std::to_string(geteuid());
+    return geteuid() == 0 ? "running as root (euid 0)"
+                          : "running as uid " + std::to_string(geteuid());
 }
 
 }  // namespace
@@ -61,15 +63,17 @@ std::string explain_sched_fifo_refusal(int error_number, int priority) {
     std::string msg = "SCHED_FIFO priority " + std::to_string(priority) +
                       " refused: " + errno_text(error_number) + "; " + who_am_i() + "; ";
     rlimit lim{};
-    const bool rtprio_ok = getrlimit(RLIMIT_RTPRIO, &lim) == 0 &&
-                           (lim.rlim_cur == RLIM_INFINITY || lim.rlim_cur >= static_cast<rlim_t>(priority));
+    const bool rtprio_ok =
+        getrlimit(RLIMIT_RTPRIO, &lim) == 0 &&
+        (lim.rlim_cur == RLIM_INFINITY || lim.rlim_cur >= static_cast<rlim_t>(priority));
     const bool nice_cap = has_effective_capability(CAP_SYS_NICE);
     if (!nice_cap && !rtprio_ok) {
-        msg += "missing: CAP_SYS_NICE, and RLIMIT_RTPRIO is below " + std::to_string(priority) + " (" +
-               rlimit_text(RLIMIT_RTPRIO, "RLIMIT_RTPRIO", "", 1) + ")";
-        msg += "; grant it with `ulimit -r 99` in the starting shell (the hard limit must allow it: "
-               "add `<user> - rtprio 99` to /etc/security/limits.conf and log in again), or "
-               "`sudo setcap cap_sys_nice,cap_ipc_lock+ep <binary>`, or run as root";
+        msg += "missing: CAP_SYS_NICE, and RLIMIT_RTPRIO is below " + std::to_string(priority) +
+               " (" + rlimit_text(RLIMIT_RTPRIO, "RLIMIT_RTPRIO", "", 1) + ")";
+        msg +=
+            "; grant it with `ulimit -r 99` in the starting shell (the hard limit must allow it: "
+            "add `<user> - rtprio 99` to /etc/security/limits.conf and log in again), or "
+            "`sudo setcap cap_sys_nice,cap_ipc_lock+ep <binary>`, or run as root";
     } else {
         msg += "CAP_SYS_NICE " + std::string(nice_cap ? "present" : "absent") + ", " +
                rlimit_text(RLIMIT_RTPRIO, "RLIMIT_RTPRIO", "", 1) +
@@ -81,15 +85,16 @@ std::string explain_sched_fifo_refusal(int error_number, int priority) {
 }
 
 std::string explain_mlockall_refusal(int error_number) {
-    std::string msg = "mlockall(MCL_CURRENT|MCL_FUTURE) refused: " + errno_text(error_number) + "; " +
-                      who_am_i() + "; ";
+    std::string msg = "mlockall(MCL_CURRENT|MCL_FUTURE) refused: " + errno_text(error_number) +
+                      "; " + who_am_i() + "; ";
     const bool lock_cap = has_effective_capability(CAP_IPC_LOCK);
     msg += std::string("CAP_IPC_LOCK ") + (lock_cap ? "present" : "missing") + ", " +
            rlimit_text(RLIMIT_MEMLOCK, "RLIMIT_MEMLOCK", " KiB", 1024);
     const long long vm_kib = vm_size_kib();
     if (vm_kib >= 0) msg += " for a process of " + std::to_string(vm_kib) + " KiB";
-    msg += "; grant it with `ulimit -l unlimited` (limits.conf: `<user> - memlock unlimited`), or "
-           "`sudo setcap cap_sys_nice,cap_ipc_lock+ep <binary>`, or run as root";
+    msg +=
+        "; grant it with `ulimit -l unlimited` (limits.conf: `<user> - memlock unlimited`), or "
+        "`sudo setcap cap_sys_nice,cap_ipc_lock+ep <binary>`, or run as root";
     return msg;
 }
 

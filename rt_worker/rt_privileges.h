@@ -8,7 +8,8 @@ namespace hil::rt {
 // limits (getrlimit) and effective capabilities (/proc/self/status). Called outside the RT loop
 // only: these allocate and read files.
 
-// "SCHED_FIFO priority 80 refused: Operation not permitted (EPERM); missing: ...; grant it with ..."
+// "SCHED_FIFO priority 80 refused: Operation not permitted (EPERM); missing: ...; grant it with
+// ..."
 std::string explain_sched_fifo_refusal(int error_number, int priority);
 
 // "mlockall(MCL_CURRENT|MCL_FUTURE) refused: ...; missing: ...; grant it with ..."

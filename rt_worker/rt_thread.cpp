@@ -34,7 +34,8 @@ constexpr bool kSanitizerBuild = false;
 // under ThreadSanitizer), so ask for that on top of the stack the loop needs, as Rust's std does.
 std::size_t stack_bytes_with_tls(const pthread_attr_t* attr) {
     using MinStack = std::size_t (*)(const pthread_attr_t*);
-    static const auto min_stack = reinterpret_cast<MinStack>(dlsym(RTLD_DEFAULT, "__pthread_get_minstack"));
+    static const auto min_stack =
+        reinterpret_cast<MinStack>(dlsym(RTLD_DEFAULT, "__pthread_get_minstack"));
     return PeriodicThread::kStackBytes + (min_stack ? min_stack(attr) : PTHREAD_STACK_MIN);
 }
 
@@ -58,7 +59,8 @@ PeriodicThread::~PeriodicThread() {
 }
 
 void PeriodicThread::start(const RtConfig& config, Step step) {
-    if (joinable_) throw std::logic_error("PeriodicThread::start: the previous run is not joined yet");
+    if (joinable_)
+        throw std::logic_error("PeriodicThread::start: the previous run is not joined yet");
     if (const auto errors = config.validate(); !errors.empty()) {
         throw std::invalid_argument("RtConfig: " + joined(errors));
     }
@@ -75,8 +77,9 @@ void PeriodicThread::start(const RtConfig& config, Step step) {
 
     std::string refusal;
     if (config_.lock_memory && kSanitizerBuild) {
-        refusal = "mlockall not attempted: in a sanitizer build it is a no-op (the sanitizer's shadow "
-                  "memory cannot be locked); use lock_memory = false there";
+        refusal =
+            "mlockall not attempted: in a sanitizer build it is a no-op (the sanitizer's shadow "
+            "memory cannot be locked); use lock_memory = false there";
     } else if (config_.lock_memory) {
         if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
             status_.memory_locked = true;
@@ -95,13 +98,16 @@ void PeriodicThread::start(const RtConfig& config, Step step) {
     if (!fifo) {
         if (error_number != EPERM) {
             running_.store(false);
-            throw std::system_error(error_number, std::generic_category(),
-                                    "pthread_create (SCHED_FIFO, cpu " + std::to_string(config_.cpu) + ")");
+            throw std::system_error(
+                error_number, std::generic_category(),
+                "pthread_create (SCHED_FIFO, cpu " + std::to_string(config_.cpu) + ")");
         }
-        refusal += (refusal.empty() ? "" : "; ") + explain_sched_fifo_refusal(error_number, config_.priority);
+        refusal += (refusal.empty() ? "" : "; ") +
+                   explain_sched_fifo_refusal(error_number, config_.priority);
         if (!create_thread(false, error_number)) {
             running_.store(false);
-            throw std::system_error(error_number, std::generic_category(), "pthread_create (SCHED_OTHER)");
+            throw std::system_error(error_number, std::generic_category(),
+                                    "pthread_create (SCHED_OTHER)");
         }
     } else if (!refusal.empty()) {
         refusal += "; SCHED_FIFO was granted but is not used without locked memory";
@@ -193,7 +199,8 @@ void PeriodicThread::run_loop() noexcept {
             }
             deadline_ns += period_ns;
             if (deadline_ns <= end_ns) {  // passed deadlines: count and skip them, never replay
-                const auto missed = static_cast<std::uint64_t>((end_ns - deadline_ns) / period_ns) + 1;
+                const auto missed =
+                    static_cast<std::uint64_t>((end_ns - deadline_ns) / period_ns) + 1;
                 deadline_ns += static_cast<std::int64_t>(missed) * period_ns;
                 period_index += missed;
                 stats_.add_missed(missed);

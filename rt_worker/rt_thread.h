@@ -32,7 +32,7 @@ namespace hil::rt {
 // The loop itself does not allocate, lock, throw or do I/O; step must not either. step returns
 // false to end the run. An exception escaping step ends the run and is rethrown by join().
 class PeriodicThread {
-public:
+  public:
     using Step = std::function<bool(std::uint64_t period_index)>;
 
     static constexpr std::size_t kStackBytes = 1024 * 1024;  // usable stack, on top of TLS
@@ -54,18 +54,24 @@ public:
     const RtConfig& config() const noexcept { return config_; }
 
     // Live counters, safe to read from any thread while the loop runs.
-    std::uint64_t periods_run() const noexcept { return live_periods_.load(std::memory_order_relaxed); }
-    std::uint64_t missed_periods() const noexcept { return live_missed_.load(std::memory_order_relaxed); }
+    std::uint64_t periods_run() const noexcept {
+        return live_periods_.load(std::memory_order_relaxed);
+    }
+    std::uint64_t missed_periods() const noexcept {
+        return live_missed_.load(std::memory_order_relaxed);
+    }
 
     // CLOCK_MONOTONIC time of the deadline of period_index 0: period k is scheduled at
     // first_deadline_ns() + k·period_ns. 0 until the loop has started; set before the first step.
-    std::int64_t first_deadline_ns() const noexcept { return first_deadline_ns_.load(std::memory_order_acquire); }
+    std::int64_t first_deadline_ns() const noexcept {
+        return first_deadline_ns_.load(std::memory_order_acquire);
+    }
 
     // The full statistics. Only after join(): the loop writes them without synchronisation.
     const TimingStats& stats() const;
     TimingSummary summary() const { return stats().summary(); }
 
-private:
+  private:
     static void* thread_main(void* self);
     void run_loop() noexcept;
     bool create_thread(bool fifo, int& error_number);

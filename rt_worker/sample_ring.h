@@ -1,11 +1,10 @@
 #pragma once
 
 #include <atomic>
+#include <boost/lockfree/spsc_queue.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
-
-#include <boost/lockfree/spsc_queue.hpp>
 
 #include "core/sample.h"
 
@@ -17,7 +16,7 @@ namespace hil::rt {
 // was full; push() never blocks: on a full ring it counts an overrun and drops the sample.
 // One thread may push, one other thread may pop.
 class SampleRing {
-public:
+  public:
     explicit SampleRing(std::size_t capacity) : queue_(check(capacity)), capacity_(capacity) {
         // Touch every slot now so that no page is first faulted in by the RT loop.
         const hil::Sample blank{};
@@ -59,7 +58,7 @@ public:
     // Sequences stamped so far (pushed + dropped); readable from any thread.
     std::uint64_t produced() const noexcept { return produced_.load(std::memory_order_acquire); }
 
-private:
+  private:
     static std::size_t check(std::size_t capacity) {
         if (capacity == 0) throw std::invalid_argument("SampleRing: capacity must be at least 1");
         return capacity;

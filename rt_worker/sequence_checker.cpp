@@ -33,7 +33,8 @@ std::string continuity_text(std::uint64_t rows, std::uint64_t lost, std::uint64_
     if (lost == 0) {
         out += "continuous";
     } else {
-        out += std::to_string(lost) + " lost in " + std::to_string(gaps) + (gaps == 1 ? " gap" : " gaps");
+        out += std::to_string(lost) + " lost in " + std::to_string(gaps) +
+               (gaps == 1 ? " gap" : " gaps");
     }
     if (out_of_order > 0) out += ", " + std::to_string(out_of_order) + " out of order";
     return out;

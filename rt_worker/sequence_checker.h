@@ -12,7 +12,7 @@ namespace hil::rt {
 // (its size counted as lost rows), anything not above the previous one is out of order.
 // finish(produced) also counts samples lost after the last one seen.
 class SequenceChecker {
-public:
+  public:
     explicit SequenceChecker(std::uint64_t first_expected = 0) : expected_(first_expected) {}
 
     void feed(const hil::Sample& sample) noexcept { feed(sample.sequence); }
@@ -30,7 +30,7 @@ public:
 
     std::string text() const;  // see continuity_text
 
-private:
+  private:
     std::uint64_t expected_;
     std::uint64_t received_ = 0;
     std::uint64_t lost_ = 0;

@@ -17,24 +17,29 @@ std::string channel_json(const char* name, const ChannelSummary& c) {
                   "\"max\":%lld,\"overflow\":%llu,\"cap\":%lld}",
                   name, static_cast<unsigned long long>(c.count), static_cast<long long>(c.min_ns),
                   c.mean_ns, static_cast<long long>(c.p99_ns), static_cast<long long>(c.p999_ns),
-                  static_cast<long long>(c.max_ns), static_cast<unsigned long long>(c.overflow_count),
+                  static_cast<long long>(c.max_ns),
+                  static_cast<unsigned long long>(c.overflow_count),
                   static_cast<long long>(c.cap_ns));
     return buf;
 }
 
 std::string channel_text(const char* name, const ChannelSummary& c) {
     char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  "%-15s min %9.1f us  mean %9.1f us  p99 %9.1f us  p99.9 %9.1f us  max %9.1f us%s\n",
-                  name, c.min_ns / 1e3, c.mean_ns / 1e3, c.p99_ns / 1e3, c.p999_ns / 1e3,
-                  c.max_ns / 1e3, c.overflow_count ? "  (overflows)" : "");
+    std::snprintf(
+        buf, sizeof buf,
+        "%-15s min %9.1f us  mean %9.1f us  p99 %9.1f us  p99.9 %9.1f us  max %9.1f us%s\n", name,
+        c.min_ns / 1e3, c.mean_ns / 1e3, c.p99_ns / 1e3, c.p999_ns / 1e3, c.max_ns / 1e3,
+        c.overflow_count ? "  (overflows)" : "");
     return buf;
 }
 
 }  // namespace
 
 TimingStats::TimingStats(std::int64_t period_ns, std::size_t cap_us)
-    : period_ns_(period_ns), latency_(cap_us), compute_(cap_us), period_(period_cap_us(period_ns, cap_us)) {}
+    : period_ns_(period_ns),
+      latency_(cap_us),
+      compute_(cap_us),
+      period_(period_cap_us(period_ns, cap_us)) {}
 
 void TimingStats::record_period(std::int64_t latency_ns, std::int64_t compute_ns,
                                 std::int64_t measured_period_ns) noexcept {

@@ -10,19 +10,19 @@ namespace hil::rt {
 
 // What a periodic run measured. Plain data; copy it out after the run.
 struct TimingSummary {
-    std::int64_t period_ns = 0;       // the requested period
-    std::uint64_t periods_run = 0;    // steps executed
+    std::int64_t period_ns = 0;        // the requested period
+    std::uint64_t periods_run = 0;     // steps executed
     std::uint64_t missed_periods = 0;  // deadlines skipped because they had passed
-    ChannelSummary latency;           // wake-up latency: actual start − scheduled start
-    ChannelSummary compute;           // step duration
-    ChannelSummary measured_period;   // start − previous start (periods_run − 1 samples)
+    ChannelSummary latency;            // wake-up latency: actual start − scheduled start
+    ChannelSummary compute;            // step duration
+    ChannelSummary measured_period;    // start − previous start (periods_run − 1 samples)
 };
 
 // Per-period timing of the RT loop: three histograms and the missed-period count. All storage is
 // allocated in the constructor, before the loop starts; record_period() and add_missed() never
 // allocate, lock or do I/O.
 class TimingStats {
-public:
+  public:
     static constexpr std::size_t kDefaultCapUs = 10'000;
 
     // Latency and compute histograms cover [0, cap_us) µs; the measured-period histogram covers
@@ -44,7 +44,7 @@ public:
 
     TimingSummary summary() const noexcept;
 
-private:
+  private:
     std::int64_t period_ns_;
     LatencyHistogram latency_;
     LatencyHistogram compute_;

@@ -18,10 +18,10 @@ namespace hil::rt {
 enum class Waveform { square, sine };
 
 struct WaveformTimerConfig {
-    RtConfig rt;                         // T = rt.period_ns, priority, cpu, pacing
+    RtConfig rt;  // T = rt.period_ns, priority, cpu, pacing
     Waveform waveform = Waveform::square;
     std::int64_t duration_ns = 2'000'000'000;
-    int sine_samples_per_cycle = 56;     // at least 4
+    int sine_samples_per_cycle = 56;  // at least 4
     // Optional: also send each value here (a DAQ output channel). Called in the RT loop, so it
     // must not allocate, lock or block.
     std::function<void(double)> write_output;
@@ -36,7 +36,7 @@ struct WaveformTimerResult {
     double average_ns = 0.0;
     std::int64_t max_ns = 0;
     std::int64_t min_ns = 0;
-    TimingSummary timing;                // the loop's own statistics for the same run
+    TimingSummary timing;  // the loop's own statistics for the same run
 
     // One row like the paper's tables: waveform, timer period, generated period, average, max,
     // min (ms), then the cycle count and the real-time status.

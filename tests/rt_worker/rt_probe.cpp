@@ -17,8 +17,10 @@
 namespace {
 
 int usage(const char* bad) {
-    std::fprintf(stderr, "rt_probe: bad argument '%s'\nusage: rt_probe [--period-us N] [--priority P] "
-                         "[--duration-ms D] [--cpu C] [--no-lock]\n", bad);
+    std::fprintf(stderr,
+                 "rt_probe: bad argument '%s'\nusage: rt_probe [--period-us N] [--priority P] "
+                 "[--duration-ms D] [--cpu C] [--no-lock]\n",
+                 bad);
     return 2;
 }
 
@@ -29,7 +31,9 @@ int main(int argc, char** argv) {
     long duration_ms = 50;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
-        auto value = [&]() -> long { return i + 1 < argc ? std::strtol(argv[++i], nullptr, 10) : -1; };
+        auto value = [&]() -> long {
+            return i + 1 < argc ? std::strtol(argv[++i], nullptr, 10) : -1;
+        };
         if (arg == "--period-us") {
             config.period_ns = value() * 1000;
         } else if (arg == "--priority") {
@@ -67,12 +71,17 @@ int main(int argc, char** argv) {
     const auto summary = thread.summary();
     std::printf("rt_probe: %s\n", thread.status().text().c_str());
     std::printf("policy_in_loop=%s priority_in_loop=%d\n",
-                policy == SCHED_FIFO ? "SCHED_FIFO" : policy == SCHED_OTHER ? "SCHED_OTHER" : "other",
+                policy == SCHED_FIFO    ? "SCHED_FIFO"
+                : policy == SCHED_OTHER ? "SCHED_OTHER"
+                                        : "other",
                 priority);
-    std::printf("periods_run=%llu missed=%llu\n", static_cast<unsigned long long>(summary.periods_run),
+    std::printf("periods_run=%llu missed=%llu\n",
+                static_cast<unsigned long long>(summary.periods_run),
                 static_cast<unsigned long long>(summary.missed_periods));
     std::printf("%s", hil::rt::to_text(summary).c_str());
-    std::printf("json={\"realtime\":%s,\"memory_locked\":%s,%s}\n", thread.status().realtime ? "true" : "false",
-                thread.status().memory_locked ? "true" : "false", hil::rt::to_json_fields(summary).c_str());
+    std::printf("json={\"realtime\":%s,\"memory_locked\":%s,%s}\n",
+                thread.status().realtime ? "true" : "false",
+                thread.status().memory_locked ? "true" : "false",
+                hil::rt::to_json_fields(summary).c_str());
     return 0;
 }

@@ -1,8 +1,8 @@
 // The fallback path really runs: rt_probe is started without the privileges SCHED_FIFO and
 // mlockall need, and must say "not real-time" with the reason, and still run its periods.
-#include <QtTest>
-
 #include <unistd.h>
+
+#include <QtTest>
 
 class TestFallback : public QObject {
     Q_OBJECT
@@ -17,7 +17,10 @@ class TestFallback : public QObject {
         args << "--";
         if (geteuid() == 0) {
             if (setpriv.isEmpty()) return {};
-            args << setpriv << "--reuid=65534" << "--regid=65534" << "--clear-groups" << "--";
+            args << setpriv << "--reuid=65534"
+                 << "--regid=65534"
+                 << "--clear-groups"
+                 << "--";
         }
         args << RT_PROBE_PATH << probe_args;
         QProcess p;
@@ -35,7 +38,7 @@ class TestFallback : public QObject {
         return m.hasMatch() ? m.captured(1).toInt() : -1;
     }
 
-private slots:
+  private slots:
     void initTestCase() {
         if (QStandardPaths::findExecutable("prlimit").isEmpty() ||
             (geteuid() == 0 && QStandardPaths::findExecutable("setpriv").isEmpty())) {
@@ -63,9 +66,12 @@ private slots:
 #if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
         QSKIP("sanitizer build: mlockall is a no-op here, PeriodicThread does not attempt it");
 #endif
-        const QString out = runUnprivileged({"--rtprio=0:0", "--memlock=0:0"}, {"--duration-ms", "50"});
+        const QString out =
+            runUnprivileged({"--rtprio=0:0", "--memlock=0:0"}, {"--duration-ms", "50"});
         QVERIFY2(!out.isEmpty() && !out.startsWith("failed") && out != "timeout", qPrintable(out));
-        QVERIFY(out.contains("rt_probe: not real-time: SCHED_OTHER, memory not locked: mlockall(MCL_CURRENT|MCL_FUTURE) refused"));
+        QVERIFY(
+            out.contains("rt_probe: not real-time: SCHED_OTHER, memory not locked: "
+                         "mlockall(MCL_CURRENT|MCL_FUTURE) refused"));
         QVERIFY(out.contains("CAP_IPC_LOCK missing, RLIMIT_MEMLOCK soft 0 KiB, hard 0 KiB"));
         QVERIFY(out.contains("ulimit -l unlimited"));
         QVERIFY(out.contains("SCHED_FIFO priority 80 refused"));  // both problems, one message

@@ -1,5 +1,4 @@
 #include <QtTest>
-
 #include <array>
 #include <atomic>
 #include <thread>
@@ -35,7 +34,7 @@ bool is_whole(const Pattern& p) {
 class TestMailbox : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void pollSeesOnlyFreshValues() {
         Mailbox<Pattern> box;
         Pattern out = pattern(77);

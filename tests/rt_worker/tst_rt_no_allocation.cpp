@@ -4,7 +4,6 @@
 // flag from inside its step, so everything it does afterwards — the loop, the ring push, the
 // mailbox poll, the statistics — is counted.
 #include <QtTest>
-
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -94,10 +93,18 @@ void counted_delete(void* p) noexcept {
 void* operator new(std::size_t n) { return counted_new(n); }
 void* operator new[](std::size_t n) { return counted_new(n); }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-    try { return counted_new(n); } catch (...) { return nullptr; }
+    try {
+        return counted_new(n);
+    } catch (...) {
+        return nullptr;
+    }
 }
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-    try { return counted_new(n); } catch (...) { return nullptr; }
+    try {
+        return counted_new(n);
+    } catch (...) {
+        return nullptr;
+    }
 }
 void* operator new(std::size_t n, std::align_val_t a) { return counted_new_aligned(n, a); }
 void* operator new[](std::size_t n, std::align_val_t a) { return counted_new_aligned(n, a); }
@@ -190,7 +197,7 @@ WindowResult run_window(long allocate_at_step) {
 class TestNoAllocation : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void counterSeesAnAllocationOnTheRtThread() {
         const auto r = run_window(10);
         QVERIFY(r.steps_in_window > 10);
@@ -224,11 +231,14 @@ private slots:
 
     void runningLoopAllocatesNothing() {
         const auto r = run_window(-1);
-        qInfo("%llu steps and %llu mailbox polls in the window, %llu allocator calls on the RT thread "
-              "(malloc counted: %s)",
-              static_cast<unsigned long long>(r.steps_in_window),
-              static_cast<unsigned long long>(r.polls_in_window),
-              static_cast<unsigned long long>(r.allocations), HIL_COUNT_MALLOC ? "yes" : "no, sanitizer build");
+        qInfo(
+            "%llu steps and %llu mailbox polls in the window, %llu allocator calls on the RT "
+            "thread "
+            "(malloc counted: %s)",
+            static_cast<unsigned long long>(r.steps_in_window),
+            static_cast<unsigned long long>(r.polls_in_window),
+            static_cast<unsigned long long>(r.allocations),
+            HIL_COUNT_MALLOC ? "yes" : "no, sanitizer build");
         QVERIFY2(r.steps_in_window >= 100, "the loop must actually run inside the window");
         QVERIFY2(r.polls_in_window >= 10, "the mailbox must deliver gains inside the window");
         QCOMPARE(r.allocations, std::uint64_t{0});

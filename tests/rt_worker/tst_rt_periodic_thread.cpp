@@ -1,9 +1,8 @@
-#include <QtTest>
-
 #include <pthread.h>
 #include <sched.h>
 #include <unistd.h>
 
+#include <QtTest>
 #include <atomic>
 #include <stdexcept>
 #include <thread>
@@ -42,10 +41,14 @@ struct StepLog {
     // (a replayed, overdue deadline would lie before it). Empty when both hold.
     QString grid_violation(std::int64_t first_deadline_ns, std::int64_t period_ns) const {
         for (std::size_t k = 0; k < count; ++k) {
-            const std::int64_t deadline = first_deadline_ns + static_cast<std::int64_t>(index[k]) * period_ns;
-            if (start_ns[k] < deadline) return QString("step %1 started %2 ns early").arg(k).arg(deadline - start_ns[k]);
+            const std::int64_t deadline =
+                first_deadline_ns + static_cast<std::int64_t>(index[k]) * period_ns;
+            if (start_ns[k] < deadline)
+                return QString("step %1 started %2 ns early").arg(k).arg(deadline - start_ns[k]);
             if (k > 0 && deadline <= end_ns[k - 1]) {
-                return QString("step %1 ran for a deadline %2 ns overdue").arg(k).arg(end_ns[k - 1] - deadline);
+                return QString("step %1 ran for a deadline %2 ns overdue")
+                    .arg(k)
+                    .arg(end_ns[k - 1] - deadline);
             }
         }
         return {};
@@ -67,7 +70,8 @@ bool kernel_grants_fifo(int priority, int& error_number) {
     p.sched_priority = priority;
     pthread_attr_setschedparam(&attr, &p);
     pthread_t t;
-    error_number = pthread_create(&t, &attr, [](void*) -> void* { return nullptr; }, nullptr);
+    error_number = pthread_create(
+        &t, &attr, [](void*) -> void* { return nullptr; }, nullptr);
     pthread_attr_destroy(&attr);
     if (error_number == 0) pthread_join(t, nullptr);
     return error_number == 0;
@@ -78,7 +82,7 @@ bool kernel_grants_fifo(int priority, int& error_number) {
 class TestPeriodicThread : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void validateNamesFieldValueAndRange() {
         QVERIFY(RtConfig{}.validate().empty());
         RtConfig c;
@@ -87,8 +91,10 @@ private slots:
         c.cpu = 4096;
         const auto errors = c.validate();
         QCOMPARE(errors.size(), std::size_t{3});
-        QCOMPARE(QString::fromStdString(errors[0]), QString("period_ns = 50000 is out of range [100000, 10000000]"));
-        QCOMPARE(QString::fromStdString(errors[1]), QString("priority = 0 is out of range [1, 99]"));
+        QCOMPARE(QString::fromStdString(errors[0]),
+                 QString("period_ns = 50000 is out of range [100000, 10000000]"));
+        QCOMPARE(QString::fromStdString(errors[1]),
+                 QString("priority = 0 is out of range [1, 99]"));
         QVERIFY(QString::fromStdString(errors[2]).startsWith("cpu = 4096 is out of range"));
         c = RtConfig{};
         c.period_ns = 10'000'001;
@@ -100,7 +106,8 @@ private slots:
         QCOMPARE(c.validate().size(), std::size_t{1});
 
         PeriodicThread thread;
-        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, thread.start(c, [](std::uint64_t) { return false; }));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 thread.start(c, [](std::uint64_t) { return false; }));
         QVERIFY(!thread.running());
     }
 
@@ -142,8 +149,10 @@ private slots:
         }
         QVERIFY(s.latency.mean_ns < 500'000.0);
         QVERIFY(s.compute.mean_ns < 100'000.0);
-        // mean period = (last start − first start)/(n − 1): the grid's 1 ms times the slots per step
-        const double expected_mean_ns = 1e6 * static_cast<double>(last) / static_cast<double>(s.periods_run - 1);
+        // mean period = (last start − first start)/(n − 1): the grid's 1 ms times the slots per
+        // step
+        const double expected_mean_ns =
+            1e6 * static_cast<double>(last) / static_cast<double>(s.periods_run - 1);
         QVERIFY(std::abs(s.measured_period.mean_ns - expected_mean_ns) < 50'000.0);
     }
 
@@ -166,7 +175,8 @@ private slots:
         QVERIFY2(s.missed_periods >= 2, qPrintable(QString::number(s.missed_periods)));
         QCOMPARE(s.missed_periods, log.skipped_indices());
         QCOMPARE(s.periods_run + s.missed_periods, log.index[59] + 1);
-        QVERIFY2(log.index[20] - log.index[19] >= 3, "the long step overran at least two deadlines");
+        QVERIFY2(log.index[20] - log.index[19] >= 3,
+                 "the long step overran at least two deadlines");
         const QString violation = log.grid_violation(thread.first_deadline_ns(), 1'000'000);
         QVERIFY2(violation.isEmpty(), qPrintable(violation));
         QVERIFY(s.compute.max_ns >= 2'500'000);
@@ -219,7 +229,8 @@ private slots:
     void stopEndsTheLoopAndStepExceptionsReachJoin() {
         PeriodicThread thread;
         thread.start(test_rt_config(), [](std::uint64_t) { return true; });
-        QVERIFY_THROWS_EXCEPTION(std::logic_error, thread.start(test_rt_config(), [](std::uint64_t) { return true; }));
+        QVERIFY_THROWS_EXCEPTION(
+            std::logic_error, thread.start(test_rt_config(), [](std::uint64_t) { return true; }));
         std::this_thread::sleep_for(std::chrono::milliseconds(30));
         QVERIFY_THROWS_EXCEPTION(std::logic_error, (void)thread.stats());
         thread.stop();
@@ -233,7 +244,8 @@ private slots:
         });
         QVERIFY_THROWS_EXCEPTION(std::runtime_error, thread.join());
         QCOMPARE(calls, 4);
-        QCOMPARE(thread.summary().periods_run, std::uint64_t{3});  // the failed step is not recorded
+        QCOMPARE(thread.summary().periods_run,
+                 std::uint64_t{3});  // the failed step is not recorded
         QVERIFY(!thread.running());
     }
 
@@ -261,7 +273,8 @@ private slots:
             int error_number = 0;
             if (!kernel_grants_fifo(c.priority, error_number)) {
                 QSKIP(qPrintable("the kernel refuses SCHED_FIFO even to root here (" +
-                                 QString(strerror(error_number)) + "): " + QString::fromStdString(st.text())));
+                                 QString(strerror(error_number)) +
+                                 "): " + QString::fromStdString(st.text())));
             }
         }
         QVERIFY2(st.realtime, st.text().c_str());

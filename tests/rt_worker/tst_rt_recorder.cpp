@@ -1,5 +1,4 @@
 #include <QtTest>
-
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -13,7 +12,7 @@ using hil::rt::SampleRing;
 class TestRecorder : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     // A producer that never overfills the ring: every row reaches the sink, in order.
     void deliversEveryRowInOrder() {
         constexpr int kRows = 30'000;
@@ -24,7 +23,8 @@ private slots:
         recorder.start();
         QVERIFY(recorder.running());
         for (int i = 0; i < kRows; ++i) {
-            while (ring.write_available() == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+            while (ring.write_available() == 0)
+                std::this_thread::sleep_for(std::chrono::microseconds(200));
             Sample s;
             s.t_s = i;
             QVERIFY(ring.push(s));
@@ -36,14 +36,16 @@ private slots:
         QVERIFY(report.continuous);
         QCOMPARE(QString::fromStdString(report.text()), QString("30000 rows, continuous"));
         QCOMPARE(seen.size(), std::size_t{kRows});
-        for (int i = 0; i < kRows; ++i) QCOMPARE(seen[static_cast<std::size_t>(i)], static_cast<double>(i));
+        for (int i = 0; i < kRows; ++i)
+            QCOMPARE(seen[static_cast<std::size_t>(i)], static_cast<double>(i));
     }
 
     // Stop drains fully: rows pushed just before stop() are not left behind.
     void stopDrainsWhatIsLeft() {
         SampleRing ring(5000);
         std::uint64_t sunk = 0;
-        Recorder recorder(ring, [&](const Sample&) { ++sunk; }, std::chrono::milliseconds(50));
+        Recorder recorder(
+            ring, [&](const Sample&) { ++sunk; }, std::chrono::milliseconds(50));
         recorder.start();
         for (int i = 0; i < 4000; ++i) QVERIFY(ring.push(Sample{}));
         const auto report = recorder.stop();
@@ -67,8 +69,9 @@ private slots:
         QCOMPARE(report.rows + report.lost, std::uint64_t{1040});
         QCOMPARE(report.lost, report.ring_overruns);
         QVERIFY(!report.continuous);
-        QVERIFY2(QString::fromStdString(report.text()).contains(QString("%1 lost").arg(report.lost)),
-                 report.text().c_str());
+        QVERIFY2(
+            QString::fromStdString(report.text()).contains(QString("%1 lost").arg(report.lost)),
+            report.text().c_str());
     }
 
     void sinkFailureIsReportedAndDrainingGoesOn() {

@@ -1,5 +1,4 @@
 #include <QtTest>
-
 #include <atomic>
 #include <thread>
 
@@ -13,7 +12,7 @@ using hil::rt::SequenceChecker;
 class TestSampleRing : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void wrapAroundKeepsOrderAndContent_data() {
         QTest::addColumn<int>("capacity");
         QTest::addColumn<int>("chunk");
@@ -86,7 +85,7 @@ private slots:
         QCOMPARE(checker.lost(), std::uint64_t{4});  // 3, 4, 7, 8
         QCOMPARE(checker.gaps(), std::uint64_t{2});
         QCOMPARE(checker.out_of_order(), std::uint64_t{1});
-        checker.finish(12);                          // 10, 11 never arrived
+        checker.finish(12);  // 10, 11 never arrived
         QCOMPARE(checker.lost(), std::uint64_t{6});
         QCOMPARE(checker.gaps(), std::uint64_t{3});
         QVERIFY(!checker.continuous());

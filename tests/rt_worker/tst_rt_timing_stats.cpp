@@ -9,7 +9,7 @@ using hil::rt::TimingStats;
 class TestTimingStats : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     // 1000 samples at 0.5, 1.5, ..., 999.5 µs: one per 1 µs bucket.
     void percentilesOfAUniformRamp() {
         LatencyHistogram h(10'000);
@@ -101,7 +101,8 @@ private slots:
         stats.record_period(1'500, 2'500, -1);
         stats.record_period(2'500, 3'500, 1'000'000);
         stats.add_missed(1);
-        const auto json = QString::fromStdString("{" + hil::rt::to_json_fields(stats.summary()) + "}");
+        const auto json =
+            QString::fromStdString("{" + hil::rt::to_json_fields(stats.summary()) + "}");
         QJsonParseError error{};
         const auto doc = QJsonDocument::fromJson(json.toUtf8(), &error);
         QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(json));

@@ -1,7 +1,6 @@
 #include <QtTest>
-
-#include <atomic>
 #include <algorithm>
+#include <atomic>
 
 #include "rt_test_config.h"
 #include "rt_worker/waveform_timer_test.h"
@@ -12,16 +11,18 @@ namespace {
 // `cycles` periods can differ from the nominal one by at most (max latency + max compute)/cycles —
 // and only upwards beyond that when periods were missed (a skipped slot lengthens a cycle).
 void verify_average(const hil::rt::WaveformTimerResult& r) {
-    const double slack_ns =
-        static_cast<double>(r.timing.latency.max_ns + r.timing.compute.max_ns) / static_cast<double>(r.cycles);
+    const double slack_ns = static_cast<double>(r.timing.latency.max_ns + r.timing.compute.max_ns) /
+                            static_cast<double>(r.cycles);
     const auto detail = QString("average %1 ns, nominal %2 ns, slack %3 ns, missed %4")
                             .arg(r.average_ns)
                             .arg(r.nominal_period_ns)
                             .arg(slack_ns)
                             .arg(r.timing.missed_periods);
-    QVERIFY2(r.average_ns >= static_cast<double>(r.nominal_period_ns) - slack_ns, qPrintable(detail));
+    QVERIFY2(r.average_ns >= static_cast<double>(r.nominal_period_ns) - slack_ns,
+             qPrintable(detail));
     if (r.timing.missed_periods == 0) {
-        QVERIFY2(r.average_ns <= static_cast<double>(r.nominal_period_ns) + slack_ns, qPrintable(detail));
+        QVERIFY2(r.average_ns <= static_cast<double>(r.nominal_period_ns) + slack_ns,
+                 qPrintable(detail));
     }
 }
 
@@ -34,7 +35,7 @@ using hil::rt::WaveformTimerConfig;
 class TestWaveformTimer : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     // Table 2, row 1: timer 1 ms, square wave of period 2 ms.
     void squareWaveHasTwicetheTimerPeriod() {
         WaveformTimerConfig c;
