@@ -5,6 +5,7 @@
 #include "core/format.h"
 #include "core/simulation.h"
 #include "csv_writer.h"
+#include "daq_setup.h"
 
 namespace hil::app {
 
@@ -28,7 +29,7 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path) {
         summary.outcome = RunOutcome::CsvFailed;
         return summary;
     }
-    Simulation simulation(make_setup(config));
+    Simulation simulation(make_wired_setup(config));
     MetricsAccumulator metrics(config.control_period_s, config.t_ss_s);
     const std::uint64_t periods = period_count(config);
     const auto start = std::chrono::steady_clock::now();

@@ -8,6 +8,8 @@
 #include <numbers>
 
 #include "config_overrides.h"
+#include "daq_setup.h"
+#include "daq/card_profile.h"
 #include "json_reader.h"
 #include "trajectory_file.h"
 
@@ -21,7 +23,7 @@ const QStringList kPlantModels{"two_chamber", "reduced"};
 const QStringList kControllers{"pid", "backstepping", "open_loop"};
 const QStringList kWaveKinds{"sine", "step", "square", "chirp", "csv"};
 const QStringList kIntegrators{"rk4", "gsl_rk4", "rk8pd", "rkf45"};
-const QStringList kDaqBackends{"ideal", "sim"};
+const QStringList kDaqBackends{"ideal", "sim", "udp"};
 
 // Units of a waveform's values: degrees for the reference (stored in rad), A for a stimulus.
 struct WaveUnits {
@@ -110,6 +112,32 @@ WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig&
     return out;
 }
 
+void read_daq(ObjectReader& parent, DaqConfig& d) {
+    const QJsonObject daq = parent.object("daq");
+    ObjectReader r(daq, "daq", parent.errors());
+    d.backend = r.choice("backend", "ideal", kDaqBackends).toStdString();
+    if (d.backend != "ideal") {
+        d.profile = r.string("profile", QString::fromStdString(d.profile)).toStdString();
+        try {
+            daq::parse_card_set(d.profile);
+        } catch (const std::invalid_argument& error) {
+            parent.errors().add(r.path_of("profile"), "\"" + QString::fromStdString(d.profile) + "\": " + error.what());
+        }
+        d.ai_noise_v = r.number("ai_noise_V", d.ai_noise_v, kNoiseRange, "V");
+        d.ao_noise_v = r.number("ao_noise_V", d.ao_noise_v, kNoiseRange, "V");
+        d.ai_delay_periods = r.integer("ai_delay_periods", d.ai_delay_periods, kDelayPeriodsRange);
+        d.ao_delay_periods = r.integer("ao_delay_periods", d.ao_delay_periods, kDelayPeriodsRange);
+        d.seed = static_cast<unsigned long long>(r.integer("seed", 1, {0, 2147483647.0}));
+    }
+    if (d.backend == "udp") {
+        d.address = r.string("address", QString::fromStdString(d.address)).toStdString();
+        d.plant_port = r.integer("plant_port", d.plant_port, kPortRange);
+        d.controller_port = r.integer("controller_port", d.controller_port, kPortRange);
+        d.watchdog_periods = r.integer("watchdog_periods", d.watchdog_periods, kWatchdogRange);
+    }
+    r.finish("the " + QString::fromStdString(d.backend) + " DAQ backend");
+}
+
 }  // namespace
 
 std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& base_dir,
@@ -152,17 +180,7 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
         r.finish("a " + type + " controller");
     }
     c.reference = read_wave(top, "reference", c.reference, {"_deg", "deg", kRadPerDeg, {0.0, 89.0}}, base_dir);
-    {
-        const QJsonObject daq = top.object("daq");
-        ObjectReader r(daq, "daq", errors);
-        c.daq.backend = r.choice("backend", "ideal", kDaqBackends).toStdString();
-        c.daq.input_profile = r.string("input_profile", QString::fromStdString(c.daq.input_profile)).toStdString();
-        c.daq.output_profile = r.string("output_profile", QString::fromStdString(c.daq.output_profile)).toStdString();
-        c.daq.noise_v = r.number("noise_V", c.daq.noise_v, kNoiseRange, "V");
-        c.daq.delay_periods = r.integer("delay_periods", c.daq.delay_periods, kDelayPeriodsRange);
-        c.daq.seed = static_cast<unsigned long long>(r.integer("seed", 1, {0, 2147483647.0}));
-        r.finish();
-    }
+    read_daq(top, c.daq);
     {
         const QJsonObject sim = top.object("simulation");
         ObjectReader r(sim, "simulation", errors);
@@ -185,6 +203,13 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
                 errors.add("controller.model_overrides." + QString::fromStdString(problem.key),
                            "the controller's model: " + QString::fromStdString(problem.message));
             }
+        }
+    }
+    if (errors.empty() && c.daq.backend != "ideal") {
+        try {
+            make_daq_path(c);  // can this card set carry every sensor and the command?
+        } catch (const std::invalid_argument& error) {
+            errors.add("daq.profile", "\"" + QString::fromStdString(c.daq.profile) + "\": " + error.what());
         }
     }
     if (!errors.empty()) return std::nullopt;

@@ -48,6 +48,24 @@ QJsonObject wave_json(const WaveConfig& config, const QString& suffix, double sc
     return o;
 }
 
+QJsonObject daq_json(const DaqConfig& d) {
+    QJsonObject o{{"backend", QString::fromStdString(d.backend)}};
+    if (d.backend == "ideal") return o;
+    o["profile"] = QString::fromStdString(d.profile);
+    o["ai_noise_V"] = d.ai_noise_v;
+    o["ao_noise_V"] = d.ao_noise_v;
+    o["ai_delay_periods"] = d.ai_delay_periods;
+    o["ao_delay_periods"] = d.ao_delay_periods;
+    o["seed"] = static_cast<double>(d.seed);
+    if (d.backend == "udp") {
+        o["address"] = QString::fromStdString(d.address);
+        o["plant_port"] = d.plant_port;
+        o["controller_port"] = d.controller_port;
+        o["watchdog_periods"] = d.watchdog_periods;
+    }
+    return o;
+}
+
 }  // namespace
 
 QJsonObject config_to_json(const RunConfig& c) {
@@ -74,12 +92,7 @@ QJsonObject config_to_json(const RunConfig& c) {
         {"plant", QJsonObject{{"model", kPlantModels[static_cast<int>(c.plant_model)]}, {"parameters", parameters}}},
         {"controller", controller},
         {"reference", wave_json(c.reference, "_deg", kDegPerRad)},
-        {"daq", QJsonObject{{"backend", QString::fromStdString(c.daq.backend)},
-                            {"input_profile", QString::fromStdString(c.daq.input_profile)},
-                            {"output_profile", QString::fromStdString(c.daq.output_profile)},
-                            {"noise_V", c.daq.noise_v},
-                            {"delay_periods", c.daq.delay_periods},
-                            {"seed", static_cast<double>(c.daq.seed)}}},
+        {"daq", daq_json(c.daq)},
         {"simulation", QJsonObject{{"control_period_s", c.control_period_s},
                                    {"substeps", c.integrator.substeps},
                                    {"integrator", kIntegrators[static_cast<int>(c.integrator.kind)]},

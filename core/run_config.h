@@ -34,14 +34,21 @@ inline WaveConfig paper_reference() {
     return w;
 }
 
-// The DAQ between plant and controller (MODEL/DESIGN: "ideal" keeps the wires perfect).
+// The DAQ between plant and controller. "ideal" keeps the wires perfect (the default);
+// "sim" passes every channel through a card model; "udp" is the split HIL of Figure 6
+// (`hilbench plant-node` and `controller-node`), the card model applied at the plant.
 struct DaqConfig {
     std::string backend = "ideal";
-    std::string input_profile = "USB-5817";
-    std::string output_profile = "USB-5820";
-    double noise_v = 0.0;
-    int delay_periods = 0;
+    std::string profile = "sim";  // a card or card set: "usb-5817+usb-5817+usb-5820", ...
+    double ai_noise_v = 0.0;
+    double ao_noise_v = 0.0;
+    int ai_delay_periods = 0;
+    int ao_delay_periods = 0;
     unsigned long long seed = 1;
+    std::string address = "127.0.0.1";  // udp: where both nodes bind and send
+    int plant_port = 47810;             // udp: the plant node listens here for u
+    int controller_port = 47811;        // udp: the controller node listens here for sensors
+    int watchdog_periods = 50;          // udp: periods without a command before u := 0
 };
 
 // A whole run, as one JSON config describes it (app/config_json.* reads and writes it).
@@ -72,6 +79,8 @@ inline constexpr Range kFrequencyRange{1e-3, 100.0};
 inline constexpr Range kSweepDurationRange{1e-3, 86400.0};
 inline constexpr Range kStimulusRange{-1.0, 1.0};  // A
 inline constexpr Range kDelayPeriodsRange{0, 1000};
+inline constexpr Range kPortRange{1024, 65535};
+inline constexpr Range kWatchdogRange{1, 100000};
 inline constexpr Range kNoiseRange{0.0, 10.0};  // V
 
 // The plant's parameters with the controller's overrides applied (keys already validated).
