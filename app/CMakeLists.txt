@@ -9,13 +9,14 @@ add_library(hil_app STATIC
   trajectory_file.cpp
   csv_writer.cpp
   daq_setup.cpp
+  stop_signals.cpp
   batch_run.cpp
   batch_command.cpp
   paper_command.cpp
   bench_command.cpp
 )
 add_library(hil::app ALIAS hil_app)
-target_link_libraries(hil_app PUBLIC hil::core hil::daq Qt6::Core)
+target_link_libraries(hil_app PUBLIC hil::core hil::daq hil::rt_worker Qt6::Core)
 # The presets are compiled in (":/presets/NAME.json"), so the binary runs from anywhere.
 # qt_add_resources on a static library makes an object library that every consumer links.
 file(GLOB preset_files ${PROJECT_SOURCE_DIR}/resources/presets/*.json)

@@ -4,6 +4,7 @@
 #include "batch_run.h"
 #include "commands.h"
 #include "config_json.h"
+#include "stop_signals.h"
 
 namespace hil::app {
 
@@ -15,6 +16,7 @@ void error_line(const QString& line) { std::fprintf(stderr, "hilbench: %s\n", qP
 
 int batch_command(const QStringList& args) {
     QString config_path, csv_path;
+    bool paced = false;
     QStringList sets;
     for (int i = 0; i < args.size(); ++i) {
         const QString& arg = args[i];
@@ -25,7 +27,9 @@ int batch_command(const QStringList& args) {
             }
             return args[++i];
         };
-        if (arg == "--csv") {
+        if (arg == "--realtime") {
+            paced = true;
+        } else if (arg == "--csv") {
             csv_path = value("--csv");
             if (csv_path.isEmpty()) return kExitBadInput;
         } else if (arg == "--set") {
@@ -37,7 +41,7 @@ int batch_command(const QStringList& args) {
         } else if (arg.startsWith("--csv=")) {
             csv_path = arg.mid(6);
         } else if (arg.startsWith("-")) {
-            error_line("unknown option " + arg + " for --batch (allowed: --csv FILE, --set key=value)");
+            error_line("unknown option " + arg + " for --batch (allowed: --csv FILE, --set key=value, --realtime)");
             return kExitBadInput;
         } else if (config_path.isEmpty()) {
             config_path = arg;
@@ -58,8 +62,9 @@ int batch_command(const QStringList& args) {
         error_line("--csv " + csv_path + ": is a directory, expected a file name");
         return kExitBadInput;
     }
-    const RunSummary summary = run_batch(*config, csv_path.toStdString());
-    if (summary.outcome == RunOutcome::CsvFailed && summary.periods == 0) {
+    install_stop_signals();
+    const RunSummary summary = run_batch(*config, csv_path.toStdString(), paced, &stop_signal_received());
+    if (summary.outcome == RunOutcome::CsvFailed && summary.engine.periods == 0) {
         error_line("--csv " + QString::fromStdString(summary.message));
         return kExitBadInput;
     }
@@ -71,6 +76,9 @@ int batch_command(const QStringList& args) {
             error_line(QString::fromStdString(summary.message) +
                        (csv_path.isEmpty() ? QString() : QString("; %1 keeps the %2 rows before it").arg(csv_path).arg(summary.csv_rows)));
             return kExitNonFinite;
+        case RunOutcome::Interrupted:
+            error_line("interrupted by a signal after " + QString::number(summary.engine.periods) + " periods");
+            return kExitOk;
         case RunOutcome::CsvFailed:
             error_line(QString::fromStdString(summary.message));
             return kExitFailure;

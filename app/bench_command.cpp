@@ -66,7 +66,7 @@ int bench_command(const QStringList& args) {
     RunConfig paper;  // Table 6, 5 s, as `--batch` runs it
     const RunSummary batch = run_batch(paper, {});
     std::printf("Batch run of the Table 6 preset (5 s simulated): %.4f s wall, realtime factor %.0f\n",
-                batch.wall_time_s, batch.realtime_factor);
+                batch.engine.wall_time_s, batch.realtime_factor);
     const bool met = target_us <= 5.0;
     std::printf("Target: two_chamber + backstepping <= 5 us per period: %s (%.3f us, %.0fx real time)\n",
                 met ? "met" : "NOT met", target_us, 1000.0 / target_us);

@@ -182,6 +182,13 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
     c.reference = read_wave(top, "reference", c.reference, {"_deg", "deg", kRadPerDeg, {0.0, 89.0}}, base_dir);
     read_daq(top, c.daq);
     {
+        const QJsonObject realtime = top.object("realtime");
+        ObjectReader r(realtime, "realtime", errors);
+        c.realtime.priority = r.integer("priority", c.realtime.priority, {1, 99});
+        c.realtime.cpu = r.integer("cpu", c.realtime.cpu, {-1, 1023});
+        r.finish();
+    }
+    {
         const QJsonObject sim = top.object("simulation");
         ObjectReader r(sim, "simulation", errors);
         c.control_period_s = r.number("control_period_s", c.control_period_s, kControlPeriodRange, "s");

@@ -93,6 +93,7 @@ QJsonObject config_to_json(const RunConfig& c) {
         {"controller", controller},
         {"reference", wave_json(c.reference, "_deg", kDegPerRad)},
         {"daq", daq_json(c.daq)},
+        {"realtime", QJsonObject{{"priority", c.realtime.priority}, {"cpu", c.realtime.cpu}}},
         {"simulation", QJsonObject{{"control_period_s", c.control_period_s},
                                    {"substeps", c.integrator.substeps},
                                    {"integrator", kIntegrators[static_cast<int>(c.integrator.kind)]},

@@ -31,18 +31,24 @@ CsvWriter::~CsvWriter() {
     close(&ignored);
 }
 
-bool CsvWriter::open(const std::string& path, const std::string& comment_lines,
-                     std::string* error) {
+bool CsvWriter::open(const std::string& path, std::string* error) {
     file_ = std::fopen(path.c_str(), "w");
     if (!file_) {
         *error = "cannot create the CSV file " + path + ": " + std::strerror(errno);
         return false;
     }
     path_ = path;
-    std::fputs(comment_lines.c_str(), file_);
+    return true;
+}
+
+void CsvWriter::comment(const std::string& line) {
+    std::fputs(line.c_str(), file_);
+    std::fputc('\n', file_);
+}
+
+void CsvWriter::write_header() {
     std::fputs(header(), file_);
     std::fputc('\n', file_);
-    return true;
 }
 
 void CsvWriter::write(const Sample& s) {

@@ -18,8 +18,10 @@ public:
     CsvWriter(const CsvWriter&) = delete;
     CsvWriter& operator=(const CsvWriter&) = delete;
 
-    // Creates the file and writes the header, after `comment_lines` ("# ..." lines) if any.
-    bool open(const std::string& path, const std::string& comment_lines, std::string* error);
+    // Creates the file. Then: any comment() lines, write_header(), rows.
+    bool open(const std::string& path, std::string* error);
+    void comment(const std::string& line);  // "# ..." before the header
+    void write_header();
     void write(const Sample& sample);
     // Flushes and closes; false (with *error) if anything failed to reach the file.
     bool close(std::string* error);

@@ -55,10 +55,10 @@ int paper_command(const QStringList& args) {
             std::fprintf(stderr, "hilbench: %s: %s\n", c.preset, s.message.c_str());
             return kExitNonFinite;
         }
-        ss[index++] = s.metrics.ss_max_error_deg;
+        ss[index++] = s.metrics().ss_max_error_deg;
         std::printf("%-24s %-24s %9.4f %9.4f %9.4f %7.3f  %s\n", c.label, gains_text(*config).c_str(),
-                    s.metrics.rms_error_deg, s.metrics.max_error_deg, s.metrics.ss_max_error_deg,
-                    s.metrics.clipped_time_s, c.paper_says);
+                    s.metrics().rms_error_deg, s.metrics().max_error_deg, s.metrics().ss_max_error_deg,
+                    s.metrics().clipped_time_s, c.paper_says);
     }
     const bool headline = ss[2] <= 0.2;
     const bool ordered = ss[2] < ss[1] && ss[1] < ss[0];

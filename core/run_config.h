@@ -51,6 +51,12 @@ struct DaqConfig {
     int watchdog_periods = 50;          // udp: periods without a command before u := 0
 };
 
+// How a paced run is scheduled (the RT worker's settings).
+struct RealtimeConfig {
+    int priority = 80;  // SCHED_FIFO priority
+    int cpu = -1;       // CPU affinity; -1 = none
+};
+
 // A whole run, as one JSON config describes it (app/config_json.* reads and writes it).
 struct RunConfig {
     std::string description;
@@ -64,6 +70,7 @@ struct RunConfig {
     WaveConfig stimulus;  // open loop only, in A
     WaveConfig reference = paper_reference();  // in rad
     DaqConfig daq;
+    RealtimeConfig realtime;
     IntegratorSettings integrator;
     double control_period_s = 1e-3;
     double duration_s = 5.0;

@@ -75,6 +75,22 @@ void PeriodicThread::start(const RtConfig& config, Step step) {
     live_missed_.store(0);
     first_deadline_ns_.store(0);
 
+    if (!config_.paced) {
+        // Free-running is a batch convenience, not real time: an ordinary thread, so that a
+        // loop waiting on its recorder never starves it, and no locked memory.
+        stats_ = TimingStats(config_.period_ns, histogram_cap_us_);
+        running_.store(true);
+        int error_number = 0;
+        if (!create_thread(false, error_number)) {
+            running_.store(false);
+            throw std::system_error(error_number, std::generic_category(), "pthread_create (SCHED_OTHER)");
+        }
+        status_.reason = "free-running (not paced): an ordinary SCHED_OTHER thread by choice";
+        joinable_ = true;
+        pthread_setname_np(thread_, "hil-loop");
+        return;
+    }
+
     std::string refusal;
     if (config_.lock_memory && kSanitizerBuild) {
         refusal =

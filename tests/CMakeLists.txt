@@ -27,3 +27,6 @@ hil_add_cli_test(app_cli_errors app/test_cli_errors.cpp)
 
 # The DAQ layer's own suites (daq_*).
 add_subdirectory(daq)
+
+# The real-time worker's suites (rt_*).
+add_subdirectory(rt_worker)

@@ -50,9 +50,9 @@ private slots:
         const auto again = load_config(path, {}, &errors);
         QVERIFY2(again, qPrintable(errors.join('\n')));
         const RunSummary a = run_batch(*config, {}), b = run_batch(*again, {});
-        QCOMPARE(b.metrics.samples, a.metrics.samples);
-        QCOMPARE(b.metrics.rms_error_deg, a.metrics.rms_error_deg);
-        QCOMPARE(b.metrics.ss_max_error_deg, a.metrics.ss_max_error_deg);
+        QCOMPARE(b.metrics().samples, a.metrics().samples);
+        QCOMPARE(b.metrics().rms_error_deg, a.metrics().rms_error_deg);
+        QCOMPARE(b.metrics().ss_max_error_deg, a.metrics().ss_max_error_deg);
         QCOMPARE(again->reference.shape.kind, WaveKind::Chirp);
         QCOMPARE(again->controller_model_overrides.size(), size_t(1));
     }

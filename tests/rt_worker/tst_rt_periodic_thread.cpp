@@ -224,6 +224,8 @@ class TestPeriodicThread : public QObject {
         QCOMPARE(s.periods_run, std::uint64_t{10'000});
         QCOMPARE(s.missed_periods, std::uint64_t{0});
         QVERIFY2(elapsed_ms < 2'000.0, qPrintable(QString::number(elapsed_ms)));  // paced: 100 s
+        QVERIFY(!thread.status().realtime);  // an ordinary thread by choice, and it says so
+        QVERIFY(QString::fromStdString(thread.status().reason).contains("free-running"));
     }
 
     void stopEndsTheLoopAndStepExceptionsReachJoin() {

@@ -1,0 +1,98 @@
+#include "run_engine.h"
+
+#include <ctime>
+#include <thread>
+
+namespace hil::rt {
+
+namespace {
+
+std::int64_t monotonic_ns() {
+    timespec now{};
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
+}
+
+}  // namespace
+
+RunEngine::RunEngine(SimulationSetup setup, EngineOptions options)
+    : simulation_(std::move(setup)),
+      options_(options),
+      metrics_(simulation_.period_s(), options.t_ss_s),
+      record_ring_(options.record_ring_capacity),
+      live_ring_(options.live_ring_capacity ? std::make_unique<SampleRing>(options.live_ring_capacity) : nullptr) {}
+
+RunEngine::~RunEngine() {
+    request_stop();
+    if (thread_.running() || recorder_) wait();
+}
+
+void RunEngine::start() {
+    start_ns_ = monotonic_ns();
+    thread_.start(options_.rt, [this](std::uint64_t) { return step(); });
+}
+
+void RunEngine::attach_recorder(Recorder::Sink sink) {
+    recorder_ = std::make_unique<Recorder>(record_ring_, std::move(sink));
+    recorder_->start();
+}
+
+bool RunEngine::step() {
+    if (options_.external_stop && options_.external_stop->load(std::memory_order_relaxed)) {
+        stop_requested_.store(true, std::memory_order_release);
+    }
+    if (stop_requested_.load(std::memory_order_acquire)) return false;
+    if (mailbox_.poll(incoming_)) simulation_.apply(incoming_);
+    if (paused_.load(std::memory_order_acquire)) return true;
+
+    const StepStatus status = simulation_.step(sample_);
+    if (status != StepStatus::NonFiniteCommand) {
+        metrics_.add(sample_);
+        if (options_.record) {
+            // Free-running: wait for the recorder rather than drop a row (this is not real time).
+            while (!options_.rt.paced && record_ring_.write_available() == 0 &&
+                   !stop_requested_.load(std::memory_order_acquire)) {
+                std::this_thread::yield();
+            }
+            record_ring_.push(sample_);
+        }
+        if (live_ring_) live_ring_->push(sample_);
+    }
+    periods_done_.store(simulation_.period_index(), std::memory_order_relaxed);
+    if (status != StepStatus::Ok) {
+        failed_.store(true, std::memory_order_release);
+        return false;
+    }
+    if (options_.periods && simulation_.period_index() >= options_.periods) {
+        finished_.store(true, std::memory_order_release);
+        return false;
+    }
+    return true;
+}
+
+EngineState RunEngine::state() const {
+    if (failed_.load(std::memory_order_acquire)) return EngineState::Failed;
+    if (finished_.load(std::memory_order_acquire)) return EngineState::Finished;
+    if (thread_.running()) return paused_.load(std::memory_order_acquire) ? EngineState::Paused : EngineState::Running;
+    return stop_requested_.load(std::memory_order_acquire) ? EngineState::Stopped : EngineState::Idle;
+}
+
+EngineResult RunEngine::wait() {
+    thread_.join();
+    EngineResult result;
+    result.wall_time_s = static_cast<double>(monotonic_ns() - start_ns_) * 1e-9;
+    if (recorder_) {
+        result.recorder = recorder_->stop();
+        recorder_.reset();
+    }
+    result.state = state();
+    if (result.state == EngineState::Failed) result.failure = simulation_.failure_message();
+    result.metrics = metrics_.result();
+    result.periods = simulation_.period_index();
+    result.rt = thread_.status();
+    result.timing = thread_.summary();
+    result.live_overruns = live_ring_ ? live_ring_->overruns() : 0;
+    return result;
+}
+
+}  // namespace hil::rt

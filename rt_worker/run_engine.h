@@ -1,0 +1,101 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/metrics.h"
+#include "core/simulation.h"
+#include "rt_worker/mailbox.h"
+#include "rt_worker/recorder.h"
+#include "rt_worker/rt_thread.h"
+#include "rt_worker/sample_ring.h"
+
+namespace hil::rt {
+
+struct EngineOptions {
+    RtConfig rt;                  // rt.paced: real time on the RT thread; else free-running
+    std::uint64_t periods = 0;    // run length; 0 = until stopped
+    double t_ss_s = 2.0;          // for the steady-state metric
+    bool record = false;          // samples go to a recorder (attach_recorder after start)
+    std::size_t record_ring_capacity = 1 << 16;  // to the recorder (CSV)
+    std::size_t live_ring_capacity = 0;          // to a live view (GUI); 0 = none
+    // Polled every period besides request_stop(): e.g. a flag a SIGINT handler sets.
+    const std::atomic<bool>* external_stop = nullptr;
+};
+
+enum class EngineState { Idle, Running, Paused, Finished, Failed, Stopped };
+
+// What a run did, once it has ended.
+struct EngineResult {
+    EngineState state = EngineState::Idle;
+    std::string failure;           // why the run failed (state Failed)
+    RunMetrics metrics;
+    std::uint64_t periods = 0;     // control periods simulated
+    double wall_time_s = 0.0;
+    RtStatus rt;                   // real-time or not, and why
+    TimingSummary timing;
+    RecorderReport recorder;       // only if a recorder was attached
+    std::uint64_t live_overruns = 0;
+};
+
+// Runs the one loop (hil::Simulation::step) on a PeriodicThread. Each period, on the RT thread:
+// poll the settings mailbox (a change applies whole at this boundary), step the simulation
+// unless paused, add the sample to the metrics and push it into the rings. Nothing allocates,
+// locks or does I/O there. Samples leave through two SPSC rings: one drained by a Recorder
+// thread into a sink (the CSV), one for a live view; a full live ring counts an overrun. When
+// paced, a full record ring counts an overrun too (the loop never waits); free-running, the loop
+// waits for the recorder instead, so a batch run never loses a row.
+class RunEngine {
+public:
+    RunEngine(SimulationSetup setup, EngineOptions options);
+    ~RunEngine();
+    RunEngine(const RunEngine&) = delete;
+    RunEngine& operator=(const RunEngine&) = delete;
+
+    // Starts the RT thread. Throws std::invalid_argument for a bad RtConfig.
+    void start();
+    // After start(): the recorder thread that hands every sample to `sink` (e.g. the CSV
+    // writer, opened once the real-time status is known). At most once.
+    void attach_recorder(Recorder::Sink sink);
+
+    void pause() { paused_.store(true, std::memory_order_release); }
+    void resume() { paused_.store(false, std::memory_order_release); }
+    void request_stop() { stop_requested_.store(true, std::memory_order_release); }
+    void post(const LiveSettings& settings) { mailbox_.post(settings); }
+
+    // Waits for the loop to end (duration, failure or request_stop) and the recorder to drain.
+    EngineResult wait();
+
+    EngineState state() const;
+    bool running() const { return thread_.running(); }
+    std::uint64_t periods_done() const { return periods_done_.load(std::memory_order_relaxed); }
+    const RtStatus& rt_status() const { return thread_.status(); }
+    SampleRing* live_ring() { return live_ring_.get(); }
+    std::uint64_t record_overruns() const { return record_ring_.overruns(); }
+    double period_s() const { return simulation_.period_s(); }
+
+private:
+    bool step();
+
+    Simulation simulation_;
+    EngineOptions options_;
+    MetricsAccumulator metrics_;
+    SampleRing record_ring_;
+    std::unique_ptr<SampleRing> live_ring_;
+    Mailbox<LiveSettings> mailbox_;
+    std::unique_ptr<Recorder> recorder_;
+    PeriodicThread thread_;
+    std::atomic<bool> paused_{false};
+    std::atomic<bool> stop_requested_{false};
+    std::atomic<bool> failed_{false};
+    std::atomic<bool> finished_{false};
+    std::atomic<std::uint64_t> periods_done_{0};
+    Sample sample_;
+    LiveSettings incoming_{};
+    std::int64_t start_ns_ = 0;
+};
+
+}  // namespace hil::rt
