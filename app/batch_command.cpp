@@ -1,5 +1,6 @@
 #include <QFileInfo>
 #include <cstdio>
+#include <unistd.h>
 
 #include "batch_run.h"
 #include "commands.h"
@@ -63,7 +64,16 @@ int batch_command(const QStringList& args) {
         return kExitBadInput;
     }
     install_stop_signals();
-    const RunSummary summary = run_batch(*config, csv_path.toStdString(), paced, &stop_signal_received());
+    // Progress on a terminal only, on stderr, so scripts reading stdout see one JSON line.
+    bool shown = false;
+    const auto progress = [&shown](std::uint64_t done, std::uint64_t total) {
+        std::fprintf(stderr, "\r  %5.1f%%  %llu of %llu periods", 100.0 * double(done) / double(total ? total : 1),
+                     static_cast<unsigned long long>(done), static_cast<unsigned long long>(total));
+        shown = true;
+    };
+    const RunSummary summary = run_batch(*config, csv_path.toStdString(), paced, &stop_signal_received(),
+                                         isatty(STDERR_FILENO) ? Progress(progress) : Progress());
+    if (shown) std::fprintf(stderr, "\n");
     if (summary.outcome == RunOutcome::CsvFailed && summary.engine.periods == 0) {
         error_line("--csv " + QString::fromStdString(summary.message));
         return kExitBadInput;

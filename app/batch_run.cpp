@@ -1,6 +1,8 @@
 #include "batch_run.h"
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "core/format.h"
 #include "csv_writer.h"
@@ -31,7 +33,7 @@ rt::EngineOptions engine_options(const RunConfig& config, bool paced) {
 }
 
 RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool paced,
-                     const std::atomic<bool>* interrupt) {
+                     const std::atomic<bool>* interrupt, const Progress& progress) {
     RunSummary summary;
     summary.paced = paced;
     rt::EngineOptions options = engine_options(config, paced);
@@ -52,6 +54,10 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         if (paced) csv.comment("# " + engine.rt_status().text());
         csv.write_header();
         engine.attach_recorder([&csv](const Sample& sample) { csv.write(sample); });
+    }
+    while (progress && engine.running()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+        progress(engine.periods_done(), options.periods);
     }
     summary.engine = engine.wait();
     summary.csv_rows = csv.rows();

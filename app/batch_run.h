@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "core/metrics.h"
@@ -26,8 +27,10 @@ struct RunSummary {
 // free-running by default, paced on the SCHED_FIFO thread when `paced`. The CSV, if a path is
 // given, is written by the recorder thread from the sample ring. A state that turns
 // non-finite stops the run at once; the rows before it stay in the CSV.
+// `progress(done, total)` is called about four times a second while the run goes on.
+using Progress = std::function<void(std::uint64_t periods_done, std::uint64_t periods_total)>;
 RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool paced = false,
-                     const std::atomic<bool>* interrupt = nullptr);
+                     const std::atomic<bool>* interrupt = nullptr, const Progress& progress = {});
 
 // The engine options a config asks for (period, priority, CPU, pacing).
 rt::EngineOptions engine_options(const RunConfig& config, bool paced);
