@@ -14,6 +14,8 @@ add_library(hil_app STATIC
   batch_command.cpp
   paper_command.cpp
   bench_command.cpp
+  timer_test_command.cpp
+  timer_test_load.cpp
 )
 add_library(hil::app ALIAS hil_app)
 target_link_libraries(hil_app PUBLIC hil::core hil::daq hil::rt_worker Qt6::Core)

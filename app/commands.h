@@ -10,6 +10,7 @@ enum ExitStatus { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitNonFini
 int batch_command(const QStringList& args);  // hilbench --batch [CONFIG] [--csv OUT] [--set k=v]...
 int paper_command(const QStringList& args);  // hilbench paper
 int bench_command(const QStringList& args);  // hilbench bench [--periods N]
+int timer_test_command(const QStringList& args);  // hilbench timer-test [--period 1ms] [--wave ...]
 void print_usage();
 
 }  // namespace hil::app

@@ -14,6 +14,8 @@ void print_usage() {
         "      run without a display; prints one line of JSON. Without CONFIG: the Table 6 preset.\n"
         "  hilbench paper      the paper's three cases against what the paper reports\n"
         "  hilbench bench [--periods N]   cost of one control period per model and controller\n"
+        "  hilbench timer-test [--period 1ms] [--wave square|sine] [--load none|model] [--duration S]\n"
+        "      [--priority P] [--cpu C] [--no-lock] [--json]   the paper's real-time test (Tables 1-2)\n"
         "  hilbench presets    list the built-in presets (usable as :/presets/NAME.json)\n"
         "exit status: 0 ok, 1 failure, 2 bad input, 3 the run turned non-finite\n");
 }
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     if (command == "--batch") return batch_command(args);
     if (command == "paper") return paper_command(args);
     if (command == "bench") return bench_command(args);
+    if (command == "timer-test") return timer_test_command(args);
     if (command == "presets") {
         for (const QString& name : preset_names()) std::printf(":/presets/%s.json\n", qPrintable(name));
         return kExitOk;

@@ -29,7 +29,14 @@ RunEngine::~RunEngine() {
 
 void RunEngine::start() {
     start_ns_ = monotonic_ns();
-    thread_.start(options_.rt, [this](std::uint64_t) { return step(); });
+    rt_thread_started_ = false;
+    thread_.start(options_.rt, [this](std::uint64_t) {
+        if (!rt_thread_started_) {
+            rt_thread_started_ = true;
+            if (options_.on_rt_thread_start) options_.on_rt_thread_start();
+        }
+        return step();
+    });
 }
 
 void RunEngine::attach_recorder(Recorder::Sink sink) {

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,9 @@ struct EngineOptions {
     std::size_t live_ring_capacity = 0;          // to a live view (GUI); 0 = none
     // Polled every period besides request_stop(): e.g. a flag a SIGINT handler sets.
     const std::atomic<bool>* external_stop = nullptr;
+    // Called once, on the RT thread, at the start of its first period (before the first step):
+    // e.g. a test marking the thread it counts allocations on. Must not block.
+    std::function<void()> on_rt_thread_start;
 };
 
 enum class EngineState { Idle, Running, Paused, Finished, Failed, Stopped };
@@ -96,6 +100,7 @@ private:
     Sample sample_;
     LiveSettings incoming_{};
     std::int64_t start_ns_ = 0;
+    bool rt_thread_started_ = false;  // RT thread only
 };
 
 }  // namespace hil::rt

@@ -29,6 +29,7 @@ WaveformTimerResult run_waveform_timer_test(const WaveformTimerConfig& config) {
 
     WaveformTimerResult result;
     result.waveform = config.waveform;
+    result.loaded = static_cast<bool>(config.load);
     result.timer_period_ns = period_ns;
     result.nominal_period_ns = steps_per_cycle * period_ns;
 
@@ -49,6 +50,7 @@ WaveformTimerResult run_waveform_timer_test(const WaveformTimerConfig& config) {
             static_cast<std::int64_t>(step_count % static_cast<std::uint64_t>(steps_per_cycle));
         const double value = square ? (phase == 0 ? 1.0 : 0.0)
                                     : std::sin(radians_per_step * static_cast<double>(phase));
+        if (config.load) config.load(period_index);
         output = value;
         if (config.write_output) config.write_output(value);
         const std::int64_t written_ns = monotonic_now_ns();
@@ -91,13 +93,19 @@ std::string WaveformTimerResult::text() const {
     return buf + status.text();
 }
 
+std::string WaveformTimerResult::waveform_label() const {
+    return std::string(waveform == Waveform::square ? "Square wave" : "Sine wave") +
+           (loaded ? " (calculated load)" : "");
+}
+
 std::string WaveformTimerResult::json_fields() const {
-    char buf[256];
+    char buf[320];
     std::snprintf(
         buf, sizeof buf,
-        "\"waveform\":\"%s\",\"timer_period_ns\":%lld,\"nominal_period_ns\":%lld,\"cycles\":%llu,"
+        "\"waveform\":\"%s\",\"load\":%s,\"timer_period_ns\":%lld,\"nominal_period_ns\":%lld,"
+        "\"cycles\":%llu,"
         "\"average_ns\":%.1f,\"max_ns\":%lld,\"min_ns\":%lld,\"realtime\":%s,",
-        waveform_name(waveform), static_cast<long long>(timer_period_ns),
+        waveform_name(waveform), loaded ? "true" : "false", static_cast<long long>(timer_period_ns),
         static_cast<long long>(nominal_period_ns), static_cast<unsigned long long>(cycles),
         average_ns, static_cast<long long>(max_ns), static_cast<long long>(min_ns),
         status.realtime ? "true" : "false");

@@ -10,48 +10,19 @@
 # p99 convention (both rows): the upper edge of the 1 µs bucket holding the nearest-rank sample,
 # i.e. "99 % of wake-ups were later than their deadline by less than this".
 # Needs root (or CAP_SYS_NICE + CAP_IPC_LOCK) for -p and -m.
+# The cyclictest part lives in cyclictest_lib.sh (shared with timer_test_vs_cyclictest.sh).
 set -euo pipefail
+. "$(dirname "$0")/cyclictest_lib.sh"
 
 usage() { echo "usage: $0 PERIOD_US PRIORITY DURATION_S   (e.g. $0 1000 80 10)" >&2; exit 2; }
 [ $# -eq 3 ] || usage
 period_us=$1 priority=$2 duration_s=$3
-for v in "$period_us" "$priority" "$duration_s"; do [[ $v =~ ^[0-9]+$ ]] || usage; done
-[ "$period_us" -ge 100 ] && [ "$period_us" -le 10000 ] || { echo "PERIOD_US must be in [100, 10000]" >&2; exit 2; }
-[ "$priority" -ge 1 ] && [ "$priority" -le 99 ] || { echo "PRIORITY must be in [1, 99]" >&2; exit 2; }
-[ "$duration_s" -ge 1 ] || { echo "DURATION_S must be at least 1" >&2; exit 2; }
-command -v cyclictest >/dev/null || { echo "cyclictest not found: apt-get install rt-tests" >&2; exit 1; }
+check_rt_args "$period_us" "$priority" "$duration_s"
 
-out=$(mktemp)
-trap 'rm -f "$out"' EXIT
-cyclictest -m -p "$priority" -i "$period_us" -D "$duration_s" -q -h 1000 >"$out" 2>&1 || {
-  echo "cyclictest failed:" >&2; cat "$out" >&2; exit 1; }
+cyclictest_measure "$period_us" "$priority" "$duration_s"
+printf '%s\n' "$CT_LINE"
 
-# Histogram lines are "BUCKET_US COUNT"; "# Total:" counts the in-histogram samples only, so the
-# overflows (>= 1000 µs) are added to get every sample.
-awk -v period="$period_us" -v prio="$priority" -v dur="$duration_s" '
-  /^# Min Latencies:/ { min = $4 + 0 }
-  /^# Avg Latencies:/ { avg = $4 + 0 }
-  /^# Max Latencies:/ { max = $4 + 0 }
-  /^# Histogram Overflows:/ { over = $4 + 0 }
-  /^[0-9]+ +[0-9]+/ { n++; bucket[n] = $1 + 0; count[n] = $2 + 0; inside += $2 }
-  END {
-    if (n == 0) { print "cyclictest printed no histogram" > "/dev/stderr"; exit 1 }
-    total = inside + over
-    rank = int(0.99 * total); if (rank < 0.99 * total) rank++
-    if (rank < 1) rank = 1
-    p99 = ">=1000"; cum = 0
-    for (i = 1; i <= n; i++) { cum += count[i]; if (cum >= rank) { p99 = bucket[i] + 1; break } }
-    printf "cyclictest  period %d us  priority %d  %d s: %d samples  min %d us  avg %d us  max %d us  p99 %s us  (overflows >= 1000 us: %d)\n",
-           period, prio, dur, total, min, avg, max, p99, over
-  }' "$out"
-
-probe=${HILBENCH_RT_PROBE:-}
-if [ -z "$probe" ]; then
-  here=$(cd "$(dirname "$0")/.." && pwd)
-  for p in "$here/build-rt/tests/rt_worker/rt_probe" "$here/build/tests/rt_worker/rt_probe"; do
-    [ -x "$p" ] && { probe=$p; break; }
-  done
-fi
+probe=${HILBENCH_RT_PROBE:-$(find_build_file tests/rt_worker/rt_probe || true)}
 if [ -z "$probe" ] || [ ! -x "$probe" ]; then
   echo "rt_probe not found (build the rt_worker tests, or set HILBENCH_RT_PROBE): PeriodicThread not measured"
   exit 0

@@ -7,8 +7,9 @@
 add_executable(rt_probe rt_probe.cpp)
 target_link_libraries(rt_probe PRIVATE hil::rt_worker)
 
+# hil_rt_test(NAME [EXTRA_SOURCES...]): tst_rt_NAME.cpp as CTest rt_NAME.
 function(hil_rt_test name)
-  add_executable(tst_rt_${name} tst_rt_${name}.cpp)
+  add_executable(tst_rt_${name} tst_rt_${name}.cpp ${ARGN})
   set_target_properties(tst_rt_${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(tst_rt_${name} PRIVATE hil::rt_worker Qt6::Core Qt6::Test)
   add_test(NAME rt_${name} COMMAND tst_rt_${name})
@@ -20,10 +21,26 @@ hil_rt_test(sample_ring)
 hil_rt_test(mailbox)
 hil_rt_test(timing_stats)
 hil_rt_test(periodic_thread)
-hil_rt_test(no_allocation)
+hil_rt_test(no_allocation allocation_counter.cpp)  # the counting allocator, allocation_counter.h
 hil_rt_test(recorder)
 hil_rt_test(fallback)
 hil_rt_test(waveform_timer)
 
 target_compile_definitions(tst_rt_fallback PRIVATE RT_PROBE_PATH="$<TARGET_FILE:rt_probe>")
 add_dependencies(tst_rt_fallback rt_probe)
+
+# The whole engine (configs, DAQ wiring: hil::app) with the counting allocator.
+hil_rt_test(engine_no_allocation allocation_counter.cpp)
+target_link_libraries(tst_rt_engine_no_allocation PRIVATE hil::app)
+
+# Through the real hilbench binary, as a user runs it (see hilbench_process.h).
+function(hil_rt_cli_test name)
+  hil_rt_test(${name})
+  target_compile_definitions(tst_rt_${name} PRIVATE HILBENCH_BINARY="$<TARGET_FILE:hilbench>")
+  add_dependencies(tst_rt_${name} hilbench)
+endfunction()
+
+hil_rt_cli_test(timer_test_cli)
+hil_rt_cli_test(batch_fallback)
+hil_rt_cli_test(batch_paced_60s)  # 60 s of wall time
+set_tests_properties(rt_batch_paced_60s PROPERTIES TIMEOUT 180 LABELS slow)

@@ -91,6 +91,42 @@ class TestWaveformTimer : public QObject {
         QCOMPARE(o["cycles"].toInteger(), static_cast<qint64>(r.cycles));
     }
 
+    // Table 2, row 2: "square wave (calculated load)": the load runs once per period, before
+    // the write, and the generated period stays 2T.
+    void loadRunsOncePerPeriodBeforeTheWrite() {
+        WaveformTimerConfig c;
+        c.rt = test_rt_config(1'000'000);
+        c.waveform = Waveform::square;
+        c.duration_ns = 300'000'000;
+        std::uint64_t loads = 0, writes = 0, out_of_order = 0, index_jumps = 0;
+        std::uint64_t last_index = 0;
+        c.load = [&](std::uint64_t period_index) {
+            if (loads != writes) ++out_of_order;
+            if (loads > 0 && period_index <= last_index) ++index_jumps;
+            last_index = period_index;
+            ++loads;
+            volatile double work = 0.0;  // a little work, as a model step would do
+            for (int i = 0; i < 1000; ++i) work = work + 1e-3;
+        };
+        c.write_output = [&](double) {
+            ++writes;
+            if (writes != loads) ++out_of_order;
+        };
+        const auto r = run_waveform_timer_test(c);
+        qInfo("%s", r.text().c_str());
+        QVERIFY(r.loaded);
+        QCOMPARE(r.waveform_label(), std::string("Square wave (calculated load)"));
+        QCOMPARE(loads, r.timing.periods_run);
+        QCOMPARE(writes, loads);
+        QCOMPARE(out_of_order, std::uint64_t{0});
+        QCOMPARE(index_jumps, std::uint64_t{0});  // period_index grows with every step
+        QCOMPARE(r.nominal_period_ns, std::int64_t{2'000'000});
+        QVERIFY(r.cycles >= 100);
+        verify_average(r);
+        const QString json = "{" + QString::fromStdString(r.json_fields()) + "}";
+        QCOMPARE(QJsonDocument::fromJson(json.toUtf8()).object()["load"].toBool(), true);
+    }
+
     void badConfigurationsAreRefused() {
         WaveformTimerConfig c;
         c.rt = test_rt_config(1'000'000);
