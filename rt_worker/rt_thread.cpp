@@ -73,6 +73,7 @@ void PeriodicThread::start(const RtConfig& config, Step step) {
     stop_requested_.store(false);
     live_periods_.store(0);
     live_missed_.store(0);
+    live_latency_.reset();
     first_deadline_ns_.store(0);
 
     if (!config_.paced) {
@@ -205,6 +206,7 @@ void PeriodicThread::run_loop() noexcept {
             const std::int64_t end_ns = monotonic_now_ns();
             stats_.record_period(start_ns - deadline_ns, end_ns - start_ns,
                                  previous_start_ns < 0 ? -1 : start_ns - previous_start_ns);
+            live_latency_.record(start_ns - deadline_ns);
             live_periods_.store(stats_.periods_run(), std::memory_order_relaxed);
             previous_start_ns = start_ns;
             if (!more) break;

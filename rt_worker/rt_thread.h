@@ -8,6 +8,7 @@
 #include <exception>
 #include <functional>
 
+#include "rt_worker/live_latency.h"
 #include "rt_worker/rt_config.h"
 #include "rt_worker/rt_status.h"
 #include "rt_worker/timing_stats.h"
@@ -61,6 +62,9 @@ class PeriodicThread {
         return live_missed_.load(std::memory_order_relaxed);
     }
 
+    // The wake-up latency so far, readable while the loop runs (a GUI's status panel).
+    const LiveLatency& live_latency() const noexcept { return live_latency_; }
+
     // CLOCK_MONOTONIC time of the deadline of period_index 0: period k is scheduled at
     // first_deadline_ns() + k·period_ns. 0 until the loop has started; set before the first step.
     std::int64_t first_deadline_ns() const noexcept {
@@ -89,6 +93,7 @@ class PeriodicThread {
     std::atomic<std::uint64_t> live_periods_{0};
     std::atomic<std::uint64_t> live_missed_{0};
     std::atomic<std::int64_t> first_deadline_ns_{0};
+    LiveLatency live_latency_;
     std::exception_ptr step_error_;
 };
 

@@ -1,5 +1,6 @@
 #include "run_engine.h"
 
+#include <chrono>
 #include <ctime>
 #include <thread>
 
@@ -50,7 +51,11 @@ bool RunEngine::step() {
     }
     if (stop_requested_.load(std::memory_order_acquire)) return false;
     if (mailbox_.poll(incoming_)) simulation_.apply(incoming_);
-    if (paused_.load(std::memory_order_acquire)) return true;
+    if (paused_.load(std::memory_order_acquire)) {
+        // Free-running has no deadline to sleep to: without this a paused run spins a core.
+        if (!options_.rt.paced) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        return true;
+    }
 
     const StepStatus status = simulation_.step(sample_);
     if (status != StepStatus::NonFiniteCommand) {

@@ -77,6 +77,9 @@ public:
     bool running() const { return thread_.running(); }
     std::uint64_t periods_done() const { return periods_done_.load(std::memory_order_relaxed); }
     const RtStatus& rt_status() const { return thread_.status(); }
+    // Live timing, readable from any thread while the loop runs (e.g. a GUI's status panel).
+    const LiveLatency& live_latency() const { return thread_.live_latency(); }
+    std::uint64_t missed_periods() const { return thread_.missed_periods(); }
     SampleRing* live_ring() { return live_ring_.get(); }
     std::uint64_t record_overruns() const { return record_ring_.overruns(); }
     double period_s() const { return simulation_.period_s(); }

@@ -25,6 +25,8 @@ hil_rt_test(no_allocation allocation_counter.cpp)  # the counting allocator, all
 hil_rt_test(recorder)
 hil_rt_test(fallback)
 hil_rt_test(waveform_timer)
+hil_rt_test(live_latency)
+hil_rt_test(engine_live)
 
 target_compile_definitions(tst_rt_fallback PRIVATE RT_PROBE_PATH="$<TARGET_FILE:rt_probe>")
 add_dependencies(tst_rt_fallback rt_probe)
