@@ -56,15 +56,18 @@ printf '%-22s %16s %12s %20s\n' "max" "$w_max" "$CT_MAX_US" "$(ratio "$w_max" "$
 echo
 
 period_ns=$((period_us * 1000))
-compute_max_ns=$(channel compute_ns max)
-compute_pct=$(awk -v c="$compute_max_ns" -v p="$period_ns" 'BEGIN { printf "%.2f", 100 * c / p }')
-printf 'worker: %s periods, %s missed; compute per period mean %s us, p99 %s us, max %s us = %s%% of the period; ring overruns %s (%s rows, continuous %s); realtime %s\n' \
+pct() { awk -v c="$1" -v p="$period_ns" 'BEGIN { printf "%.2f", 100 * c / p }'; }
+compute_p99_pct=$(pct "$(channel compute_ns p99)") compute_max_pct=$(pct "$(channel compute_ns max)")
+printf 'worker: %s periods, %s missed; compute per period mean %s us, p99 %s us (%s%%), p99.9 %s us, max %s us (%s%% of the period); ring overruns %s (%s rows, continuous %s); realtime %s\n' \
   "$(top periods_run)" "$(top missed_periods)" "$(us "$(channel compute_ns mean)")" \
-  "$(us "$(channel compute_ns p99)")" "$(us "$compute_max_ns")" "$compute_pct" \
+  "$(us "$(channel compute_ns p99)")" "$compute_p99_pct" "$(us "$(channel compute_ns p99_9)")" \
+  "$(us "$(channel compute_ns max)")" "$compute_max_pct" \
   "$(top ring_overruns)" "$(top ring_rows)" "$(top ring_continuous)" "$(top realtime)"
 verdict() { [ "$1" = 1 ] && echo met || echo "NOT met"; }
+below() { awk -v v="$1" -v lim="$2" 'BEGIN { print (v != "n/a" && v + 0 <= lim) }'; }
 p99_ratio=$(ratio "$w_p99" "$CT_P99_US")
-printf 'targets: p99 <= 1.5x cyclictest: %s (%s); compute < 10%% of the period: %s; no ring overrun: %s\n' \
-  "$(verdict "$(awk -v r="$p99_ratio" 'BEGIN { print (r != "n/a" && r <= 1.5) }')")" "$p99_ratio" \
-  "$(verdict "$(awk -v c="$compute_pct" 'BEGIN { print (c < 10) }')")" \
+printf 'targets: p99 <= 1.5x cyclictest: %s (%s); compute < 10%% of the period: p99 %s (%s%%), max %s (%s%%); no ring overrun: %s\n' \
+  "$(verdict "$(below "$p99_ratio" 1.5)")" "$p99_ratio" \
+  "$(verdict "$(below "$compute_p99_pct" 9.999)")" "$compute_p99_pct" \
+  "$(verdict "$(below "$compute_max_pct" 9.999)")" "$compute_max_pct" \
   "$(verdict "$([ "$(top ring_overruns)" = 0 ] && echo 1 || echo 0)")"
