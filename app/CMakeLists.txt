@@ -27,4 +27,8 @@ qt_add_resources(hil_app presets PREFIX / BASE ${PROJECT_SOURCE_DIR}/resources
 
 add_executable(hilbench main.cpp)
 target_link_libraries(hilbench PRIVATE hil::app)
+if(TARGET hil_ui)  # the workbench window (ui/, HILBENCH_BUILD_GUI)
+  target_link_libraries(hilbench PRIVATE hil::ui)
+  target_compile_definitions(hilbench PRIVATE HILBENCH_HAS_GUI)
+endif()
 set_target_properties(hilbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,15 +1,22 @@
-// hilbench: the command line. Without arguments it will open the workbench window (ui/).
+// hilbench: the command line. Without arguments it opens the workbench window (ui/).
 #include <QCoreApplication>
 #include <cstdio>
 
 #include "commands.h"
 #include "config_json.h"
+#ifdef HILBENCH_HAS_GUI
+#include "ui/workbench.h"
+#endif
 
 namespace hil::app {
 
 void print_usage() {
     std::printf(
         "usage:\n"
+        "  hilbench [--config CONFIG.json]   the workbench window (the Table 6 case without --config)\n"
+        "  hilbench --screenshot FILE.png [--config CONFIG.json] [--run-for SECONDS]\n"
+        "      open the window, run for that much simulated time, render it into FILE.png\n"
+        "  hilbench gui-bench [--seconds N]   the window's redraw rate, RT latency and memory\n"
         "  hilbench --batch [CONFIG.json] [--csv OUT.csv] [--set key.path=value ...]\n"
         "      run without a display; prints one line of JSON. Without CONFIG: the Table 6 preset.\n"
         "  hilbench paper      the paper's three cases against what the paper reports\n"
@@ -23,6 +30,11 @@ void print_usage() {
 }  // namespace hil::app
 
 int main(int argc, char** argv) {
+#ifdef HILBENCH_HAS_GUI
+    // The window (no arguments, --config, --screenshot, gui-bench) needs a QApplication; every
+    // other command runs on a QCoreApplication, without a display.
+    if (hil::ui::is_workbench_command(argc, argv)) return hil::ui::run_workbench(argc, argv);
+#endif
     QCoreApplication application(argc, argv);
     QStringList args = QCoreApplication::arguments().mid(1);
     using namespace hil::app;

@@ -30,3 +30,6 @@ add_subdirectory(daq)
 
 # The real-time worker's suites (rt_*).
 add_subdirectory(rt_worker)
+
+# The workbench window's suites (ui_*), offscreen through the real widgets.
+add_subdirectory(ui)

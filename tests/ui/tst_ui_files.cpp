@@ -1,0 +1,163 @@
+// Files: the run's CSV (every row, via the recorder), plot exports, and configs saved from the
+// window that re-open the same and run by `hilbench --batch` to the same summary.
+#include <QCheckBox>
+#include <QFile>
+#include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+
+#include "cli_runner.h"
+#include "ui/controller_panel.h"
+#include "ui/exact_spin_box.h"
+#include "ui/plot_panel.h"
+#include "ui/wave_editor.h"
+#include "ui_test_support.h"
+
+using hil::ui::ControllerPanel;
+using hil::ui::MainWindow;
+using hil::ui::ParameterTableModel;
+using hil::ui::WaveEditor;
+using namespace ui_test;
+
+namespace {
+
+QJsonObject json_line(const QString& text) {
+    return QJsonDocument::fromJson(text.trimmed().split('\n').last().toUtf8()).object();
+}
+
+QByteArray read_all(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+}  // namespace
+
+class TestUiFiles : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+
+  private slots:
+    void initTestCase() { isolate_settings(dir_); }
+
+    void csv_export_writes_every_row_of_the_run() {
+        MainWindow w(false);
+        w.show();
+        QString error;
+        QVERIFY(!w.export_csv(dir_.filePath("none.csv"), &error));  // nothing run yet
+        QVERIFY(error.contains("start a run"));
+        free_running(w, 2.0);
+        QVERIFY(run_to_end(w));
+        const QString exported = dir_.filePath("window.csv");
+        QVERIFY2(w.export_csv(exported, &error), qPrintable(error));
+        QCOMPARE(csv_rows(exported).size(), 2000);
+        // Byte for byte what --batch writes for the same config.
+        QStringList errors;
+        const QString batch = dir_.filePath("batch.csv");
+        QCOMPARE(hil::app::run_batch(*w.checked_config(&errors), batch.toStdString()).csv_rows,
+                 std::uint64_t{2000});
+        QCOMPARE(read_all(exported), read_all(batch));
+    }
+
+    void csv_export_waits_for_the_end_of_a_run_and_keeps_every_row() {
+        MainWindow w(false);
+        w.show();
+        w.run_panel()->set_mode({true, true});
+        QTest::mouseClick(w.run_panel()->start_button(), Qt::LeftButton);
+        QVERIFY(QTest::qWaitFor([&] { return w.run().last_time_s() > 0.3; }, 5000));
+        QString error;
+        QVERIFY(!w.export_csv(dir_.filePath("early.csv"), &error));
+        QVERIFY2(error.contains("still going"), qPrintable(error));
+        w.stop_run();
+        const QString exported = dir_.filePath("stopped.csv");
+        QVERIFY2(w.export_csv(exported, &error), qPrintable(error));
+        const QStringList rows = csv_rows(exported);
+        QCOMPARE(static_cast<std::uint64_t>(rows.size()), w.run().summary()->engine.periods);
+        QVERIFY(read_all(exported).startsWith("# real-time") ||
+                read_all(exported).startsWith("# not real-time"));
+        for (int k = 0; k < rows.size(); k += 97)
+            QCOMPARE(rows[k].split(',')[0].toDouble(), k * 1e-3);
+    }
+
+    void config_saved_from_the_window_reopens_and_batch_gives_the_same_summary() {
+        MainWindow w(false);
+        w.show();
+        type_into(w.controller()->gain(ControllerPanel::k1), "150");
+        type_into(w.reference()->field(WaveEditor::kAmplitude), "8");
+        type_into(w.reference()->field(WaveEditor::kFrequency), "0.7");
+        QVERIFY(type_into_cell(w.parameters()->view(), row_of(w, "m"), ParameterTableModel::kPlant,
+                               "7"));
+        w.parameters()->same_as_plant()->click();
+        QVERIFY(type_into_cell(w.parameters()->view(), row_of(w, "F_N"),
+                               ParameterTableModel::kModel, "14"));
+        free_running(w, 1.5);
+        const QString path = dir_.filePath("saved.json");
+        QString error;
+        QVERIFY2(w.save_config_to(path, &error), qPrintable(error));
+
+        QVERIFY(run_to_end(w));
+        QStringList errors;
+        const hil::RunConfig ran = *w.checked_config(&errors);
+        const QJsonObject window =
+            QJsonDocument::fromJson(hil::app::summary_json(ran, *w.run().summary()).c_str())
+                .object();
+
+        const CliResult cli = run_hilbench({"--batch", path});
+        QCOMPARE(cli.exit_code, 0);
+        const QJsonObject batch = json_line(cli.out);
+        for (const char* key :
+             {"status", "controller", "plant_model", "rms_error_deg", "max_error_deg",
+              "ss_max_error_deg", "endstop_hits", "clipped_time_s", "periods", "sim_time_s"}) {
+            QVERIFY2(window[key] == batch[key], key);
+        }
+        QCOMPARE(batch["periods"].toInt(), 1500);
+
+        // Re-opened in a new window: the same settings, and the same run.
+        MainWindow again(false);
+        again.show();
+        QVERIFY2(again.open_config(path, &error), qPrintable(error));
+        QCOMPARE(hil::app::config_to_json(again.edited_config()),
+                 hil::app::config_to_json(w.edited_config()));
+        QVERIFY(!again.parameters()->same_as_plant()->isChecked());
+        QCOMPARE(again.controller()->gain(ControllerPanel::k1)->value(), 150.0);
+        again.run_panel()->set_mode({false, false});
+        QVERIFY(run_to_end(again));
+        QCOMPARE(again.run().summary()->metrics().rms_error_deg,
+                 w.run().summary()->metrics().rms_error_deg);
+        QCOMPARE(again.run().summary()->metrics().max_error_deg,
+                 w.run().summary()->metrics().max_error_deg);
+    }
+
+    void a_bad_config_is_refused_in_words() {
+        MainWindow w(false);
+        const QString path = dir_.filePath("bad.json");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"controller": {"type": "pid", "gains": {"k_P": -1}}})");
+        f.close();
+        QString error;
+        QVERIFY(!w.open_config(path, &error));
+        QVERIFY2(error.contains("controller.gains.k_P"), qPrintable(error));
+        QCOMPARE(w.edited_config().controller, hil::ControllerKind::Backstepping);  // unchanged
+    }
+
+    void plots_export_as_png_and_pdf() {
+        MainWindow w(false);
+        w.show();
+        free_running(w, 1.0);
+        QVERIFY(run_to_end(w));
+        QString error;
+        const QString png = dir_.filePath("plots.png");
+        QVERIFY2(w.export_plots(png, &error), qPrintable(error));
+        const QImage image(png);
+        QCOMPARE(image.size(), w.plots()->plot_area()->size());
+        const QString pdf = dir_.filePath("plots.pdf");
+        QVERIFY2(w.export_plots(pdf, &error), qPrintable(error));
+        const QByteArray bytes = read_all(pdf);
+        QVERIFY(bytes.startsWith("%PDF"));
+        QVERIFY(bytes.size() > 5000);
+    }
+};
+
+QTEST_MAIN(TestUiFiles)
+#include "tst_ui_files.moc"

@@ -1,0 +1,72 @@
+// The real binary: `--screenshot` renders the window after a run and exits 0; without a display
+// the window says so instead of crashing; the CLI commands still run without one.
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class TestUiScreenshot : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+
+    static int run(const QStringList& args, const QProcessEnvironment& env,
+                   QString* err = nullptr) {
+        QProcess p;
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(HILBENCH_BINARY), args);
+        p.waitForFinished(120000);
+        if (err) *err = QString::fromUtf8(p.readAllStandardError());
+        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    }
+
+  private slots:
+    void screenshot_renders_the_window_after_the_run() {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        env.insert("XDG_CONFIG_HOME", dir_.filePath("config"));
+        const QString png = dir_.filePath("shot.png");
+        QString err;
+        QCOMPARE(
+            run({"--screenshot", png, "--config", ":/presets/paper_pid.json", "--run-for", "0.5"},
+                env, &err),
+            0);
+        const QImage image(png);
+        QVERIFY2(!image.isNull(), qPrintable(err));
+        QCOMPARE(image.size(), QSize(1600, 1000));
+        // Not a blank window: many colours (plots, text).
+        QSet<QRgb> colours;
+        for (int y = 0; y < image.height(); y += 7)
+            for (int x = 0; x < image.width(); x += 7) colours.insert(image.pixel(x, y));
+        QVERIFY(colours.size() > 50);
+    }
+
+    void bad_screenshot_arguments_are_refused() {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        QString err;
+        QCOMPARE(run({"--screenshot", dir_.filePath("x.png"), "--run-for", "soon"}, env, &err), 2);
+        QVERIFY(err.contains("--run-for"));
+        QCOMPARE(
+            run({"--screenshot", dir_.filePath("x.png"), "--config", dir_.filePath("missing.json")},
+                env, &err),
+            2);
+        QVERIFY(err.contains("missing.json"));
+    }
+
+    void without_a_display_the_window_says_so_and_the_cli_still_runs() {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("QT_QPA_PLATFORM");
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        QString err;
+        QCOMPARE(run({}, env, &err), 2);
+        QVERIFY2(err.contains("no display"), qPrintable(err));
+        QCOMPARE(
+            run({"--batch", "--set", "simulation.duration_s=0.1", "--set", "simulation.t_ss_s=0"},
+                env),
+            0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestUiScreenshot)
+#include "tst_ui_screenshot.moc"

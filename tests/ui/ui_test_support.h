@@ -1,0 +1,117 @@
+#pragma once
+
+// Helpers for the workbench suites: drive the real widgets as a user would.
+#include <QAbstractSpinBox>
+#include <QApplication>
+#include <QFile>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "app/batch_run.h"
+#include "app/config_json.h"
+#include "ui/exact_spin_box.h"
+#include "ui/main_window.h"
+#include "ui/parameter_panel.h"
+#include "ui/parameter_table_model.h"
+#include "ui/run_controller.h"
+#include "ui/run_panel.h"
+
+namespace ui_test {
+
+// Keeps QSettings (recent files, layout) of the tests away from the user's.
+inline void isolate_settings(const QTemporaryDir& dir) {
+    qputenv("XDG_CONFIG_HOME", dir.filePath("config").toUtf8());
+    QCoreApplication::setOrganizationName("hilbench-tests");
+    QCoreApplication::setApplicationName("workbench-tests");
+}
+
+// Types `text` into a spin box as a user does: select all, type, Enter.
+inline void type_into(QAbstractSpinBox* box, const QString& text) {
+    box->setFocus();
+    box->selectAll();
+    QTest::keyClicks(box, text);
+    QTest::keyClick(box, Qt::Key_Return);
+}
+
+// Opens the cell's editor in the table view, types `text`; Enter commits, Escape cancels, none
+// leaves the editor open (for "as you type" checks). Returns the editor.
+inline QLineEdit* type_into_cell(QTableView* view, int row, int column, const QString& text,
+                                 Qt::Key finish = Qt::Key_Return) {
+    const QModelIndex index = view->model()->index(row, column);
+    view->setCurrentIndex(index);
+    view->edit(index);
+    QLineEdit* editor = nullptr;
+    for (QLineEdit* e : view->viewport()->findChildren<QLineEdit*>()) {
+        if (e->isVisible()) editor = e;  // closed editors linger until deleted later
+    }
+    if (!editor) return nullptr;
+    editor->selectAll();
+    QTest::keyClicks(editor, text);
+    if (finish != Qt::Key_unknown) {
+        QTest::keyClick(editor, finish);
+        QCoreApplication::processEvents();  // the delegate commits (or cancels) through a queued
+                                            // call
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+    }
+    return editor;
+}
+
+inline bool wait_for_state(hil::ui::MainWindow& w, hil::ui::RunController::State state,
+                           int timeout_ms = 30000) {
+    return QTest::qWaitFor([&] { return w.run().state() == state; }, timeout_ms);
+}
+
+// Clicks Start and waits for the end of the run (free-running runs end in milliseconds).
+inline bool run_to_end(hil::ui::MainWindow& w, int timeout_ms = 60000) {
+    QTest::mouseClick(w.run_panel()->start_button(), Qt::LeftButton);
+    return wait_for_state(w, hil::ui::RunController::State::Ended, timeout_ms);
+}
+
+inline void free_running(hil::ui::MainWindow& w, double duration_s) {
+    w.run_panel()->set_mode({false, false});
+    type_into(w.run_panel()->duration(), QString::number(duration_s));
+}
+
+// The data rows of a run's CSV (no comment lines, no header).
+inline QStringList csv_rows(const QString& path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return {};
+    QStringList rows;
+    bool header = true;
+    for (const QByteArray& line : file.readAll().split('\n')) {
+        if (line.isEmpty() || line.startsWith('#')) continue;
+        if (header) {
+            header = false;
+            continue;
+        }
+        rows << QString::fromUtf8(line);
+    }
+    return rows;
+}
+
+inline int csv_column(const QString& path, const QString& name) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return -1;
+    while (!file.atEnd()) {
+        const QString line = QString::fromUtf8(file.readLine()).trimmed();
+        if (!line.startsWith('#')) return static_cast<int>(line.split(',').indexOf(name));
+    }
+    return -1;
+}
+
+inline hil::RunConfig preset(const QString& name) {
+    QStringList errors;
+    const auto config = hil::app::load_config(hil::app::preset_path(name), {}, &errors);
+    if (!config) qFatal("preset %s: %s", qPrintable(name), qPrintable(errors.join("; ")));
+    return *config;
+}
+
+inline int row_of(const hil::ui::MainWindow& w, std::string_view key) {
+    return w.parameters()->model()->row_of(key);
+}
+
+}  // namespace ui_test

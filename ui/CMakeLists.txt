@@ -1,0 +1,35 @@
+# ui/: the Qt Widgets workbench (hil_ui). Everything below it (app, rt_worker, daq, core) plus
+# Qt Widgets, Qt Charts (the latency histogram) and QCustomPlot (the live plots).
+if(NOT HILBENCH_BUILD_GUI)
+  return()
+endif()
+
+find_package(Qt6 REQUIRED COMPONENTS Widgets Charts PrintSupport)
+find_package(QCustomPlotQt6 REQUIRED)
+
+add_library(hil_ui STATIC
+  run_session.cpp
+  run_controller.cpp
+  parameter_table_model.cpp
+  parameter_delegate.cpp
+  parameter_panel.cpp
+  wave_editor.cpp
+  controller_panel.cpp
+  run_panel.cpp
+  live_plot.cpp
+  plot_panel.cpp
+  latency_chart.cpp
+  status_panel.cpp
+  recent_files.cpp
+  main_window.cpp
+  main_window_run.cpp
+  main_window_files.cpp
+  screenshot.cpp
+  gui_bench.cpp
+  workbench.cpp
+)
+add_library(hil::ui ALIAS hil_ui)
+set_target_properties(hil_ui PROPERTIES AUTOMOC ON)
+target_include_directories(hil_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hil_ui PUBLIC hil::app Qt6::Widgets Qt6::Charts Qt6::PrintSupport
+                                    QCustomPlotQt6::QCustomPlotQt6)

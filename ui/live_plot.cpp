@@ -1,0 +1,234 @@
+#include "ui/live_plot.h"
+
+#include <cmath>
+#include <limits>
+
+namespace hil::ui {
+
+namespace {
+
+constexpr int kLeftMarginPx = 74;
+constexpr int kRightMarginPx = 64;
+
+QString value_text(double v) {
+    return std::isfinite(v) ? QString::number(v, 'g', 5) : QString("—");
+}
+
+}  // namespace
+
+LivePlot::LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget* parent)
+    : QCustomPlot(parent), specs_(series) {
+    setPlottingHint(QCP::phFastPolylines, true);
+    setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    setNoAntialiasingOnDrag(true);
+    plotLayout()->clear();
+    QFont tick_font = font();
+    tick_font.setPointSizeF(tick_font.pointSizeF() * 0.9);
+    for (int r = 0; r < rows.size(); ++r) {
+        auto* axis_rect = new QCPAxisRect(this);
+        plotLayout()->addElement(r, 0, axis_rect);
+        axis_rect->setAutoMargins(QCP::msTop | QCP::msBottom);
+        axis_rect->setMargins(QMargins(kLeftMarginPx, 0, kRightMarginPx, 0));
+        axis_rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+        axis_rect->setRangeZoom(Qt::Horizontal | Qt::Vertical);
+        axis_rect->axis(QCPAxis::atLeft)->setLabel(rows[r].left_label);
+        axis_rect->axis(QCPAxis::atBottom)->setTickLabelFont(tick_font);
+        axis_rect->axis(QCPAxis::atLeft)->setTickLabelFont(tick_font);
+        if (!rows[r].right_label.isEmpty()) {
+            QCPAxis* right = axis_rect->axis(QCPAxis::atRight);
+            right->setVisible(true);
+            right->setLabel(rows[r].right_label);
+            right->setTickLabelFont(tick_font);
+            axis_rect->setRangeZoomAxes({axis_rect->axis(QCPAxis::atBottom)},
+                                        {axis_rect->axis(QCPAxis::atLeft), right});
+            axis_rect->setRangeDragAxes({axis_rect->axis(QCPAxis::atBottom)},
+                                        {axis_rect->axis(QCPAxis::atLeft), right});
+        }
+        for (QCPAxis* axis : axis_rect->axes()) axis->grid()->setSubGridVisible(false);
+        rects_.append(axis_rect);
+        QCPAxis* time = axis_rect->axis(QCPAxis::atBottom);
+        connect(time, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+                [this](const QCPRange& range) {
+                    if (syncing_) return;
+                    syncing_ = true;
+                    for (QCPAxisRect* other : rects_)
+                        other->axis(QCPAxis::atBottom)->setRange(range);
+                    syncing_ = false;
+                    emit time_range_changed(range);
+                });
+        auto* cursor = new QCPItemStraightLine(this);
+        cursor->setClipAxisRect(axis_rect);
+        cursor->point1->setAxes(time, axis_rect->axis(QCPAxis::atLeft));
+        cursor->point2->setAxes(time, axis_rect->axis(QCPAxis::atLeft));
+        cursor->setPen(QPen(QColor(90, 90, 90), 1, Qt::DotLine));
+        cursor->setVisible(false);
+        cursors_.append(cursor);
+    }
+    for (const Series& s : series) {
+        QCPAxisRect* axis_rect = rects_[s.row];
+        QCPGraph* graph = addGraph(axis_rect->axis(QCPAxis::atBottom),
+                                   axis_rect->axis(s.right ? QCPAxis::atRight : QCPAxis::atLeft));
+        graph->setName(s.name);
+        graph->setPen(QPen(s.color, 1.4, s.style));
+        graph->setAdaptiveSampling(true);
+        graphs_.append(graph);
+    }
+    // The legend: one line above the plot (never over the data) when the first row has several
+    // series.
+    int first_row_series = 0;
+    for (const Series& s : series) first_row_series += s.row == 0;
+    if (first_row_series > 1) {
+        // [legend | empty]: the empty cell takes the spare width, so the items stay together.
+        auto* legend_row = new QCPLayoutGrid;
+        plotLayout()->insertRow(0);
+        plotLayout()->addElement(0, 0, legend_row);
+        plotLayout()->setRowStretchFactor(0, 0.001);
+        legend = new QCPLegend;
+        legend_row->addElement(0, 0, legend);  // gives it the parent plot: add items after this
+        legend_row->addElement(0, 1, new QCPLayoutElement(this));
+        legend_row->setColumnStretchFactor(0, 0.001);
+        legend_row->setColumnStretchFactor(1, 1.0);
+        legend->setLayer("legend");
+        legend->setFont(tick_font);
+        legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+        legend->setBorderPen(Qt::NoPen);
+        legend->setBrush(Qt::NoBrush);
+        legend->setMargins(QMargins(kLeftMarginPx, 0, 0, 0));
+        legend->setColumnSpacing(16);
+        for (int i = 0; i < graphs_.size(); ++i) {
+            if (specs_[i].row == 0) graphs_[i]->addToLegend(legend);
+        }
+        legend->setMaximumSize(QWIDGETSIZE_MAX, legend->minimumOuterSizeHint().height());
+    } else {
+        legend = nullptr;
+    }
+    connect(this, &QCustomPlot::mousePress, this, &LivePlot::user_interacted);
+    connect(this, &QCustomPlot::mouseWheel, this, &LivePlot::user_interacted);
+    set_time_range(0.0, 10.0);
+}
+
+void LivePlot::set_time_label(bool shown) {
+    rects_.last()->axis(QCPAxis::atBottom)->setLabel(shown ? "t [s]" : QString());
+}
+
+void LivePlot::set_series_visible(int index, bool visible) {
+    graphs_[index]->setVisible(visible);
+    if (!legend) return;
+    if (visible) {
+        graphs_[index]->addToLegend(legend);
+    } else {
+        graphs_[index]->removeFromLegend(legend);
+    }
+}
+
+void LivePlot::append(int index, const QVector<double>& t_s, const QVector<double>& values) {
+    graphs_[index]->addData(t_s, values, true);
+}
+
+void LivePlot::trim_before(double t_s) {
+    for (QCPGraph* graph : graphs_) graph->data()->removeBefore(t_s);
+}
+
+void LivePlot::clear_data() {
+    for (QCPGraph* graph : graphs_) graph->data()->clear();
+    trim_markers_before(std::numeric_limits<double>::infinity());
+}
+
+void LivePlot::set_time_range(double lower_s, double upper_s) {
+    rects_[0]->axis(QCPAxis::atBottom)->setRange(lower_s, upper_s);
+}
+
+QCPRange LivePlot::time_range() const { return rects_[0]->axis(QCPAxis::atBottom)->range(); }
+
+void LivePlot::autoscale_values() {
+    for (QCPAxisRect* axis_rect : rects_) {
+        for (QCPAxis* axis :
+             {axis_rect->axis(QCPAxis::atLeft), axis_rect->axis(QCPAxis::atRight)}) {
+            bool found = false;
+            QCPRange total;
+            for (QCPGraph* graph : graphs_) {
+                if (graph->valueAxis() != axis || !graph->visible()) continue;
+                bool ok = false;
+                const QCPRange r = graph->getValueRange(ok, QCP::sdBoth, graph->keyAxis()->range());
+                if (!ok) continue;
+                total =
+                    found ? QCPRange(std::min(total.lower, r.lower), std::max(total.upper, r.upper))
+                          : r;
+                found = true;
+            }
+            if (!found) continue;
+            const double span = total.size();
+            const double pad =
+                span > 0 ? 0.06 * span : std::max(1e-9, std::abs(total.center()) * 0.05 + 1e-6);
+            axis->setRange(total.lower - pad, total.upper + pad);
+        }
+    }
+}
+
+void LivePlot::add_marker(double t_s) {
+    QList<QCPItemStraightLine*> lines;
+    for (QCPAxisRect* axis_rect : rects_) {
+        auto* line = new QCPItemStraightLine(this);
+        line->setClipAxisRect(axis_rect);
+        line->point1->setAxes(axis_rect->axis(QCPAxis::atBottom), axis_rect->axis(QCPAxis::atLeft));
+        line->point2->setAxes(axis_rect->axis(QCPAxis::atBottom), axis_rect->axis(QCPAxis::atLeft));
+        line->point1->setCoords(t_s, 0.0);
+        line->point2->setCoords(t_s, 1.0);
+        line->setPen(QPen(QColor(230, 120, 0), 1.5, Qt::DashLine));
+        lines.append(line);
+    }
+    marker_items_.append(lines);
+    marker_times_.append(t_s);
+}
+
+void LivePlot::trim_markers_before(double t_s) {
+    while (!marker_times_.isEmpty() && marker_times_.first() < t_s) {
+        for (QCPItemStraightLine* line : marker_items_.first()) removeItem(line);
+        marker_items_.removeFirst();
+        marker_times_.removeFirst();
+    }
+}
+
+void LivePlot::set_cursor(double t_s) {
+    for (int r = 0; r < cursors_.size(); ++r) {
+        cursors_[r]->setVisible(std::isfinite(t_s));
+        if (std::isfinite(t_s)) {
+            cursors_[r]->point1->setCoords(t_s, 0.0);
+            cursors_[r]->point2->setCoords(t_s, 1.0);
+        }
+    }
+}
+
+QString LivePlot::readout(double t_s) const {
+    QStringList parts;
+    for (int i = 0; i < graphs_.size(); ++i) {
+        const QCPGraph* graph = graphs_[i];
+        if (!graph->visible() || graph->data()->isEmpty()) continue;
+        auto it = graph->data()->findBegin(t_s, false);
+        if (it == graph->data()->constEnd()) --it;
+        const QString label = specs_[i].right
+                                  ? rects_[specs_[i].row]->axis(QCPAxis::atRight)->label()
+                                  : rects_[specs_[i].row]->axis(QCPAxis::atLeft)->label();
+        const QString unit =
+            label.contains('[') ? label.mid(label.indexOf('[') + 1).chopped(1) : QString();
+        parts << specs_[i].name + " " + value_text(it->value) + (unit.isEmpty() ? "" : " " + unit);
+    }
+    return parts.join("   ");
+}
+
+void LivePlot::mouseMoveEvent(QMouseEvent* event) {
+    QCustomPlot::mouseMoveEvent(event);
+    for (QCPAxisRect* axis_rect : rects_) {
+        if (axis_rect->rect().contains(event->pos())) {
+            emit cursor_moved(axis_rect->axis(QCPAxis::atBottom)->pixelToCoord(event->pos().x()));
+            return;
+        }
+    }
+}
+
+void LivePlot::leaveEvent(QEvent* event) {
+    QCustomPlot::leaveEvent(event);
+    emit cursor_moved(std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace hil::ui

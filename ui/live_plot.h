@@ -1,0 +1,75 @@
+#pragma once
+
+#include <qcustomplot.h>
+
+#include <QColor>
+#include <QList>
+#include <QString>
+#include <QVector>
+
+namespace hil::ui {
+
+// One QCustomPlot of the live view: one or more rows (axis rects) sharing the time axis, each
+// with a left (and optionally a right) value axis and its series. Data is appended in batches
+// (one call per series per tick) and trimmed to a bounded history; vertical lines mark the
+// moments a live change reached the loop; a cursor line follows the mouse.
+class LivePlot : public QCustomPlot {
+    Q_OBJECT
+  public:
+    struct Row {
+        QString left_label;
+        QString right_label;  // empty: no right axis
+    };
+    struct Series {
+        QString name;
+        QColor color;
+        int row = 0;
+        bool right = false;
+        Qt::PenStyle style = Qt::SolidLine;
+    };
+
+    LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget* parent = nullptr);
+
+    int series_count() const { return static_cast<int>(graphs_.size()); }
+    const Series& series(int index) const { return specs_[index]; }
+    QCPGraph* series_graph(int index) const { return graphs_[index]; }
+    void set_series_visible(int index, bool visible);
+    void set_time_label(bool shown);  // "t [s]" under the last row
+
+    void append(int index, const QVector<double>& t_s, const QVector<double>& values);
+    void trim_before(double t_s);
+    void clear_data();
+    void set_time_range(double lower_s, double upper_s);
+    QCPRange time_range() const;
+    void autoscale_values();
+
+    void add_marker(double t_s);
+    void trim_markers_before(double t_s);
+    QVector<double> markers() const { return marker_times_; }
+
+    void set_cursor(double t_s);  // NaN hides it
+    // "θ 3.210 deg  θ_d 3.300 deg" at the sample nearest t.
+    QString readout(double t_s) const;
+
+  signals:
+    void user_interacted();  // the user dragged or zoomed
+    void time_range_changed(QCPRange range);
+    void cursor_moved(double t_s);
+
+  protected:
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+  private:
+    QCPAxisRect* rect(int row) const { return rects_[row]; }
+
+    QList<QCPAxisRect*> rects_;
+    QList<Series> specs_;
+    QList<QCPGraph*> graphs_;
+    QList<QCPItemStraightLine*> cursors_;
+    QList<QList<QCPItemStraightLine*>> marker_items_;  // per marker, one line per row
+    QVector<double> marker_times_;
+    bool syncing_ = false;
+};
+
+}  // namespace hil::ui

@@ -1,0 +1,99 @@
+#pragma once
+
+#include <QMainWindow>
+#include <QString>
+#include <QStringList>
+#include <optional>
+#include <vector>
+
+#include "core/run_config.h"
+#include "ui/run_controller.h"
+
+class QLabel;
+class QDockWidget;
+class QMenu;
+
+namespace hil::ui {
+
+class ControllerPanel;
+class ParameterPanel;
+class PlotPanel;
+class RecentFiles;
+class RunPanel;
+class StatusPanel;
+class WaveEditor;
+
+// The workbench: parameters, controller, reference and run setup in docks around the live plots,
+// the status panel beside them. It drives the RT worker through a RunController (never runs the
+// plant itself), and reads, runs and saves exactly the JSON config `--batch` reads.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+  public:
+    enum class Severity { Info, Warning, Error };
+
+    // restore_layout: the window geometry and docks remembered in QSettings (off for tests and
+    // screenshots, which want the default layout).
+    explicit MainWindow(bool restore_layout = true, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Configs: a file or a built-in preset (":/presets/NAME.json"); errors in words.
+    bool open_config(const QString& path, QString* error);
+    void load(const RunConfig& config, const QString& source);
+    bool save_config_to(const QString& path, QString* error);
+    // The panels over the loaded config (not yet validated), and validated as --batch reads it.
+    RunConfig edited_config() const;
+    std::optional<RunConfig> checked_config(QStringList* errors) const;
+
+    bool start_run();
+    void pause_run();
+    void resume_run();
+    void stop_run();
+    void reset_run();
+
+    bool export_csv(const QString& path, QString* error) const;
+    bool export_plots(const QString& path, QString* error) const;  // .png or .pdf
+
+    RunController& run() { return run_; }
+    ParameterPanel* parameters() const { return parameters_; }
+    ControllerPanel* controller() const { return controller_; }
+    WaveEditor* reference() const { return reference_; }
+    RunPanel* run_panel() const { return run_panel_; }
+    PlotPanel* plots() const { return plots_; }
+    StatusPanel* status() const { return status_; }
+    QLabel* banner() const { return banner_; }
+    void show_banner(const QString& text, Severity severity);
+
+  protected:
+    void closeEvent(QCloseEvent* event) override;
+
+  private:
+    void build_docks();
+    void build_menus();
+    void connect_panels();
+    QDockWidget* dock(const QString& title, const QString& name, QWidget* content,
+                      Qt::DockWidgetArea area);
+    void post_live();
+    void on_samples(const std::vector<Sample>& batch);
+    void on_state(RunController::State state);
+    void on_ended(const app::RunSummary& summary);
+    void refresh_setup_status();
+    void open_dialog();
+    void save_dialog(bool ask);
+    void export_dialog(const QString& what);
+
+    RunController run_;
+    RunConfig base_;
+    QString config_path_;
+    ParameterPanel* parameters_;
+    ControllerPanel* controller_;
+    WaveEditor* reference_;
+    RunPanel* run_panel_;
+    PlotPanel* plots_;
+    StatusPanel* status_;
+    QLabel* banner_;
+    RecentFiles* recent_ = nullptr;
+    QMenu* recent_menu_ = nullptr;
+    bool warned_endstop_ = false;
+};
+
+}  // namespace hil::ui

@@ -1,0 +1,157 @@
+// MainWindow: menus and files — configs (open, save, recent, presets), CSV and plot exports.
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+
+#include "app/config_json.h"
+#include "ui/main_window.h"
+#include "ui/plot_panel.h"
+#include "ui/recent_files.h"
+
+namespace hil::ui {
+
+void MainWindow::build_menus() {
+    QMenu* file = menuBar()->addMenu("&File");
+    file->addAction("&Open config…", QKeySequence::Open, this, &MainWindow::open_dialog);
+    recent_menu_ = file->addMenu("Open &recent");
+    recent_ = new RecentFiles(recent_menu_, this);
+    connect(recent_, &RecentFiles::open_requested, this, [this](const QString& path) {
+        QString error;
+        if (!open_config(path, &error)) show_banner(error, Severity::Error);
+    });
+    QMenu* presets = file->addMenu("&Presets");
+    for (const QString& name : app::preset_names()) {
+        presets->addAction(name, this, [this, name] {
+            QString error;
+            if (!open_config(app::preset_path(name), &error)) show_banner(error, Severity::Error);
+        });
+    }
+    file->addAction("&Save config", QKeySequence::Save, this, [this] { save_dialog(false); });
+    file->addAction("Save config &as…", QKeySequence::SaveAs, this, [this] { save_dialog(true); });
+    file->addSeparator();
+    file->addAction("Export run &CSV…", this, [this] { export_dialog("csv"); });
+    file->addAction("Export plots as &PNG…", this, [this] { export_dialog("png"); });
+    file->addAction("Export plots as P&DF…", this, [this] { export_dialog("pdf"); });
+    file->addSeparator();
+    file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* run = menuBar()->addMenu("&Run");
+    run->addAction("&Start", QKeySequence(Qt::Key_F5), this, &MainWindow::start_run);
+    run->addAction("&Pause", QKeySequence(Qt::Key_F6), this, &MainWindow::pause_run);
+    run->addAction("&Resume", QKeySequence(Qt::Key_F7), this, &MainWindow::resume_run);
+    run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), this, &MainWindow::stop_run);
+    run->addAction("R&eset", this, &MainWindow::reset_run);
+
+    QMenu* view = menuBar()->addMenu("&View");
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+}
+
+bool MainWindow::open_config(const QString& path, QString* error) {
+    QStringList errors;
+    auto config = app::load_config(path, {}, &errors);
+    if (!config) {
+        *error = "Cannot open " + path + ":\n" + errors.join("\n");
+        return false;
+    }
+    if (config->reference.shape.kind == WaveKind::Table &&
+        QFileInfo(QString::fromStdString(config->reference.table_file)).isRelative()) {
+        // Keep the trajectory found wherever the config is saved next.
+        const QDir base = path.startsWith(":") ? QDir::current() : QFileInfo(path).absoluteDir();
+        config->reference.table_file =
+            base.absoluteFilePath(QString::fromStdString(config->reference.table_file))
+                .toStdString();
+    }
+    load(*config, path);
+    if (recent_) recent_->add(path);
+    show_banner({}, Severity::Info);
+    statusBar()->showMessage("opened " + path, 5000);
+    return true;
+}
+
+bool MainWindow::save_config_to(const QString& path, QString* error) {
+    QStringList errors;
+    if (!checked_config(&errors)) {
+        *error =
+            "Not saved, the setup has problems (--batch would refuse it):\n" + errors.join("\n");
+        return false;
+    }
+    // The panels' config itself: reading the file back gives exactly what the window runs.
+    if (!app::save_config(edited_config(), path, error)) return false;
+    config_path_ = path;
+    if (recent_) recent_->add(path);
+    statusBar()->showMessage("saved " + path, 5000);
+    return true;
+}
+
+bool MainWindow::export_csv(const QString& path, QString* error) const {
+    const QString source = run_.csv_path();
+    if (source.isEmpty() || run_.state() == RunController::State::Idle) {
+        *error = "Nothing to export yet: start a run first (every run is recorded)";
+        return false;
+    }
+    if (run_.active()) {
+        *error =
+            "The run is still going: stop it (or let it finish) first; its CSV is complete once it "
+            "has ended";
+        return false;
+    }
+    if (QFileInfo(path).absoluteFilePath() == QFileInfo(source).absoluteFilePath()) return true;
+    if (QFile::exists(path) && !QFile::remove(path)) {
+        *error = "Cannot replace " + path;
+        return false;
+    }
+    if (!QFile::copy(source, path)) {
+        *error = "Cannot write " + path;
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::export_plots(const QString& path, QString* error) const {
+    if (path.endsWith(".pdf", Qt::CaseInsensitive)) return plots_->export_pdf(path, error);
+    return plots_->export_png(path, error);
+}
+
+void MainWindow::open_dialog() {
+    const QString path =
+        QFileDialog::getOpenFileName(this, "Open config", QFileInfo(config_path_).absolutePath(),
+                                     "Run configs (*.json);;All files (*)");
+    if (path.isEmpty()) return;
+    QString error;
+    if (!open_config(path, &error)) show_banner(error, Severity::Error);
+}
+
+void MainWindow::save_dialog(bool ask) {
+    QString path = config_path_;
+    if (ask || path.isEmpty()) {
+        path = QFileDialog::getSaveFileName(this, "Save config", path.isEmpty() ? "run.json" : path,
+                                            "Run configs (*.json)");
+    }
+    if (path.isEmpty()) return;
+    QString error;
+    if (!save_config_to(path, &error)) show_banner(error, Severity::Error);
+}
+
+void MainWindow::export_dialog(const QString& what) {
+    const QString filter = what == "csv"   ? "CSV (*.csv)"
+                           : what == "pdf" ? "PDF (*.pdf)"
+                                           : "PNG (*.png)";
+    const QString path = QFileDialog::getSaveFileName(this, "Export", "run." + what, filter);
+    if (path.isEmpty()) return;
+    QString error;
+    const bool ok = what == "csv" ? export_csv(path, &error) : export_plots(path, &error);
+    if (ok) {
+        statusBar()->showMessage("exported " + path, 5000);
+    } else {
+        show_banner(error, Severity::Error);
+    }
+}
+
+}  // namespace hil::ui

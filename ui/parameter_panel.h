@@ -1,0 +1,42 @@
+#pragma once
+
+#include <QWidget>
+
+#include "core/run_config.h"
+
+class QCheckBox;
+class QLabel;
+class QTableView;
+
+namespace hil::ui {
+
+class ParameterTableModel;
+
+// The Parameters dock: the table of MODEL.md's parameters, the "controller model: same as plant"
+// switch, Table 3 defaults, and the message line where a refused cell says why.
+class ParameterPanel : public QWidget {
+    Q_OBJECT
+  public:
+    explicit ParameterPanel(QWidget* parent = nullptr);
+
+    void read(const RunConfig& config);
+    void write(RunConfig& config) const;
+
+    ParameterTableModel* model() const { return model_; }
+    QTableView* view() const { return view_; }
+    QCheckBox* same_as_plant() const { return same_as_plant_; }
+    QLabel* message() const { return message_; }
+
+  signals:
+    void changed();  // an accepted edit (the window posts it to a running loop)
+
+  private:
+    void show_message(const QString& text, bool error);
+
+    ParameterTableModel* model_;
+    QTableView* view_;
+    QCheckBox* same_as_plant_;
+    QLabel* message_;
+};
+
+}  // namespace hil::ui

@@ -1,0 +1,153 @@
+#include "ui/run_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include "ui/exact_spin_box.h"
+
+namespace hil::ui {
+
+namespace {
+
+const QStringList kBackends{"ideal", "sim", "udp"};
+const QStringList kProfiles{"sim", "usb-5817+usb-5820+usb-4704", "usb-5817+usb-5817+usb-5820",
+                            "ideal"};
+
+QPushButton* button(const QString& text, const QString& tip, QWidget* parent) {
+    auto* b = new QPushButton(text, parent);
+    b->setToolTip(tip);
+    return b;
+}
+
+}  // namespace
+
+RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
+    start_ = button("Start", "run the setup from t = 0", this);
+    pause_ = button("Pause", "hold the loop (the plant does not advance)", this);
+    resume_ = button("Resume", "continue from where it paused", this);
+    stop_ = button("Stop", "end the run now; the CSV keeps every row so far", this);
+    reset_ = button("Reset", "end any run and clear the plots: back to t = 0", this);
+    start_->setObjectName("start");
+    start_->setStyleSheet("QPushButton { font-weight: bold; }");
+    auto* buttons = new QGridLayout;
+    buttons->addWidget(start_, 0, 0);
+    buttons->addWidget(pause_, 0, 1);
+    buttons->addWidget(resume_, 0, 2);
+    buttons->addWidget(stop_, 1, 0);
+    buttons->addWidget(reset_, 1, 1);
+    state_label_ = new QLabel("Idle", this);
+    state_label_->setObjectName("run_state");
+    buttons->addWidget(state_label_, 1, 2);
+
+    setup_ = new QWidget(this);
+    auto* form = new QFormLayout(setup_);
+    form->setContentsMargins(0, 0, 0, 0);
+    duration_ = new ExactSpinBox(1.0, setup_);
+    duration_->setRange(kDurationRange.min, kDurationRange.max);
+    duration_->setDecimals(3);
+    duration_->setSuffix(" s");
+    continuous_ = new QCheckBox("continuous (until Stop)", setup_);
+    pacing_ = new QComboBox(setup_);
+    pacing_->addItems({"real time (paced, SCHED_FIFO)", "free-running (as fast as it goes)"});
+    period_ = new ExactSpinBox(1e3, setup_);
+    period_->setRange(kControlPeriodRange.min * 1e3, kControlPeriodRange.max * 1e3);
+    period_->setDecimals(3);
+    period_->setSuffix(" ms");
+    substeps_ = new QSpinBox(setup_);
+    substeps_->setRange(static_cast<int>(kSubstepRange.min), static_cast<int>(kSubstepRange.max));
+    substeps_->setKeyboardTracking(false);
+    plant_model_ = new QComboBox(setup_);
+    plant_model_->addItems({"two-chamber (6 states)", "reduced (5 states, eq. 38)"});
+    daq_backend_ = new QComboBox(setup_);
+    daq_backend_->addItems(kBackends);
+    daq_backend_->setToolTip(
+        "ideal: perfect wires; sim: card model (range, bits, noise, delay); udp: the "
+        "split HIL, run as two nodes outside the window");
+    daq_profile_ = new QComboBox(setup_);
+    daq_profile_->setEditable(true);
+    daq_profile_->addItems(kProfiles);
+    daq_profile_->setToolTip("a card or card set, e.g. usb-5817+usb-5820+usb-4704 (daq/README.md)");
+    form->addRow("Duration", duration_);
+    form->addRow("", continuous_);
+    form->addRow("Mode", pacing_);
+    form->addRow("Control period", period_);
+    form->addRow("RK4 sub-steps", substeps_);
+    form->addRow("Plant model", plant_model_);
+    form->addRow("DAQ backend", daq_backend_);
+    form->addRow("DAQ profile", daq_profile_);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addLayout(buttons);
+    layout->addWidget(setup_);
+    layout->addStretch();
+
+    connect(start_, &QPushButton::clicked, this, &RunPanel::start_requested);
+    connect(pause_, &QPushButton::clicked, this, &RunPanel::pause_requested);
+    connect(resume_, &QPushButton::clicked, this, &RunPanel::resume_requested);
+    connect(stop_, &QPushButton::clicked, this, &RunPanel::stop_requested);
+    connect(reset_, &QPushButton::clicked, this, &RunPanel::reset_requested);
+    connect(continuous_, &QCheckBox::toggled, duration_, &QWidget::setDisabled);
+    connect(continuous_, &QCheckBox::toggled, this, &RunPanel::changed);
+    connect(pacing_, &QComboBox::currentIndexChanged, this, &RunPanel::changed);
+    connect(duration_, &QDoubleSpinBox::valueChanged, this, &RunPanel::changed);
+    connect(period_, &QDoubleSpinBox::valueChanged, this, &RunPanel::changed);
+    connect(substeps_, &QSpinBox::valueChanged, this, &RunPanel::changed);
+    connect(plant_model_, &QComboBox::currentIndexChanged, this, &RunPanel::changed);
+    connect(daq_backend_, &QComboBox::currentIndexChanged, this, [this](int index) {
+        daq_profile_->setEnabled(index != 0);
+        emit changed();
+    });
+    connect(daq_profile_, &QComboBox::currentTextChanged, this, &RunPanel::changed);
+    set_state(RunController::State::Idle);
+}
+
+void RunPanel::read(const RunConfig& config) {
+    const QSignalBlocker b1(plant_model_), b2(daq_backend_), b3(daq_profile_), b4(substeps_);
+    duration_->set_si(config.duration_s);
+    period_->set_si(config.control_period_s);
+    substeps_->setValue(config.integrator.substeps);
+    plant_model_->setCurrentIndex(static_cast<int>(config.plant_model));
+    daq_backend_->setCurrentIndex(std::max<int>(
+        0, static_cast<int>(kBackends.indexOf(QString::fromStdString(config.daq.backend)))));
+    daq_profile_->setCurrentText(QString::fromStdString(config.daq.profile));
+    daq_profile_->setEnabled(daq_backend_->currentIndex() != 0);
+}
+
+void RunPanel::write(RunConfig& config) const {
+    config.duration_s = duration_->si();
+    config.t_ss_s = std::min(config.t_ss_s, config.duration_s);
+    config.control_period_s = period_->si();
+    config.integrator.substeps = substeps_->value();
+    config.plant_model = static_cast<PlantKind>(plant_model_->currentIndex());
+    config.daq.backend = daq_backend_->currentText().toStdString();
+    config.daq.profile = daq_profile_->currentText().trimmed().toStdString();
+}
+
+RunMode RunPanel::mode() const { return {pacing_->currentIndex() == 0, continuous_->isChecked()}; }
+
+void RunPanel::set_mode(RunMode mode) {
+    pacing_->setCurrentIndex(mode.paced ? 0 : 1);
+    continuous_->setChecked(mode.continuous);
+}
+
+void RunPanel::set_state(RunController::State state) {
+    using State = RunController::State;
+    const bool active = state == State::Running || state == State::Paused;
+    start_->setEnabled(!active);
+    pause_->setEnabled(state == State::Running);
+    resume_->setEnabled(state == State::Paused);
+    stop_->setEnabled(active);
+    reset_->setEnabled(state != State::Idle);
+    setup_->setEnabled(!active);
+    const char* names[] = {"Idle", "Running", "Paused", "Ended"};
+    state_label_->setText(names[static_cast<int>(state)]);
+}
+
+}  // namespace hil::ui

@@ -1,0 +1,66 @@
+#include "ui/run_session.h"
+
+#include <stdexcept>
+
+#include "app/daq_setup.h"
+
+namespace hil::ui {
+
+RunSession::RunSession(const RunConfig& config, RunMode mode, const std::string& csv_path)
+    : config_(config), mode_(mode), csv_path_(csv_path) {
+    if (config.daq.backend == "udp") {
+        throw std::invalid_argument(
+            "the udp DAQ backend is the split HIL: it runs as two processes (hilbench plant-node "
+            "and controller-node), not in the window; choose ideal or sim here");
+    }
+    rt::EngineOptions options = app::engine_options(config, mode.paced);
+    if (mode.continuous) options.periods = 0;
+    options.record = true;
+    options.live_ring_capacity = kLiveRingCapacity;
+    engine_ = std::make_unique<rt::RunEngine>(app::make_wired_setup(config), options);
+    std::string error;
+    if (!csv_.open(csv_path, &error)) throw std::runtime_error("the run's CSV: " + error);
+    engine_->start();
+    // As run_batch: the status line says whether a paced run was real-time.
+    if (mode.paced) csv_.comment("# " + engine_->rt_status().text());
+    csv_.write_header();
+    engine_->attach_recorder([this](const Sample& sample) { csv_.write(sample); });
+}
+
+RunSession::~RunSession() {
+    if (!finished_ && engine_) {
+        engine_->request_stop();
+        finish();
+    }
+}
+
+const app::RunSummary& RunSession::finish() {
+    if (finished_) return summary_;
+    finished_ = true;
+    app::RunSummary& s = summary_;
+    s.paced = mode_.paced;
+    s.engine = engine_->wait();
+    s.csv_rows = csv_.rows();
+    s.sim_time_s = static_cast<double>(s.engine.periods) * config_.control_period_s;
+    const double wall = s.engine.wall_time_s;
+    s.realtime_factor = wall > 0 ? s.sim_time_s / wall : 0.0;
+    if (s.engine.state == rt::EngineState::Failed) {
+        s.outcome = app::RunOutcome::NonFinite;
+        s.message = s.engine.failure;
+    } else if (s.engine.state == rt::EngineState::Stopped) {
+        s.outcome = app::RunOutcome::Interrupted;
+        s.message =
+            mode_.continuous ? "stopped (continuous run)" : "stopped before the end of the run";
+    }
+    std::string csv_error;
+    if (!csv_.close(&csv_error) && s.outcome == app::RunOutcome::Completed) {
+        s.outcome = app::RunOutcome::CsvFailed;
+        s.message = csv_error;
+    } else if (!s.engine.recorder.continuous && s.outcome == app::RunOutcome::Completed) {
+        s.outcome = app::RunOutcome::CsvFailed;
+        s.message = "the CSV lost rows: " + s.engine.recorder.text();
+    }
+    return s;
+}
+
+}  // namespace hil::ui

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "app/batch_run.h"
+#include "app/csv_writer.h"
+#include "core/run_config.h"
+#include "rt_worker/run_engine.h"
+
+namespace hil::ui {
+
+// How the window runs a config: paced on the RT thread or free-running; to the config's
+// duration or until stopped.
+struct RunMode {
+    bool paced = true;
+    bool continuous = false;
+};
+
+// One run as the window drives it. Wired exactly as app::run_batch wires a batch run (the
+// same engine_options, make_wired_setup, recorder thread writing the CSV with CsvWriter), so
+// a config run here and by `--batch` computes the same thing; but it does not block: the
+// caller drains the live ring on a timer and calls finish() once ended() says so.
+class RunSession {
+  public:
+    static constexpr std::size_t kLiveRingCapacity = 1 << 16;  // 65 s at 1 kHz
+
+    // Builds the engine, opens the CSV and starts the loop. Throws std::exception with a
+    // readable message when the run cannot start (card set, RT config, unwritable CSV).
+    RunSession(const RunConfig& config, RunMode mode, const std::string& csv_path);
+    ~RunSession();
+    RunSession(const RunSession&) = delete;
+    RunSession& operator=(const RunSession&) = delete;
+
+    void pause() { engine_->pause(); }
+    void resume() { engine_->resume(); }
+    void request_stop() { engine_->request_stop(); }
+    void post(const LiveSettings& settings) { engine_->post(settings); }
+
+    // The loop has ended by itself (duration reached, a failure) or after request_stop().
+    bool ended() const { return !engine_->running(); }
+    bool finished() const { return finished_; }
+
+    // Calls f(const Sample&) for every sample in the live ring now; returns how many.
+    template <class F>
+    std::size_t drain(F&& f) {
+        return engine_->live_ring()->drain(f);
+    }
+
+    // Waits for the loop (at most one period once ended or stopped), drains the recorder,
+    // closes the CSV and says how the run went, as run_batch would. Once.
+    const app::RunSummary& finish();
+    const app::RunSummary& summary() const { return summary_; }
+
+    rt::RunEngine& engine() { return *engine_; }
+    const rt::RunEngine& engine() const { return *engine_; }
+    const RunConfig& config() const { return config_; }
+    RunMode mode() const { return mode_; }
+    const std::string& csv_path() const { return csv_path_; }
+
+  private:
+    RunConfig config_;
+    RunMode mode_;
+    std::string csv_path_;
+    app::CsvWriter csv_;
+    std::unique_ptr<rt::RunEngine> engine_;
+    app::RunSummary summary_;
+    bool finished_ = false;
+};
+
+}  // namespace hil::ui

@@ -1,0 +1,50 @@
+#include "ui/screenshot.h"
+
+#include <qcustomplot.h>
+
+#include <QApplication>
+#include <QLabel>
+#include <QTimer>
+#include <cstdio>
+
+#include "ui/exact_spin_box.h"
+#include "ui/main_window.h"
+#include "ui/plot_panel.h"
+#include "ui/run_panel.h"
+
+namespace hil::ui {
+
+Screenshot::Screenshot(MainWindow& window, QString path, double run_for_s)
+    : window_(window), path_(std::move(path)), run_for_s_(run_for_s) {}
+
+void Screenshot::begin() {
+    if (run_for_s_ > 0) window_.run_panel()->duration()->set_si(run_for_s_);
+    window_.run_panel()->set_mode({true, false});  // real time, as the window starts by default
+    connect(&window_.run(), &RunController::run_ended, this, [this] {
+        QTimer::singleShot(300, this,
+                           &Screenshot::finish);  // let the last replot and the docks settle
+    });
+    if (!window_.start_run()) {
+        std::fprintf(stderr, "hilbench --screenshot: the run did not start: %s\n",
+                     qPrintable(window_.banner()->text()));
+        QTimer::singleShot(300, this, &Screenshot::finish);  // the window shows why; render that
+        return;
+    }
+    // A guard: a run that cannot end in time (e.g. a stalled machine) is rendered as it is.
+    const double duration = window_.run().session()->config().duration_s;
+    QTimer::singleShot(static_cast<int>(duration * 3000 + 20000), this, &Screenshot::finish);
+}
+
+void Screenshot::finish() {
+    if (done_) return;
+    done_ = true;
+    if (window_.run().active()) window_.stop_run();
+    window_.plots()->refresh();
+    for (QCustomPlot* plot : window_.findChildren<QCustomPlot*>())
+        plot->replot(QCustomPlot::rpImmediateRefresh);
+    const bool saved = window_.grab().save(path_, "PNG");
+    if (!saved) std::fprintf(stderr, "hilbench --screenshot: cannot write %s\n", qPrintable(path_));
+    QApplication::exit(saved ? 0 : 1);
+}
+
+}  // namespace hil::ui

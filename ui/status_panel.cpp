@@ -1,0 +1,154 @@
+#include "ui/status_panel.h"
+
+#include <QFormLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include "ui/latency_chart.h"
+#include "ui/run_controller.h"
+#include "ui/units.h"
+
+namespace hil::ui {
+
+namespace {
+
+QString us(double ns) { return QString::number(ns * kUsPerNs, 'f', ns < 1e5 ? 1 : 0); }
+
+QString metrics_text(const RunMetrics& m) {
+    return QString("rms %1°  max %2°  ss max %3°")
+        .arg(m.rms_error_deg, 0, 'g', 4)
+        .arg(m.max_error_deg, 0, 'g', 4)
+        .arg(m.ss_max_error_deg, 0, 'g', 4);
+}
+
+const char* kLabels[StatusPanel::kFieldCount] = {"State",    "Real time", "Period",    "Latency",
+                                                 "Overruns", "End stops", "Clipped u", "Plots",
+                                                 "CSV",      "Error"};
+
+}  // namespace
+
+StatusPanel::StatusPanel(QWidget* parent) : QWidget(parent), histogram_(new LatencyChart(this)) {
+    auto* form = new QFormLayout;
+    form->setContentsMargins(0, 0, 0, 0);
+    form->setVerticalSpacing(3);
+    for (int f = 0; f < kFieldCount; ++f) {
+        fields_[f] = new QLabel("—", this);
+        fields_[f]->setWordWrap(true);
+        fields_[f]->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        form->addRow(QString(kLabels[f]) + ":", fields_[f]);
+    }
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addLayout(form);
+    layout->addWidget(histogram_, 1);
+    histogram_age_.start();
+}
+
+void StatusPanel::show_setup(const RunConfig& config, RunMode mode) {
+    fields_[kState]->setText("Idle: ready to start");
+    fields_[kRealtime]->setText(mode.paced
+                                    ? "paced: SCHED_FIFO is requested when the run starts"
+                                    : "not real-time: free-running (as fast as the CPU goes)");
+    fields_[kRealtime]->setStyleSheet({});
+    fields_[kPeriod]->setText(QString("%1 ms, %2 RK4 sub-steps, %3")
+                                  .arg(config.control_period_s * 1e3, 0, 'g', 4)
+                                  .arg(config.integrator.substeps)
+                                  .arg(mode.continuous
+                                           ? QString("continuous")
+                                           : QString("%1 s").arg(config.duration_s, 0, 'g', 6)));
+    for (int f = kLatency; f < kFieldCount; ++f) fields_[f]->setText("—");
+    histogram_->clear();
+}
+
+void StatusPanel::show_common(const RunController& run, bool final) {
+    const RunSession* session = run.session();
+    if (!session) return;
+    const rt::RunEngine& engine = session->engine();
+    const RunConfig& config = session->config();
+    const bool paced = session->mode().paced;
+    const rt::RtStatus& rt = engine.rt_status();
+    if (!paced) {
+        fields_[kRealtime]->setText("not real-time: free-running (as fast as the CPU goes)");
+        fields_[kRealtime]->setStyleSheet("QLabel { color: #7a5200; }");
+    } else {
+        fields_[kRealtime]->setText(QString::fromStdString(rt.text()));
+        fields_[kRealtime]->setStyleSheet(rt.realtime ? "QLabel { color: #205020; }"
+                                                      : "QLabel { color: #a00000; }");
+    }
+    const double t = run.last_time_s();
+    const std::uint64_t periods = engine.periods_done();
+    fields_[kPeriod]->setText(QString("%1 ms, %2 RK4 sub-steps; t = %3 s, %4 periods")
+                                  .arg(config.control_period_s * 1e3, 0, 'g', 4)
+                                  .arg(config.integrator.substeps)
+                                  .arg(t, 0, 'f', 3)
+                                  .arg(periods));
+    const rt::LiveLatency::Snapshot latency = engine.live_latency().snapshot();
+    if (!paced) {
+        fields_[kLatency]->setText("— (free-running: no deadlines to be late for)");
+    } else if (latency.count) {
+        fields_[kLatency]->setText(QString("min %1 · mean %2 · p99 %3 · max %4 µs")
+                                       .arg(us(static_cast<double>(latency.min_ns)),
+                                            us(latency.mean_ns),
+                                            us(static_cast<double>(latency.percentile_ns(0.99))),
+                                            us(static_cast<double>(latency.max_ns))));
+    }
+    const std::uint64_t live_overruns = run.live_ring_overruns();
+    fields_[kOverruns]->setText(QString("missed deadlines %1 · plot ring %2 · CSV ring %3")
+                                    .arg(engine.missed_periods())
+                                    .arg(live_overruns)
+                                    .arg(engine.record_overruns()));
+    const RunMetrics m = final && run.summary() ? run.summary()->metrics() : run.live_metrics();
+    fields_[kEndstops]->setText(m.endstop_hits ? QString("%1 hit(s)").arg(m.endstop_hits)
+                                               : QString("none"));
+    fields_[kEndstops]->setStyleSheet(
+        m.endstop_hits ? "QLabel { color: #a05000; font-weight: bold; }" : "");
+    const double run_s = std::max(t + config.control_period_s, config.control_period_s);
+    fields_[kClipped]->setText(QString("%1 s (%2 %)")
+                                   .arg(m.clipped_time_s, 0, 'g', 4)
+                                   .arg(100.0 * m.clipped_time_s / run_s, 0, 'f', 1));
+    fields_[kView]->setText(
+        QString("%1 samples, %2")
+            .arg(run.samples_seen())
+            .arg(run.view_lost() ? QString("%1 lost").arg(run.view_lost()) : QString("none lost")));
+    fields_[kMetrics]->setText(metrics_text(m));
+    if (paced && (final || histogram_age_.elapsed() > 500)) {
+        histogram_->show_histogram(latency);
+        histogram_age_.restart();
+    }
+}
+
+void StatusPanel::show_live(const RunController& run) {
+    fields_[kState]->setText(run.state() == RunController::State::Paused ? "Paused" : "Running");
+    fields_[kState]->setStyleSheet({});
+    show_common(run, false);
+}
+
+void StatusPanel::show_result(const RunController& run) {
+    show_common(run, true);
+    const app::RunSummary* s = run.summary();
+    if (!s) return;
+    QString state;
+    switch (s->outcome) {
+        case app::RunOutcome::Completed:
+            state = "Finished";
+            break;
+        case app::RunOutcome::Interrupted:
+            state = "Stopped: " + QString::fromStdString(s->message);
+            break;
+        case app::RunOutcome::NonFinite:
+            state = "FAILED: " + QString::fromStdString(s->message);
+            break;
+        case app::RunOutcome::CsvFailed:
+            state = "CSV incomplete: " + QString::fromStdString(s->message);
+            break;
+    }
+    const bool bad =
+        s->outcome == app::RunOutcome::NonFinite || s->outcome == app::RunOutcome::CsvFailed;
+    fields_[kState]->setText(state + QString(" after %1 s wall (%2× real time)")
+                                         .arg(s->engine.wall_time_s, 0, 'g', 3)
+                                         .arg(s->realtime_factor, 0, 'g', 3));
+    fields_[kState]->setStyleSheet(bad ? "QLabel { color: #a00000; font-weight: bold; }" : "");
+    fields_[kCsv]->setText(QString::fromStdString(s->engine.recorder.text()));
+}
+
+}  // namespace hil::ui

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QWidget>
+
+#include "app/batch_run.h"
+#include "core/run_config.h"
+#include "ui/run_session.h"
+
+class QLabel;
+
+namespace hil::ui {
+
+class LatencyChart;
+class RunController;
+
+// The Status dock: real-time or not (and why), period, wake-up latency min/mean/p99/max,
+// overruns (missed deadlines, ring overruns), end-stop hits, clipped time, what the plots and
+// the CSV received, the run's metrics, and a latency histogram. Live while a run goes on (read
+// from the engine's live counters, never from the RT thread's unsynchronised statistics).
+class StatusPanel : public QWidget {
+    Q_OBJECT
+  public:
+    enum Field {
+        kState,
+        kRealtime,
+        kPeriod,
+        kLatency,
+        kOverruns,
+        kEndstops,
+        kClipped,
+        kView,
+        kCsv,
+        kMetrics,
+        kFieldCount
+    };
+
+    explicit StatusPanel(QWidget* parent = nullptr);
+
+    void show_setup(const RunConfig& config, RunMode mode);  // before a run
+    void show_live(const RunController& run);                // each tick while running
+    void show_result(const RunController& run);              // once it ended
+
+    QLabel* field(Field f) const { return fields_[f]; }
+    LatencyChart* histogram() const { return histogram_; }
+
+  private:
+    void show_common(const RunController& run, bool final);
+
+    QLabel* fields_[kFieldCount];
+    LatencyChart* histogram_;
+    QElapsedTimer histogram_age_;
+};
+
+}  // namespace hil::ui

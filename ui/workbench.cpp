@@ -1,0 +1,128 @@
+#include "ui/workbench.h"
+
+#include <QApplication>
+#include <QStringList>
+#include <QTimer>
+#include <cstdio>
+#include <cstring>
+
+#include "ui/gui_bench.h"
+#include "ui/main_window.h"
+#include "ui/screenshot.h"
+
+namespace hil::ui {
+
+namespace {
+
+struct Options {
+    QString config;
+    QString screenshot;
+    double run_for_s = 0.0;
+    bool bench = false;
+    GuiBenchOptions bench_options;
+};
+
+void usage_error(const QString& line) {
+    std::fprintf(stderr, "hilbench: %s\n", qPrintable(line));
+    std::fprintf(
+        stderr,
+        "usage: hilbench [--config CONFIG.json]\n"
+        "       hilbench --screenshot FILE.png [--config CONFIG.json] [--run-for SECONDS]\n"
+        "       hilbench gui-bench [--seconds N] [--headless-seconds M] [--config CONFIG.json]\n");
+}
+
+bool parse(const QStringList& args, Options& o) {
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& arg = args[i];
+        auto value = [&](QString* out) {
+            if (i + 1 >= args.size()) {
+                usage_error(arg + " needs a value");
+                return false;
+            }
+            *out = args[++i];
+            return true;
+        };
+        auto number = [&](double* out, double min) {
+            QString text;
+            if (!value(&text)) return false;
+            bool ok = false;
+            *out = text.toDouble(&ok);
+            if (!ok || !(*out >= min) || *out > 86400) {
+                usage_error(QString("%1 %2: expected a number of seconds in [%3, 86400]")
+                                .arg(arg, text)
+                                .arg(min));
+                return false;
+            }
+            return true;
+        };
+        if (arg == "gui-bench" && i == 0) {
+            o.bench = true;
+        } else if (arg == "--config") {
+            if (!value(&o.config)) return false;
+        } else if (arg == "--screenshot" && !o.bench) {
+            if (!value(&o.screenshot)) return false;
+        } else if (arg == "--run-for" && !o.bench) {
+            if (!number(&o.run_for_s, 0.001)) return false;
+        } else if (arg == "--seconds" && o.bench) {
+            if (!number(&o.bench_options.seconds, 5)) return false;
+        } else if (arg == "--headless-seconds" && o.bench) {
+            if (!number(&o.bench_options.headless_seconds, 1)) return false;
+        } else {
+            usage_error("unknown option " + arg);
+            return false;
+        }
+    }
+    if (o.run_for_s > 0 && o.screenshot.isEmpty()) {
+        usage_error("--run-for goes with --screenshot");
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+bool is_workbench_command(int argc, char** argv) {
+    if (argc < 2) return true;
+    for (const char* gui : {"--config", "--screenshot", "--run-for", "gui-bench"}) {
+        if (std::strcmp(argv[1], gui) == 0) return true;
+    }
+    return false;
+}
+
+int run_workbench(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
+        usage_error(
+            "no display for the window: set DISPLAY, run under xvfb-run, or set "
+            "QT_QPA_PLATFORM=offscreen "
+            "(hilbench --help lists the commands that need no display)");
+        return 2;
+    }
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("hilbench");
+    QApplication::setApplicationName("workbench");
+    QApplication::setStyle("Fusion");
+    Options options;
+    if (!parse(QApplication::arguments().mid(1), options)) return 2;
+
+    const bool scripted = !options.screenshot.isEmpty() || options.bench;
+    MainWindow window(!scripted);
+    if (!options.config.isEmpty()) {
+        QString error;
+        if (!window.open_config(options.config, &error)) {
+            std::fprintf(stderr, "hilbench: %s\n", qPrintable(error));
+            return 2;
+        }
+    }
+    if (scripted) window.resize(1600, 1000);
+    window.show();
+    if (options.bench) return run_gui_bench(window, options.bench_options);
+    if (!options.screenshot.isEmpty()) {
+        Screenshot shot(window, options.screenshot, options.run_for_s);
+        QTimer::singleShot(200, &shot, &Screenshot::begin);
+        return QApplication::exec();
+    }
+    return QApplication::exec();
+}
+
+}  // namespace hil::ui
