@@ -1,10 +1,12 @@
 # hil_daq: DAQ channels, card profiles, the sensor/command wiring, the simulated DAQ backend and
 # the UDP link of the split HIL setup. C++ standard library and POSIX sockets only (no Qt).
 add_library(hil_daq STATIC
+  card_front_end.cpp
   card_profile.cpp
   channel.cpp
   channel_map.cpp
   gaussian_noise.cpp
+  sensor_frame.cpp
   signal_path_factory.cpp
   sim_signal_path.cpp
   udp_datagram.cpp

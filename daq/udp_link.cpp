@@ -1,6 +1,7 @@
 #include "daq/udp_link.h"
 
 #include <arpa/inet.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -101,6 +102,15 @@ std::size_t UdpLink::poll() noexcept {
         handle(std::span<const std::uint8_t>(rx_.data(), static_cast<std::size_t>(n)));
     }
     return static_cast<std::size_t>(accepted_.value() - accepted_before);
+}
+
+bool UdpLink::wait_readable(std::chrono::nanoseconds timeout) const noexcept {
+    const long long ns = timeout.count() > 0 ? timeout.count() : 0;
+    const timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+    pollfd pfd{};
+    pfd.fd = fd_;
+    pfd.events = POLLIN;
+    return ::ppoll(&pfd, 1, &ts, nullptr) == 1 && (pfd.revents & POLLIN) != 0;
 }
 
 void UdpLink::handle(std::span<const std::uint8_t> datagram) noexcept {

@@ -2,6 +2,7 @@
 
 #include <netinet/in.h>
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -68,6 +69,11 @@ class UdpLink {
     // Reads every datagram waiting (at most max_datagrams_per_poll) and keeps the newest
     // valid one. Returns how many were accepted (0: nothing new this period).
     std::size_t poll() noexcept;
+
+    // Blocks until a datagram is waiting to be read or `timeout` has passed (ppoll(2)): a node
+    // waiting for its peer's datagram. False on timeout, on a signal (EINTR) and on error.
+    // Reads nothing; never allocates.
+    bool wait_readable(std::chrono::nanoseconds timeout) const noexcept;
 
     bool has_newest() const noexcept { return has_newest_; }
     std::uint64_t newest_sequence() const noexcept { return newest_sequence_; }
