@@ -18,3 +18,17 @@ cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH hil_repo_root)  # for "core/
 target_include_directories(hil_rt_worker PUBLIC ${hil_repo_root})
 target_link_libraries(hil_rt_worker PUBLIC hil::core Boost::headers Threads::Threads)
 target_compile_features(hil_rt_worker PUBLIC cxx_std_20)
+
+# hil::nodes — the split HIL of the paper's Figure 6: the plant node and the controller node, each
+# one half of the loop (core's PlantStage / ControlStage) on its own PeriodicThread, exchanging DAQ
+# channel volts over UDP (daq/). No Qt.
+add_library(hil_nodes STATIC
+  command_watchdog.cpp
+  controller_node.cpp
+  phased_start.cpp
+  plant_node.cpp
+  tick_phase.cpp
+)
+add_library(hil::nodes ALIAS hil_nodes)
+target_link_libraries(hil_nodes PUBLIC hil::rt_worker hil::core hil::daq)
+target_compile_features(hil_nodes PUBLIC cxx_std_20)

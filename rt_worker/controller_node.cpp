@@ -1,0 +1,172 @@
+#include "rt_worker/controller_node.h"
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <span>
+#include <utility>
+
+#include "core/format.h"
+#include "daq/sensor_frame.h"
+#include "rt_worker/monotonic_clock.h"
+#include "rt_worker/phased_start.h"
+#include "rt_worker/tick_phase.h"
+
+namespace hil::rt {
+
+namespace {
+
+daq::UdpLinkConfig sensor_link_config(const std::string& address, std::uint16_t port,
+                                      std::size_t channels) {
+    daq::UdpLinkConfig c = node_link(address, port, 0, channels);
+    c.max_datagrams_per_poll = 1;  // step() polls frame by frame
+    return c;
+}
+
+// While it lives, the calling thread runs SCHED_FIFO (if the process may), so that timing the
+// plant's frames is not biased by an ordinary thread's wake-up delay. Restores the policy.
+class ScopedFifo {
+  public:
+    explicit ScopedFifo(int priority) {
+        pthread_getschedparam(pthread_self(), &policy_, &param_);
+        sched_param fifo{};
+        fifo.sched_priority = priority;
+        changed_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &fifo) == 0;
+    }
+    ~ScopedFifo() {
+        if (changed_) pthread_setschedparam(pthread_self(), policy_, &param_);
+    }
+    ScopedFifo(const ScopedFifo&) = delete;
+    ScopedFifo& operator=(const ScopedFifo&) = delete;
+
+  private:
+    int policy_ = SCHED_OTHER;
+    sched_param param_{};
+    bool changed_ = false;
+};
+
+}  // namespace
+
+ControllerNode::ControllerNode(ControllerNodeSetup setup)
+    : control_(std::move(setup.simulation.controller), setup.simulation.reference,
+               std::move(setup.simulation.reference_table),
+               setup.simulation.plant_parameters.i_max),
+      map_(setup.cards, setup.wiring),
+      sensor_link_(sensor_link_config(setup.address, setup.sensor_port, map_.ai_count())),
+      command_link_(node_link(setup.address, 0, setup.command_port, kCommandValues)),
+      metrics_(setup.simulation.period_s, setup.t_ss_s),
+      period_s_(setup.simulation.period_s),
+      periods_(setup.periods),
+      silence_periods_(setup.silence_periods == 0 ? 1 : setup.silence_periods) {}
+
+bool ControllerNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
+    stop_ = stop;
+    start_ns_ = monotonic_now_ns();
+    // Not real time: this thread blocks until the plant's first frames are here, and learns
+    // from them where the plant's ticks are.
+    ArrivalPhase arrivals(rt.period_ns);
+    ScopedFifo timing(rt.priority);
+    while (arrivals.count() < kAlignFrames) {
+        if (stop && stop->load(std::memory_order_relaxed)) {
+            report_.end = NodeEnd::stopped;
+            return false;
+        }
+        if (!sensor_link_.wait_readable(kWaitSlice)) continue;
+        const std::int64_t arrival_ns = monotonic_now_ns();
+        if (sensor_link_.poll() > 0) arrivals.add(arrival_ns);
+    }
+    answer_pending_ = true;  // the newest of those frames; the older ones go unanswered
+    report_.first_sequence = static_cast<std::int64_t>(sensor_link_.newest_sequence());
+    const PhasedStartResult started = start_in_phase(
+        thread_, rt, [this](std::uint64_t) { return step(); }, arrivals.earliest_ns(),
+        rt.period_ns * kPhasePercent / 100, rt.period_ns / 8);
+    status_ = started.status;
+    report_.phase_ns = started.phase_ns;
+    report_.start_attempts = started.attempts;
+    return true;
+}
+
+std::uint64_t ControllerNode::datagrams_read() const noexcept {
+    const daq::UdpLinkCounters c = sensor_link_.counters();
+    return c.received + c.malformed + c.receive_errors;
+}
+
+bool ControllerNode::answer(std::uint64_t sequence) noexcept {
+    if (heard_) report_.frames_skipped += sequence - last_sequence_ - 1;
+    heard_ = true;
+    last_sequence_ = sequence;
+    const double t = static_cast<double>(sequence) * period_s_;  // the plant's time of the sample
+    const Measurement seen = daq::decode_sensor_frame(map_, sensor_link_.newest());
+    const ControlOutput out = control_.compute(seen, t);
+    if (!out.finite) {
+        report_.end = NodeEnd::failed;
+        return false;
+    }
+    const double volts = daq::command_to_volts(map_, out.u_a);
+    command_link_.send(sequence, std::span<const double>(&volts, 1));
+    ++report_.answered;
+    fill_sample(sample_, sequence, t, seen, out);
+    metrics_.add(sample_);
+    return true;
+}
+
+bool ControllerNode::step() noexcept {
+    if (stop_ && stop_->load(std::memory_order_relaxed)) {
+        report_.end = NodeEnd::stopped;
+        return false;
+    }
+    ++own_periods_;
+    // Every frame waiting, oldest first (the link reads one datagram per poll), so that the
+    // controller's backward differences see one sample per T even after this thread was late.
+    std::uint64_t answered = 0;
+    if (answer_pending_) {  // the frame start() waited for
+        answer_pending_ = false;
+        if (!answer(sensor_link_.newest_sequence())) return false;
+        ++answered;
+    }
+    for (std::size_t i = 0; i < kMaxDatagramsPerPeriod; ++i) {
+        const std::uint64_t read_before = datagrams_read();
+        if (sensor_link_.poll() > 0) {
+            if (!answer(sensor_link_.newest_sequence())) return false;
+            ++answered;
+        } else if (datagrams_read() == read_before) {
+            break;  // nothing more waiting
+        }
+    }
+    if (answered == 0) {
+        if (!heard_) return true;  // waiting for the plant node
+        ++report_.idle_periods;
+        if (++silent_ >= silence_periods_) {
+            report_.end = NodeEnd::peer_silent;
+            return false;
+        }
+        return true;
+    }
+    silent_ = 0;
+    if (answered > 1) report_.caught_up += answered - 1;
+    if (periods_ != 0 && last_sequence_ + 1 >= periods_) {
+        report_.end = NodeEnd::duration;
+        return false;
+    }
+    return true;
+}
+
+ControllerNodeReport ControllerNode::wait() {
+    thread_.join();
+    ControllerNodeReport r = report_;
+    r.wall_time_s = static_cast<double>(monotonic_now_ns() - start_ns_) * 1e-9;
+    if (r.end == NodeEnd::failed) {
+        r.failure = format("the controller's command u became non-finite at t = %s s",
+                           shortest(static_cast<double>(last_sequence_) * period_s_).c_str());
+    }
+    r.metrics = metrics_.result();
+    r.periods = own_periods_;
+    r.last_sequence = heard_ ? static_cast<std::int64_t>(last_sequence_) : -1;
+    r.rt = status_;
+    r.timing = thread_.summary();
+    r.sensor_link = sensor_link_.counters();
+    r.command_link = command_link_.counters();
+    return r;
+}
+
+}  // namespace hil::rt

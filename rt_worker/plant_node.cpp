@@ -1,0 +1,176 @@
+#include "rt_worker/plant_node.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <utility>
+
+#include "core/format.h"
+#include "daq/sensor_frame.h"
+#include "rt_worker/monotonic_clock.h"
+
+namespace hil::rt {
+
+namespace {
+
+std::unique_ptr<Waveform> reference_of(SimulationSetup& s) {
+    if (s.reference.kind == WaveKind::Table && s.reference_table)
+        return std::move(s.reference_table);
+    return make_waveform(s.reference);  // a Table shape without samples holds θ_d = 0
+}
+
+double seconds(std::int64_t period, double period_s) {
+    return period < 0 ? -1.0 : static_cast<double>(period) * period_s;
+}
+
+}  // namespace
+
+PlantNode::PlantNode(PlantNodeSetup setup)
+    : plant_(setup.simulation.plant_kind, setup.simulation.plant_parameters,
+             setup.simulation.integrator),
+      reference_(reference_of(setup.simulation)),
+      cards_(setup.cards, setup.card_options),
+      sensor_link_(node_link(setup.address, 0, setup.sensor_port, cards_.channels().ai_count())),
+      command_link_(node_link(setup.address, setup.command_port, 0, kCommandValues)),
+      watchdog_(setup.watchdog_periods),
+      metrics_(setup.simulation.period_s, setup.t_ss_s),
+      ring_(setup.ring_capacity),
+      period_s_(setup.simulation.period_s),
+      periods_(setup.periods),
+      record_(setup.record),
+      command_wait_ns_(static_cast<std::int64_t>(setup.command_wait_fraction * period_s_ * 1e9)),
+      round_trip_(kRoundTripCapUs) {
+    report_.watchdog_periods = watchdog_.timeout_periods();
+}
+
+void PlantNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
+    stop_ = stop;
+    start_ns_ = monotonic_now_ns();
+    const std::int64_t period_ns = rt.period_ns;
+    thread_.start(rt, [this, period_ns](std::uint64_t k) {
+        // The scheduled tick (not the wake-up): lateness eats into the wait, not the next period.
+        return step_at(thread_.first_deadline_ns() + static_cast<std::int64_t>(k) * period_ns);
+    });
+}
+
+bool PlantNode::receive_command(std::uint64_t period) noexcept {
+    if (command_link_.poll() == 0) return false;
+    const std::uint64_t sequence = command_link_.newest_sequence();
+    if (sequence > period) {  // answers sensors not sent yet: not from our controller
+        ++report_.implausible_commands;
+        return false;
+    }
+    held_volts_ = command_link_.newest()[0];
+    newest_command_ = sequence;
+    return true;
+}
+
+bool PlantNode::wait_for_command(std::uint64_t period, std::int64_t tick_ns) noexcept {
+    const std::int64_t deadline_ns = tick_ns + command_wait_ns_;
+    bool arrived = false;
+    for (std::int64_t now_ns = monotonic_now_ns(); now_ns < deadline_ns;
+         now_ns = monotonic_now_ns()) {
+        if (!command_link_.wait_readable(std::chrono::nanoseconds(deadline_ns - now_ns))) continue;
+        if (receive_command(period)) {
+            arrived = true;
+            if (newest_command_ == period) {
+                round_trip_.record(monotonic_now_ns() - tick_ns);
+                break;
+            }
+        }
+    }
+    return arrived;
+}
+
+bool PlantNode::step() noexcept { return step_at(monotonic_now_ns()); }
+
+bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
+    if (stop_ && stop_->load(std::memory_order_relaxed)) {
+        report_.end = NodeEnd::stopped;
+        return false;
+    }
+    const std::uint64_t k = period_;
+    const double t = static_cast<double>(k) * period_s_;
+
+    // Sense: the true outputs through the AI converters, out to the controller node.
+    const Measurement truth = plant_.measure();
+    const daq::SensorFrame frame = cards_.digitize_sensors(truth);
+    sensor_link_.send(k, frame.values());
+
+    // Command in: the answer to this very frame, as in the one-process loop. While commands
+    // flow, wait for it (up to command_wait after the tick); late or lost, the newest one
+    // received so far is held.
+    bool arrived = receive_command(k);
+    if (watchdog_.state() == CommandWatchdog::State::live && newest_command_ != k) {
+        arrived = wait_for_command(k, tick_ns) || arrived;
+    }
+    if (watchdog_.state() != CommandWatchdog::State::waiting || arrived) {
+        const std::uint64_t age = k - newest_command_;
+        ++report_.command_age_periods[age < 3 ? age : 3];
+    }
+    const bool live = watchdog_.update(k, arrived);
+    const double valve_volts = cards_.convert_command(held_volts_);  // every period: keeps delays
+    const daq::AnalogChannel& ao = cards_.channels().ao();
+    const double u_a = live ? daq::command_from_volts(cards_.channels(), valve_volts) : 0.0;
+
+    // The row for t_k: the true state, θ_d(t_k), the u the valve gets over [t_k, t_k + T).
+    const WaveSample wave = reference_->at(t);
+    ControlOutput applied;
+    applied.reference = {wave.value, wave.first_derivative, wave.second_derivative};
+    applied.u_a = u_a;
+    applied.clipped =
+        live && (valve_volts <= ao.config().v_min || valve_volts >= ao.config().v_max);
+    applied.errors.fill(std::numeric_limits<double>::quiet_NaN());  // the controller's own
+    fill_sample(sample_, k, t, truth, applied);
+
+    const StepStatus status = plant_.advance(u_a, period_s_, sample_.endstop_hit);
+    metrics_.add(sample_);
+    if (record_) ring_.push(sample_);
+    period_ = k + 1;
+    periods_done_.store(period_, std::memory_order_relaxed);
+    if (status != StepStatus::Ok) {
+        report_.end = NodeEnd::failed;
+        return false;
+    }
+    if (periods_ != 0 && period_ >= periods_) {
+        report_.end = NodeEnd::duration;
+        return false;
+    }
+    return true;
+}
+
+PlantNodeReport PlantNode::wait() {
+    thread_.join();
+    PlantNodeReport r = report_;
+    r.wall_time_s = static_cast<double>(monotonic_now_ns() - start_ns_) * 1e-9;
+    if (r.end == NodeEnd::failed) {
+        const char* variable = plant_.failed_variable();
+        r.failure = format("state %s became non-finite at t = %s s", variable ? variable : "?",
+                           shortest(static_cast<double>(period_) * period_s_).c_str());
+    }
+    r.metrics = metrics_.result();
+    r.periods = period_;
+    r.rt = thread_.status();
+    r.timing = thread_.summary();
+    r.sensor_link = sensor_link_.counters();
+    r.command_link = command_link_.counters();
+    r.watchdog_trips = watchdog_.trips();
+    r.watchdog_resumes = watchdog_.resumes();
+    r.tripped_periods = watchdog_.tripped_periods();
+    r.waiting_periods = watchdog_.waiting_periods();
+    r.longest_silence_periods = watchdog_.longest_silence_periods();
+    r.tripped_at_end = watchdog_.state() == CommandWatchdog::State::tripped;
+    r.first_command_t_s = seconds(watchdog_.first_command_period(), period_s_);
+    r.first_trip_t_s = seconds(watchdog_.first_trip_period(), period_s_);
+    r.last_trip_t_s = seconds(watchdog_.last_trip_period(), period_s_);
+    r.last_resume_t_s = seconds(watchdog_.last_resume_period(), period_s_);
+    r.round_trip = round_trip_.summary();
+    r.ai_clipped = cards_.ai_clipped();
+    r.ao_clipped = cards_.ao_clipped();
+    r.ring_overruns = ring_.overruns();
+    return r;
+}
+
+}  // namespace hil::rt
