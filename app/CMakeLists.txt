@@ -16,8 +16,11 @@ add_library(hil_app STATIC
   bench_command.cpp
   timer_test_command.cpp
   timer_test_load.cpp
+  node_summary.cpp
+  node_commands.cpp
 )
 add_library(hil::app ALIAS hil_app)
+target_link_libraries(hil_app PUBLIC hil::nodes)  # plant-node, controller-node
 target_link_libraries(hil_app PUBLIC hil::core hil::daq hil::rt_worker Qt6::Core)
 # The presets are compiled in (":/presets/NAME.json"), so the binary runs from anywhere.
 # qt_add_resources on a static library makes an object library that every consumer links.

@@ -4,7 +4,7 @@
 
 namespace hil::app {
 
-std::unique_ptr<SignalPath> make_daq_path(const RunConfig& config) {
+daq::SimOptions card_options(const RunConfig& config) {
     const DaqConfig& d = config.daq;
     daq::SimOptions options;
     options.wiring.k_v_m_per_a = config.plant.k_v;
@@ -18,7 +18,12 @@ std::unique_ptr<SignalPath> make_daq_path(const RunConfig& config) {
     options.ai_delay_periods = static_cast<std::size_t>(d.ai_delay_periods);
     options.ao_delay_periods = static_cast<std::size_t>(d.ao_delay_periods);
     options.seed = d.seed;
-    return daq::make_signal_path(d.backend == "udp" ? "sim" : d.backend, d.profile, options);
+    return options;
+}
+
+std::unique_ptr<SignalPath> make_daq_path(const RunConfig& config) {
+    const DaqConfig& d = config.daq;
+    return daq::make_signal_path(d.backend == "udp" ? "sim" : d.backend, d.profile, card_options(config));
 }
 
 SimulationSetup make_wired_setup(const RunConfig& config) {

@@ -4,8 +4,13 @@
 
 #include "core/run_config.h"
 #include "core/signal_path.h"
+#include "daq/card_front_end.h"
 
 namespace hil::app {
+
+// The card model's options of a config: the wiring scales from the plant's parameters (k_v,
+// i_max, ω_v, α; load wiring for the reduced model), noise, delays and seed.
+daq::SimOptions card_options(const RunConfig& config);
 
 // The in-process DAQ path of a validated config ("ideal" or "sim"; a "udp" config runs as two
 // nodes instead). Throws std::invalid_argument if the card set cannot carry the wiring.

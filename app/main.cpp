@@ -24,6 +24,9 @@ void print_usage() {
         "  hilbench timer-test [--period 1ms] [--wave square|sine] [--load none|model] [--duration S]\n"
         "      [--priority P] [--cpu C] [--no-lock] [--json]   the paper's real-time test (Tables 1-2)\n"
         "  hilbench presets    list the built-in presets (usable as :/presets/NAME.json)\n"
+        "  hilbench plant-node CONFIG [--set k=v]... [--duration S] [--csv OUT.csv]\n"
+        "  hilbench controller-node CONFIG [--set k=v]... [--duration S]\n"
+        "      the split HIL over UDP (daq.backend \"udp\"): each half of the loop in its own process\n"
         "exit status: 0 ok, 1 failure, 2 bad input, 3 the run turned non-finite\n");
 }
 
@@ -47,6 +50,8 @@ int main(int argc, char** argv) {
     if (command == "paper") return paper_command(args);
     if (command == "bench") return bench_command(args);
     if (command == "timer-test") return timer_test_command(args);
+    if (command == "plant-node") return plant_node_command(args);
+    if (command == "controller-node") return controller_node_command(args);
     if (command == "presets") {
         for (const QString& name : preset_names()) std::printf(":/presets/%s.json\n", qPrintable(name));
         return kExitOk;

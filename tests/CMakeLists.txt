@@ -33,3 +33,6 @@ add_subdirectory(rt_worker)
 
 # The workbench window's suites (ui_*), offscreen through the real widgets.
 add_subdirectory(ui)
+
+# The split HIL nodes' suites (node_*).
+add_subdirectory(node)

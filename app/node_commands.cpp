@@ -1,0 +1,261 @@
+// hilbench plant-node / controller-node: the split HIL of the paper's Figure 6 over UDP.
+#include <QFileInfo>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <optional>
+
+#include "batch_run.h"
+#include "commands.h"
+#include "config_json.h"
+#include "core/format.h"
+#include "csv_writer.h"
+#include "daq/card_profile.h"
+#include "daq_setup.h"
+#include "node_summary.h"
+#include "rt_worker/controller_node.h"
+#include "rt_worker/plant_node.h"
+#include "rt_worker/recorder.h"
+#include "stop_signals.h"
+
+namespace hil::app {
+
+namespace {
+
+constexpr double kPlantSilenceS = 2.0;
+
+struct NodeArgs {
+    QString config_path;
+    QStringList sets;
+    QString csv_path;
+};
+
+void error_line(const char* command, const QString& line) {
+    std::fprintf(stderr, "hilbench %s: %s\n", command, qPrintable(line));
+}
+
+// CONFIG [--set k=v]... [--duration S] [--csv OUT] (--csv only where allowed).
+std::optional<NodeArgs> parse_args(const QStringList& args, const char* command, bool csv_allowed) {
+    NodeArgs out;
+    const QString allowed =
+        csv_allowed ? "--set key=value, --duration S, --csv FILE" : "--set key=value, --duration S";
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& arg = args[i];
+        QString option = arg, value;
+        const bool takes_value =
+            arg == "--set" || arg == "--duration" || (csv_allowed && arg == "--csv");
+        if (takes_value) {
+            if (i + 1 >= args.size()) {
+                error_line(command, arg + " needs a value");
+                return std::nullopt;
+            }
+            value = args[++i];
+        } else if (arg.startsWith("--") && arg.contains('=')) {
+            option = arg.section('=', 0, 0);
+            value = arg.section('=', 1);
+        }
+        if (option == "--set") {
+            out.sets.append(value);
+        } else if (option == "--duration") {
+            out.sets.append("simulation.duration_s=" + value);  // validated with the config
+        } else if (csv_allowed && option == "--csv") {
+            out.csv_path = value;
+        } else if (arg.startsWith("-")) {
+            error_line(command, "unknown option " + arg + " (allowed: " + allowed + ")");
+            return std::nullopt;
+        } else if (out.config_path.isEmpty()) {
+            out.config_path = arg;
+        } else {
+            error_line(command,
+                       "only one CONFIG file may be given; got " + out.config_path + " and " + arg);
+            return std::nullopt;
+        }
+    }
+    if (out.config_path.isEmpty()) {
+        error_line(command,
+                   "needs a CONFIG whose daq.backend is \"udp\", e.g. "
+                   ":/presets/paper_backstepping_2_udp.json");
+        return std::nullopt;
+    }
+    return out;
+}
+
+// The validated config of a node, or nullopt after saying why (bad input).
+std::optional<RunConfig> node_config(const NodeArgs& args, const char* command) {
+    QStringList errors;
+    auto config = load_config(args.config_path, args.sets, &errors);
+    if (!config) {
+        for (const QString& line : errors) error_line(command, line);
+        return std::nullopt;
+    }
+    if (config->daq.backend != "udp") {
+        error_line(
+            command,
+            args.config_path + ": daq.backend is \"" + QString::fromStdString(config->daq.backend) +
+                "\"; the split HIL nodes need daq.backend \"udp\" (e.g. --set daq.backend=udp)");
+        return std::nullopt;
+    }
+    return config;
+}
+
+void say_started(const char* command, const rt::RtStatus& status, const QString& what) {
+    error_line(command, what + "; " + QString::fromStdString(status.text()));
+}
+
+void print_line(const std::string& json) {
+    std::printf("%s\n", json.c_str());
+    std::fflush(stdout);
+}
+
+int run_plant(const RunConfig& config, const QString& csv_path) {
+    const char* command = "plant-node";
+    rt::PlantNodeSetup setup;
+    setup.simulation = make_setup(config);
+    setup.cards = daq::parse_card_set(config.daq.profile);
+    setup.card_options = card_options(config);
+    setup.address = config.daq.address;
+    setup.command_port = static_cast<std::uint16_t>(config.daq.plant_port);
+    setup.sensor_port = static_cast<std::uint16_t>(config.daq.controller_port);
+    setup.periods = period_count(config);
+    setup.watchdog_periods = static_cast<std::uint64_t>(config.daq.watchdog_periods);
+    setup.t_ss_s = config.t_ss_s;
+    setup.record = !csv_path.isEmpty();
+    setup.ring_capacity = 1 << 16;
+
+    CsvWriter csv;
+    std::string csv_error;
+    if (setup.record && !csv.open(csv_path.toStdString(), &csv_error)) {
+        error_line(command, "--csv " + QString::fromStdString(csv_error));
+        return kExitBadInput;
+    }
+    rt::PlantNode node(std::move(setup));
+    install_stop_signals();
+    node.start(engine_options(config, true).rt, &stop_signal_received());
+    say_started(command, node.rt_status(),
+                QString("listening for u on %1:%2, sending the sensors to port %3")
+                    .arg(QString::fromStdString(config.daq.address))
+                    .arg(config.daq.plant_port)
+                    .arg(config.daq.controller_port));
+    std::unique_ptr<rt::Recorder> recorder;
+    if (csv.is_open()) {
+        csv.comment("# plant node of a split HIL run; " + node.rt_status().text());
+        csv.write_header();
+        recorder =
+            std::make_unique<rt::Recorder>(node.ring(), [&csv](const Sample& s) { csv.write(s); });
+        recorder->start();
+    }
+    const rt::PlantNodeReport report = node.wait();
+    std::optional<rt::RecorderReport> recorded;
+    std::string message = report.failure;
+    bool csv_ok = true;
+    if (recorder) {
+        recorded = recorder->stop();
+        csv_ok = csv.close(&csv_error) && recorded->continuous;
+        if (!csv_ok && message.empty()) {
+            message = csv_error.empty() ? "the CSV lost rows: " + recorded->text() : csv_error;
+        }
+    }
+    print_line(
+        plant_node_json(config, report, recorded ? &*recorded : nullptr, csv.rows(), message));
+    if (report.watchdog_trips > 0) {
+        error_line(command, QString("the watchdog tripped %1 time(s) (first at t = %2 s): no "
+                                    "command for %3 periods, u held at 0")
+                                .arg(report.watchdog_trips)
+                                .arg(report.first_trip_t_s)
+                                .arg(report.watchdog_periods));
+    }
+    if (report.end == rt::NodeEnd::failed) {
+        error_line(command, QString::fromStdString(report.failure));
+        return kExitNonFinite;
+    }
+    if (!csv_ok) {
+        error_line(command, QString::fromStdString(message));
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+int run_controller(const RunConfig& config) {
+    const char* command = "controller-node";
+    rt::ControllerNodeSetup setup;
+    setup.simulation = make_setup(config);
+    setup.cards = daq::parse_card_set(config.daq.profile);
+    setup.wiring = card_options(config).wiring;
+    setup.address = config.daq.address;
+    setup.sensor_port = static_cast<std::uint16_t>(config.daq.controller_port);
+    setup.command_port = static_cast<std::uint16_t>(config.daq.plant_port);
+    setup.periods = period_count(config);
+    // The plant node is taken for gone after kPlantSilenceS without a frame (or the watchdog's
+    // periods, if longer): long enough that a stalled plant (a VM preempted for 100 ms, say)
+    // is not abandoned.
+    setup.silence_periods = std::max<std::uint64_t>(
+        static_cast<std::uint64_t>(config.daq.watchdog_periods),
+        static_cast<std::uint64_t>(std::llround(kPlantSilenceS / config.control_period_s)));
+    setup.t_ss_s = config.t_ss_s;
+
+    rt::ControllerNode node(std::move(setup));
+    install_stop_signals();
+    error_line(command, QString("waiting for the plant node's sensors on %1:%2; u goes to port %3")
+                            .arg(QString::fromStdString(config.daq.address))
+                            .arg(config.daq.controller_port)
+                            .arg(config.daq.plant_port));
+    if (node.start(engine_options(config, true).rt, &stop_signal_received())) {
+        error_line(command,
+                   "the plant node is there; " + QString::fromStdString(node.rt_status().text()));
+    }
+    const rt::ControllerNodeReport report = node.wait();
+    std::string message = report.failure;
+    if (report.end == rt::NodeEnd::peer_silent) {
+        message = "the plant node went silent: no sensor frame for " + shortest(kPlantSilenceS) +
+                  " s after sequence " + std::to_string(report.last_sequence);
+    }
+    print_line(controller_node_json(config, report, message));
+    if (report.end == rt::NodeEnd::failed) {
+        error_line(command, QString::fromStdString(report.failure));
+        return kExitNonFinite;
+    }
+    if (report.end == rt::NodeEnd::peer_silent) {
+        error_line(command, QString::fromStdString(message));
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+// Runs a node, turning what its construction throws (a port in use, ...) into one line.
+template <class Run>
+int guarded(const char* command, Run&& run) {
+    try {
+        return run();
+    } catch (const std::exception& error) {
+        error_line(command, error.what());
+        return kExitFailure;
+    }
+}
+
+}  // namespace
+
+int plant_node_command(const QStringList& args) {
+    const char* command = "plant-node";
+    const auto parsed = parse_args(args, command, true);
+    if (!parsed) return kExitBadInput;
+    const auto config = node_config(*parsed, command);
+    if (!config) return kExitBadInput;
+    if (!parsed->csv_path.isEmpty() && QFileInfo(parsed->csv_path).isDir()) {
+        error_line(command, "--csv " + parsed->csv_path + ": is a directory, expected a file name");
+        return kExitBadInput;
+    }
+    return guarded(command, [&] { return run_plant(*config, parsed->csv_path); });
+}
+
+int controller_node_command(const QStringList& args) {
+    const char* command = "controller-node";
+    const auto parsed = parse_args(args, command, false);
+    if (!parsed) return kExitBadInput;
+    const auto config = node_config(*parsed, command);
+    if (!config) return kExitBadInput;
+    return guarded(command, [&] { return run_controller(*config); });
+}
+
+}  // namespace hil::app

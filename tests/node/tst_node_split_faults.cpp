@@ -1,0 +1,262 @@
+// The split HIL's faults, each through the real binary: the controller node dies (the plant's
+// watchdog centres the valve and the joint holds), garbage reaches the plant's port (counted,
+// harmless), SIGTERM (both stop cleanly with a summary), and input the nodes refuse.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <QtTest>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "node_process.h"
+
+namespace {
+
+struct CsvRow {
+    double t_s, theta_deg, u_a;
+};
+
+std::vector<CsvRow> read_csv(const QString& path) {
+    std::vector<CsvRow> rows;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return rows;
+    bool header_seen = false;
+    while (!file.atEnd()) {
+        const QString line = QString::fromUtf8(file.readLine()).trimmed();
+        if (line.startsWith('#') || line.isEmpty()) continue;
+        if (!header_seen) {
+            header_seen = true;
+            continue;
+        }
+        const QStringList f = line.split(',');
+        rows.push_back({f[0].toDouble(), f[1].toDouble(), f[10].toDouble()});
+    }
+    return rows;
+}
+
+// Sends raw bytes to 127.0.0.1:port from a socket of its own.
+void send_raw(int port, const std::vector<std::uint8_t>& bytes) {
+    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(static_cast<std::uint16_t>(port));
+    ::inet_pton(AF_INET, "127.0.0.1", &to.sin_addr);
+    ::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+    ::close(fd);
+}
+
+// A well-formed header ("HILB", version 1, count, sequence) followed by `values`.
+std::vector<std::uint8_t> datagram(std::uint16_t count, std::uint64_t sequence,
+                                   const std::vector<double>& values, std::uint16_t version = 1) {
+    std::vector<std::uint8_t> out{'H', 'I', 'L', 'B'};
+    for (int i = 0; i < 2; ++i) out.push_back(static_cast<std::uint8_t>(version >> (8 * i)));
+    for (int i = 0; i < 2; ++i) out.push_back(static_cast<std::uint8_t>(count >> (8 * i)));
+    for (int i = 0; i < 8; ++i) out.push_back(static_cast<std::uint8_t>(sequence >> (8 * i)));
+    for (double v : values) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &v, 8);
+        for (int i = 0; i < 8; ++i) out.push_back(static_cast<std::uint8_t>(bits >> (8 * i)));
+    }
+    return out;
+}
+
+// Every kind of malformed command datagram the link rejects (decode_datagram's list).
+std::vector<std::vector<std::uint8_t>> garbage() {
+    std::vector<std::vector<std::uint8_t>> g;
+    g.push_back({});               // empty
+    g.push_back({'H', 'I', 'L'});  // too short
+    auto bad_magic = datagram(1, 5, {0.1});
+    bad_magic[0] = 'X';
+    g.push_back(bad_magic);
+    g.push_back(datagram(1, 5, {0.1}, 2));            // bad version
+    g.push_back(datagram(6, 5, {1, 2, 3, 4, 5, 6}));  // a sensor frame: count mismatch
+    auto truncated = datagram(1, 5, {0.1});
+    truncated.pop_back();
+    g.push_back(truncated);
+    auto oversized = datagram(1, 5, {0.1});
+    oversized.push_back(0);
+    g.push_back(oversized);
+    g.push_back(datagram(1, 5, {std::nan("")}));  // non-finite
+    g.push_back(datagram(1, 5, {INFINITY}));
+    std::vector<std::uint8_t> noise(300);
+    for (std::size_t i = 0; i < noise.size(); ++i)
+        noise[i] = static_cast<std::uint8_t>(i * 37 + 11);
+    g.push_back(noise);
+    return g;
+}
+
+}  // namespace
+
+class TestNodeSplitFaults : public QObject {
+    Q_OBJECT
+
+  private slots:
+    void controller_lost_trips_the_watchdog_and_the_joint_holds() {
+        const NodePorts ports;
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("plant.csv");
+        NodeProcess controller, plant;
+        QVERIFY(controller.start(node_args("controller-node", ports)));
+        QThread::msleep(200);
+        QVERIFY(plant.start(node_args("plant-node", ports, {"--duration", "4.5", "--csv", csv})));
+        QThread::msleep(2000);
+        controller.kill();  // SIGKILL: no goodbye datagram, nothing
+        controller.finish(5000);
+        const CliResult r = plant.finish(20000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        const QJsonObject p = summary_of(r);
+        const QJsonObject w = p["watchdog"].toObject();
+        QCOMPARE(w["trips"].toInteger(), 1);
+        QCOMPARE(w["tripped_at_end"].toBool(), true);
+        QCOMPARE(w["periods"].toInteger(), 50);
+        QVERIFY(r.err.contains("watchdog tripped"));
+        const double trip_s = w["first_trip_t_s"].toDouble();
+        QVERIFY2(trip_s > 1.5 && trip_s < 3.5, qPrintable(QString::number(trip_s)));
+
+        const std::vector<CsvRow> rows = read_csv(csv);
+        QCOMPARE(rows.size(), std::size_t{4500});
+        std::size_t trip = 0;
+        while (trip < rows.size() && std::abs(rows[trip].t_s - trip_s) > 1e-9) ++trip;
+        QVERIFY(trip < rows.size());
+        // Tripped within watchdog_periods: the last command was held at most 50 periods.
+        std::size_t held = 1;
+        while (held < trip && rows[trip - 1 - held].u_a == rows[trip - 1].u_a) ++held;
+        QVERIFY2(held <= 50, qPrintable(QString::number(held)));
+        QVERIFY(rows[trip - 1].u_a != 0.0);
+        // From the trip on the valve gets u = 0 (spool centred) ...
+        for (std::size_t i = trip; i < rows.size(); ++i) QCOMPARE(rows[i].u_a, 0.0);
+        // ... and the joint holds: the arm, moving when the valve closed, rings down on the oil's
+        // stiffness (about 12 Hz, a few degrees) near where it was instead of falling under
+        // gravity towards an end stop, then stands still.
+        const double at_trip = rows[trip].theta_deg;
+        double lo = at_trip, hi = at_trip, settled_lo = 1e9, settled_hi = -1e9;
+        for (std::size_t i = trip; i < rows.size(); ++i) {
+            lo = std::min(lo, rows[i].theta_deg);
+            hi = std::max(hi, rows[i].theta_deg);
+            if (rows[i].t_s >= trip_s + 1.5) {
+                settled_lo = std::min(settled_lo, rows[i].theta_deg);
+                settled_hi = std::max(settled_hi, rows[i].theta_deg);
+            }
+        }
+        qInfo(
+            "trip at %.3f s, theta %.3f deg; after: [%.3f, %.3f] deg, at the end %.3f deg, "
+            "still within %.5f deg over the last second",
+            trip_s, at_trip, lo, hi, rows.back().theta_deg, settled_hi - settled_lo);
+        QVERIFY2(hi - at_trip < 5.0 && at_trip - lo < 5.0,
+                 qPrintable(QString("%1 %2").arg(lo).arg(hi)));
+        QCOMPARE(p["endstop_hits"].toInteger(), 0);
+        QVERIFY(settled_hi >= settled_lo);
+        QVERIFY2(settled_hi - settled_lo < 0.05,
+                 qPrintable(QString::number(settled_hi - settled_lo)));
+    }
+
+    void garbage_is_counted_as_malformed_and_harmless() {
+        const NodePorts ports;
+        NodeProcess controller, plant;
+        const QStringList run{"--duration", "3", "--set", "simulation.t_ss_s=1.5"};  // both nodes
+        QVERIFY(controller.start(node_args("controller-node", ports, run)));
+        QThread::msleep(200);
+        QVERIFY(plant.start(node_args("plant-node", ports, run)));
+        QThread::msleep(800);
+        const auto kinds = garbage();
+        constexpr int kRounds = 40;
+        for (int round = 0; round < kRounds; ++round) {
+            for (const auto& bytes : kinds) send_raw(ports.plant, bytes);
+            QThread::msleep(10);
+        }
+        const CliResult r = plant.finish(20000);
+        const CliResult c = controller.finish(10000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QVERIFY2(c.exit_code == 0, qPrintable(c.err));
+        const QJsonObject p = summary_of(r);
+        const QJsonObject commands = p["command_link"].toObject();
+        QCOMPARE(commands["malformed"].toInteger(), qint64(kRounds * kinds.size()));
+        QCOMPARE(commands["late"].toInteger(), 0);
+        QCOMPARE(p["implausible_commands"].toInteger(), 0);
+        QVERIFY2(
+            p["watchdog"].toObject()["trips"].toInteger() == 0,
+            qPrintable(QString("a trip: wake-up latency max plant %1 us, controller %2 us")
+                           .arg(p["latency_ns"].toObject()["max"].toDouble() / 1e3)
+                           .arg(summary_of(c)["latency_ns"].toObject()["max"].toDouble() / 1e3)));
+        QCOMPARE(p["ended"].toString(), QString("duration"));
+        const double ss = p["ss_max_error_deg"].toDouble();
+        QVERIFY2(ss <= 0.2, qPrintable(QString("ss %1 deg, commands_missed %2")
+                                           .arg(ss)
+                                           .arg(p["commands_missed"].toInteger())));
+    }
+
+    void sigterm_stops_both_with_a_summary() {
+        const NodePorts ports;
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("plant.csv");
+        NodeProcess controller, plant;
+        QVERIFY(controller.start(node_args("controller-node", ports, {"--duration", "60"})));
+        QThread::msleep(200);
+        QVERIFY(plant.start(node_args("plant-node", ports, {"--duration", "60", "--csv", csv})));
+        QThread::msleep(1500);
+        plant.terminate();
+        controller.terminate();
+        const CliResult r = plant.finish(5000);
+        const CliResult c = controller.finish(5000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QVERIFY2(c.exit_code == 0, qPrintable(c.err));
+        const QJsonObject p = summary_of(r), s = summary_of(c);
+        QCOMPARE(p["ended"].toString(), QString("signal"));
+        QCOMPARE(s["ended"].toString(), QString("signal"));
+        QCOMPARE(p["status"].toString(), QString("interrupted"));
+        QVERIFY(p["periods"].toInteger() > 500 && p["periods"].toInteger() < 10000);
+        QVERIFY(s["answered"].toInteger() > 500);
+        QVERIFY(p.contains("realtime") && s.contains("realtime"));
+        QVERIFY(p.contains("latency_ns") && s.contains("latency_ns"));
+        // The CSV has every row up to the stop.
+        QCOMPARE(p["csv_continuous"].toBool(), true);
+        QCOMPARE(qint64(read_csv(csv).size()), p["periods"].toInteger());
+    }
+
+    void a_config_without_the_udp_backend_is_refused() {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("never.csv");
+        for (const char* command : {"plant-node", "controller-node"}) {
+            const CliResult r = run_hilbench({command, ":/presets/paper_backstepping_2.json"});
+            QCOMPARE(r.exit_code, 2);
+            QVERIFY2(r.err.contains("daq.backend"), qPrintable(r.err));
+            QVERIFY(r.out.isEmpty());
+        }
+        const CliResult r = run_hilbench(
+            {"plant-node", ":/presets/paper_backstepping_2_usb_daq.json", "--csv", csv});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY(!QFile::exists(csv));
+    }
+
+    void bad_arguments_are_refused() {
+        CliResult r = run_hilbench(
+            {"controller-node", ":/presets/paper_backstepping_2_udp.json", "--csv", "x.csv"});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains("unknown option --csv"), qPrintable(r.err));
+        r = run_hilbench({"plant-node"});
+        QCOMPARE(r.exit_code, 2);
+        r = run_hilbench(
+            {"plant-node", ":/presets/paper_backstepping_2_udp.json", "--duration", "-1"});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains("simulation.duration_s"), qPrintable(r.err));
+    }
+
+    void a_port_in_use_is_a_failure_naming_it() {
+        const NodePorts ports;
+        NodeProcess first;
+        QVERIFY(first.start(node_args("plant-node", ports, {"--duration", "3"})));
+        QThread::msleep(300);
+        const CliResult second = run_hilbench(node_args("plant-node", ports, {"--duration", "3"}));
+        QCOMPARE(second.exit_code, 1);
+        QVERIFY2(second.err.contains(QString("cannot bind 127.0.0.1:%1").arg(ports.plant)),
+                 qPrintable(second.err));
+        first.terminate();
+        QCOMPARE(first.finish(5000).exit_code, 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestNodeSplitFaults)
+#include "tst_node_split_faults.moc"

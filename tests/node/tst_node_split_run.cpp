@@ -1,0 +1,106 @@
+// The paper's Figure 6 on one machine: hilbench controller-node and hilbench plant-node as two
+// processes over UDP loopback, Table 6 gains through the 16-bit cards, 5 s. The paper's
+// headline (steady-state error within ±0.2°) must hold through the split, with (next to) no
+// datagram lost.
+#include <QtTest>
+
+#include "node_process.h"
+
+namespace {
+
+struct SplitRun {
+    CliResult plant, controller;
+    QJsonObject p, c;
+};
+
+SplitRun run_split() {
+    SplitRun run;
+    const NodePorts ports;
+    NodeProcess controller, plant;
+    controller.start(node_args("controller-node", ports));  // it waits for the plant
+    QThread::msleep(200);
+    plant.start(node_args("plant-node", ports));
+    run.plant = plant.finish(30000);
+    run.controller = controller.finish(10000);
+    run.p = summary_of(run.plant);
+    run.c = summary_of(run.controller);
+    return run;
+}
+
+// Commands the plant had to do without (late or lost: an older one held).
+qint64 late_commands(const QJsonObject& p) {
+    const QJsonObject age = p["command_age_periods"].toObject();
+    return age["1"].toInteger() + age["2"].toInteger() + age["3+"].toInteger();
+}
+
+// What the machine did to the loop: late commands, periods either side missed, latencies.
+QString disturbances(const SplitRun& r) {
+    return QString(
+               "late commands %1, round trip mean %2 us max %3 us, missed periods plant %4 / "
+               "controller %5, wake-up latency p99 plant %6 us / controller %7 us, phase %8 us")
+        .arg(late_commands(r.p))
+        .arg(r.p["round_trip_ns"].toObject()["mean"].toDouble() / 1e3)
+        .arg(r.p["round_trip_ns"].toObject()["max"].toDouble() / 1e3)
+        .arg(r.p["missed_periods"].toInteger())
+        .arg(r.c["missed_periods"].toInteger())
+        .arg(r.p["latency_ns"].toObject()["p99"].toDouble() / 1e3)
+        .arg(r.c["latency_ns"].toObject()["p99"].toDouble() / 1e3)
+        .arg(r.c["phase_ns"].toDouble() / 1e3);
+}
+
+bool disturbed_by_the_machine(const SplitRun& r) { return late_commands(r.p) >= 20; }
+
+}  // namespace
+
+class TestNodeSplitRun : public QObject {
+    Q_OBJECT
+
+  private slots:
+    void table6_over_udp_holds_the_papers_error() {
+        SplitRun r = run_split();
+        if (r.p["ss_max_error_deg"].toDouble() > 0.2 && disturbed_by_the_machine(r)) {
+            // Not the code's doing: the scheduler held a node past the plant's wait again and
+            // again. Say so and run once more; the second run must pass.
+            qWarning("first split run disturbed (ss %g deg; %s); running again",
+                     r.p["ss_max_error_deg"].toDouble(), qPrintable(disturbances(r)));
+            r = run_split();
+        }
+        QVERIFY2(r.plant.exit_code == 0, qPrintable(r.plant.err));
+        QVERIFY2(r.controller.exit_code == 0, qPrintable(r.controller.err));
+        QCOMPARE(r.p["role"].toString(), QString("plant"));
+        QCOMPARE(r.c["role"].toString(), QString("controller"));
+        QCOMPARE(r.p["ended"].toString(), QString("duration"));
+        QCOMPARE(r.c["ended"].toString(), QString("duration"));
+        QCOMPARE(r.p["periods"].toInteger(), 5000);
+        QCOMPARE(r.c["last_sequence"].toInteger(), 4999);  // it answered the plant's last frame
+
+        const double ss = r.p["ss_max_error_deg"].toDouble();
+        qInfo("split: ss max %.4f deg, rms %.4f deg (controller saw ss %.4f); %s", ss,
+              r.p["rms_error_deg"].toDouble(), r.c["ss_max_error_deg"].toDouble(),
+              qPrintable(disturbances(r)));
+        QVERIFY2(ss <= 0.2, qPrintable(QString("ss %1 deg; %2").arg(ss).arg(disturbances(r))));
+        QCOMPARE(r.p["watchdog"].toObject()["trips"].toInteger(), 0);
+
+        // The datagrams: every sensor frame reached the controller, every command the plant.
+        const QJsonObject sensors = r.c["sensor_link"].toObject();
+        const QJsonObject commands = r.p["command_link"].toObject();
+        QCOMPARE(r.p["sensor_link"].toObject()["sent"].toInteger(), 5000);
+        QCOMPARE(r.p["sensor_link"].toObject()["send_failed"].toInteger(), 0);
+        QVERIFY2(sensors["lost"].toInteger() <= 5,
+                 qPrintable(QString::number(sensors["lost"].toInteger())));
+        QVERIFY2(commands["lost"].toInteger() <= 5,
+                 qPrintable(QString::number(commands["lost"].toInteger())));
+        QCOMPARE(sensors["malformed"].toInteger(), 0);
+        QCOMPARE(commands["malformed"].toInteger(), 0);
+        QVERIFY(commands["accepted"].toInteger() >= r.c["answered"].toInteger() - 5);
+        // The one-process loop's timing: the valve gets the answer to the very frame the plant
+        // sent in that period (waiting for it); older commands only when the machine was late.
+        const qint64 on_time = r.p["command_age_periods"].toObject()["0"].toInteger();
+        const qint64 flowing = on_time + late_commands(r.p);
+        QVERIFY2(on_time >= flowing * 95 / 100, qPrintable(disturbances(r)));
+        QCOMPARE(r.p["round_trip_ns"].toObject()["count"].toInteger(), on_time);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestNodeSplitRun)
+#include "tst_node_split_run.moc"

@@ -1,0 +1,191 @@
+// The split HIL's pieces in-process: the plant node's watchdog, the phase arithmetic that puts
+// the controller's ticks between the plant's, the sensor frames (split = in-process "sim"
+// path, value for value), and one period of each node over loopback without allocating.
+#include <QtTest>
+#include <cmath>
+
+#include "alloc_counter.h"
+#include "app/daq_setup.h"
+#include "core/run_config.h"
+#include "daq/card_profile.h"
+#include "daq/sensor_frame.h"
+#include "daq/sim_signal_path.h"
+#include "free_ports.h"
+#include "rt_worker/command_watchdog.h"
+#include "rt_worker/controller_node.h"
+#include "rt_worker/plant_node.h"
+#include "rt_worker/tick_phase.h"
+
+using hil::rt::CommandWatchdog;
+
+namespace {
+
+hil::Measurement some_truth(int i) {
+    hil::Measurement m;
+    m.theta_rad = 0.1234 * std::sin(0.01 * i);
+    m.theta_dot_rad_s = -0.77 * std::cos(0.013 * i);
+    m.p1_pa = 9.1e6 + 1e5 * i;
+    m.p2_pa = 6.3e6 - 3e4 * i;
+    m.p_L_pa = m.p1_pa - 0.75 * m.p2_pa;
+    m.x_v_m = 1.1e-4 * std::sin(0.1 * i);
+    m.x_v_dot_m_s = -0.05 * std::cos(0.1 * i);
+    return m;
+}
+
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+hil::RunConfig udp_config(int ports) {
+    hil::RunConfig c;  // Table 6, two-chamber, paper reference
+    c.daq.backend = "udp";
+    c.daq.profile = "usb-5817+usb-5817+usb-5820";
+    c.daq.plant_port = ports;
+    c.daq.controller_port = ports + 1;
+    return c;
+}
+
+}  // namespace
+
+class TestNodeUnits : public QObject {
+    Q_OBJECT
+
+  private slots:
+    void watchdog_waits_without_tripping_before_the_first_command() {
+        CommandWatchdog w(5);
+        for (std::uint64_t k = 0; k < 100; ++k) QVERIFY(!w.update(k, false));
+        QCOMPARE(w.trips(), std::uint64_t{0});
+        QCOMPARE(w.waiting_periods(), std::uint64_t{100});
+        QVERIFY(w.state() == CommandWatchdog::State::waiting);
+        QVERIFY(w.update(100, true));
+        QCOMPARE(w.first_command_period(), std::int64_t{100});
+    }
+
+    void watchdog_trips_after_exactly_its_periods_and_notes_the_resume() {
+        CommandWatchdog w(5);
+        QVERIFY(w.update(10, true));
+        for (std::uint64_t k = 11; k < 15; ++k) QVERIFY(w.update(k, false));  // 4 silent: held
+        QVERIFY(!w.update(15, false));  // the 5th silent period: tripped
+        QCOMPARE(w.trips(), std::uint64_t{1});
+        QCOMPARE(w.first_trip_period(), std::int64_t{15});
+        QVERIFY(!w.update(16, false));
+        QCOMPARE(w.tripped_periods(), std::uint64_t{2});
+        QVERIFY(w.update(17, true));
+        QCOMPARE(w.resumes(), std::uint64_t{1});
+        QCOMPARE(w.last_resume_period(), std::int64_t{17});
+        QVERIFY(w.state() == CommandWatchdog::State::live);
+        QCOMPARE(w.longest_silence_periods(), std::uint64_t{6});
+        QVERIFY(w.update(18, false));
+        QCOMPARE(w.trips(), std::uint64_t{1});
+    }
+
+    void phase_arithmetic_wraps_around_the_period() {
+        using namespace hil::rt;
+        QCOMPARE(phase_in_period(1'250, 1'000, 1'000), std::int64_t{250});
+        QCOMPARE(phase_in_period(750, 1'000, 1'000), std::int64_t{750});
+        ArrivalPhase a(1'000'000);
+        a.add(5'000'100'000);  // phase 100 µs
+        a.add(5'001'050'000);  // 50 µs: earlier
+        a.add(5'001'990'000);  // −10 µs (just before a tick): earliest
+        a.add(5'003'300'000);  // 300 µs
+        QCOMPARE(a.count(), 4);
+        QCOMPARE(phase_in_period(a.earliest_ns(), 0, 1'000'000), std::int64_t{990'000});
+        const std::int64_t at =
+            start_time_for_phase(10'000'000, 3'000'000, 500'000, 1'000'000, 1'500'000, 200'000);
+        QVERIFY(at >= 10'200'000);
+        QVERIFY(at < 10'200'000 + 1'000'000);
+        QCOMPARE(phase_in_period(at + 1'500'000 + 1'000'000, 3'000'000, 1'000'000),
+                 std::int64_t{500'000});
+    }
+
+    void a_sensor_frame_decodes_to_what_the_sim_path_senses() {
+        // The split path (plant: CardFrontEnd → volts; controller: decode) and the in-process
+        // "sim" backend give the same measurement and valve command, noise and delays included.
+        const hil::RunConfig config = udp_config(0);
+        hil::daq::SimOptions options = hil::app::card_options(config);
+        options.ai_noise_sigma_v = 0.01;
+        options.ao_noise_sigma_v = 0.02;
+        options.ai_delay_periods = 2;
+        options.ao_delay_periods = 1;
+        const auto cards = hil::daq::parse_card_set(config.daq.profile);
+        hil::daq::SimSignalPath sim(cards, options);
+        hil::daq::CardFrontEnd front(cards, options);
+        for (int i = 0; i < 50; ++i) {
+            const hil::Measurement truth = some_truth(i);
+            const hil::Measurement a = sim.sense(truth);
+            const hil::daq::SensorFrame frame = front.digitize_sensors(truth);
+            QCOMPARE(frame.count, std::size_t{6});
+            const hil::Measurement b =
+                hil::daq::decode_sensor_frame(front.channels(), frame.values());
+            QVERIFY(same(a.theta_rad, b.theta_rad) && same(a.theta_dot_rad_s, b.theta_dot_rad_s));
+            QVERIFY(same(a.p1_pa, b.p1_pa) && same(a.p2_pa, b.p2_pa) && same(a.p_L_pa, b.p_L_pa));
+            QVERIFY(same(a.x_v_m, b.x_v_m) && same(a.x_v_dot_m_s, b.x_v_dot_m_s));
+            const double u = 0.004 * std::sin(0.2 * i);
+            const auto& map = front.channels();
+            QCOMPARE(hil::daq::command_from_volts(
+                         map, front.convert_command(hil::daq::command_to_volts(map, u))),
+                     sim.actuate(u));
+        }
+        QVERIFY(std::abs(hil::daq::command_to_volts(front.channels(), 0.010) - 10.0) < 1e-12);
+    }
+
+    void a_missing_channel_decodes_as_nan_never_out_of_bounds() {
+        const hil::RunConfig config = udp_config(0);
+        const auto cards = hil::daq::parse_card_set("sim");
+        hil::daq::ChannelMap map(cards, hil::app::card_options(config).wiring);
+        const double two[] = {1.0, 2.0};
+        const hil::Measurement m = hil::daq::decode_sensor_frame(map, two);
+        QVERIFY(std::isfinite(m.theta_rad));
+        QVERIFY(std::isnan(m.x_v_dot_m_s));
+    }
+
+    void one_period_of_each_node_over_loopback_allocates_nothing() {
+        const NodePorts ports;
+        const hil::RunConfig config = udp_config(ports.plant);
+        hil::rt::PlantNodeSetup ps;
+        ps.simulation = hil::make_setup(config);
+        ps.cards = hil::daq::parse_card_set(config.daq.profile);
+        ps.card_options = hil::app::card_options(config);
+        ps.command_port = static_cast<std::uint16_t>(ports.plant);
+        ps.sensor_port = static_cast<std::uint16_t>(ports.controller);
+        ps.record = true;
+        ps.ring_capacity = 4096;
+        ps.t_ss_s = 0.5;
+        ps.command_wait_fraction = 0.0;  // stepped in turn here: the answer comes after the step
+        hil::rt::ControllerNodeSetup cs;
+        cs.simulation = hil::make_setup(config);
+        cs.cards = ps.cards;
+        cs.wiring = ps.card_options.wiring;
+        cs.sensor_port = static_cast<std::uint16_t>(ports.controller);
+        cs.command_port = static_cast<std::uint16_t>(ports.plant);
+        hil::rt::PlantNode plant(std::move(ps));
+        hil::rt::ControllerNode controller(std::move(cs));
+        for (int k = 0; k < 50; ++k) {  // warm up: first calls, page faults, socket buffers
+            QVERIFY(plant.step());
+            QVERIFY(controller.step());
+        }
+        std::uint64_t allocations = 0;
+        {
+            hil::daq::test::AllocationCounter counter;
+            for (int k = 0; k < 1000; ++k) {
+                plant.step();
+                controller.step();
+            }
+            allocations = counter.count();
+        }
+        QCOMPARE(allocations, std::uint64_t{0});
+        const hil::rt::PlantNodeReport p = plant.wait();
+        const hil::rt::ControllerNodeReport c = controller.wait();
+        QCOMPARE(p.periods, std::uint64_t{1050});
+        QCOMPARE(c.answered, std::uint64_t{1050});
+        QCOMPARE(p.command_link.accepted, std::uint64_t{1049});  // each answer, one period later
+        QCOMPARE(p.command_age_periods[1], std::uint64_t{1049});
+        QCOMPARE(p.watchdog_trips, std::uint64_t{0});
+        QCOMPARE(p.sensor_link.lost + c.sensor_link.lost + p.command_link.lost, std::uint64_t{0});
+        // One period of delay and no disturbance: tracks as the sim backend with ao delay 1.
+        QVERIFY2(p.metrics.ss_max_error_deg < 0.05,
+                 qPrintable(QString::number(p.metrics.ss_max_error_deg)));
+        QCOMPARE(plant.ring().read_available(), std::size_t{1050});
+    }
+};
+
+QTEST_GUILESS_MAIN(TestNodeUnits)
+#include "tst_node_units.moc"
