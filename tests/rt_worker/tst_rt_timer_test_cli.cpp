@@ -89,13 +89,14 @@ class TestTimerTestCli : public QObject {
                                    .arg(generated_ms)
                                    .arg(json["missed_periods"].toInteger())
                                    .arg(json["realtime_status"].toString());
-        if (json["realtime"].toBool() || json["missed_periods"].toInteger() == 0) {
-            QVERIFY2(std::abs(row.average_ms - generated_ms) <= 0.05 * generated_ms,
-                     qPrintable(detail));
-        } else {  // an ordinary thread that missed deadlines: skipped slots lengthen cycles
-            qWarning("not real-time and periods were missed: the 5%% bound is not checked (%s)",
-                     qPrintable(detail));
-        }
+        // Each missed (skipped) slot lengthens the cycle it falls in by exactly one period, so
+        // on a loaded machine the bound is 5% plus the missed periods spread over the cycles.
+        const double missed = static_cast<double>(json["missed_periods"].toInteger());
+        const double cycles = std::max(1.0, json["cycles"].toDouble());
+        const double timer_ms = 1.0;
+        const double bound_ms = 0.05 * generated_ms + missed * timer_ms / cycles;
+        QVERIFY2(std::abs(row.average_ms - generated_ms) <= bound_ms,
+                 qPrintable(detail + QString(", bound %1 ms").arg(bound_ms)));
         QVERIFY(row.min_ms <= row.average_ms && row.average_ms <= row.max_ms);
         QVERIFY(r.out.contains(QRegularExpression("^latency +min .* p99 .* max",
                                                   QRegularExpression::MultilineOption)));
