@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages HIL Bench needs, only those missing. Needs root (or sudo).
 set -eu
 packages="cmake g++ make pkg-config qt6-base-dev qt6-charts-dev libqcustomplot-dev libgsl-dev
-libeigen3-dev libboost-dev xvfb xauth rt-tests util-linux"
+libeigen3-dev libboost-dev libqt6opengl6-dev libxkbcommon-dev fonts-dejavu-core xvfb xauth rt-tests
+util-linux"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
