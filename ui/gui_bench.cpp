@@ -51,19 +51,23 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
         std::fprintf(stderr, "hilbench gui-bench: %s\n", qPrintable(errors.join("; ")));
         return 2;
     }
-    // 1. The headless reference: the same loop, paced, no window drawing.
+    // 1. The headless reference: the same loop, paced, no window drawing (again after the window
+    //    run, since a shared machine's latency drifts; the p99 compared is the worse of the two).
     RunConfig headless = *config;
     headless.duration_s = options.headless_seconds;
     headless.t_ss_s = std::min(headless.t_ss_s, headless.duration_s);
-    std::printf("gui-bench: headless paced run, %.0f s ...\n", options.headless_seconds);
-    std::fflush(stdout);
-    const app::RunSummary reference = app::run_batch(headless, "", true);
-    const auto& ref = reference.engine.timing.latency;
+    auto run_headless = [&] {
+        std::printf("gui-bench: headless paced run, %.0f s ...\n", options.headless_seconds);
+        std::fflush(stdout);
+        return app::run_batch(headless, "", true);
+    };
+    const app::RunSummary before = run_headless();
 
     // 2. The window, every plot on, a 10 s window, continuous paced run.
     window.plots()->set_backstepping_visible(true);
     window.plots()->set_window_s(10.0);
     window.run_panel()->set_mode({true, true});
+    if (options.tick_hz > 0) window.run().set_tick_hz(options.tick_hz);
     QElapsedTimer wall;
     std::vector<double> t_s, rss_mib;
     double replot_ms = 0.0;
@@ -106,6 +110,17 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
     const double fps = frames / std::max(1e-9, total_s - wall_at_10s);
     const app::RunSummary* s = window.run().summary();
     if (!s) return 1;
+    const std::int64_t s_gui_p99_ns = s->engine.timing.latency.p99_ns;
+    const app::RunSummary after = run_headless();
+    const app::RunSummary& reference = before;
+    const auto& ref = reference.engine.timing.latency;
+    const auto& ref_after = after.engine.timing.latency;
+    std::printf(
+        "headless after the window run: p99 %.0f us, mean %.1f us, max %.0f us, missed %llu "
+        "(window p99 %+.0f %% against it)\n",
+        us(ref_after.p99_ns), ref_after.mean_ns * 1e-3, us(ref_after.max_ns),
+        static_cast<unsigned long long>(after.engine.timing.missed_periods),
+        100.0 * (us(s_gui_p99_ns) / std::max(1e-9, us(ref_after.p99_ns)) - 1.0));
     const auto& gui = s->engine.timing.latency;
     // Memory: growth once the plots' 60 s history is full (from 70 s on), else over the second
     // half.
@@ -115,6 +130,10 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
         if (t_s[i] >= from_s) x.push_back(t_s[i] / 60.0), y.push_back(rss_mib[i]);
     }
     const double growth = slope(x, y);
+    std::printf("RSS [MiB] every 30 s:");
+    for (std::size_t i = 0; i < t_s.size(); i += 30) std::printf(" %.1f", rss_mib[i]);
+    std::printf("\n");
+    const double rss_from_mib = y.empty() ? 0.0 : y.front();
     const bool lossless = s->engine.live_overruns == 0 && window.run().view_lost() == 0 &&
                           s->engine.recorder.continuous && s->csv_rows == s->engine.periods;
     std::printf(
@@ -123,7 +142,8 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
         fps, total_s - wall_at_10s, 1.0 / config->control_period_s,
         replot_ms / std::max<std::uint64_t>(1, replots_all));
     std::printf(
-        "RT latency p99: window %.0f us vs headless %.0f us (%+.0f %%); mean %.1f vs %.1f us; max "
+        "RT latency p99: window %.0f us vs headless before it %.0f us (%+.0f %%); mean %.1f vs "
+        "%.1f us; max "
         "%.0f vs %.0f us; "
         "missed %llu vs %llu; %s\n",
         us(gui.p99_ns), us(ref.p99_ns),
@@ -133,10 +153,10 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
         static_cast<unsigned long long>(reference.engine.timing.missed_periods),
         s->engine.rt.text().c_str());
     std::printf(
-        "memory: RSS %.1f MiB at %.0f s, %.1f MiB at the end (%.0f s); growth %.3f MiB/min from "
-        "%.0f s on\n",
-        rss_mib.empty() ? 0.0 : rss_mib.front(), t_s.empty() ? 0.0 : t_s.front(),
-        rss_mib.empty() ? 0.0 : rss_mib.back(), total_s, growth, from_s);
+        "memory: RSS %.1f MiB at %.0f s, %.1f MiB at %.0f s, %.1f MiB at the end "
+        "(%.0f s); growth %.3f MiB/min from %.0f s on\n",
+        rss_mib.empty() ? 0.0 : rss_mib.front(), t_s.empty() ? 0.0 : t_s.front(), rss_from_mib,
+        from_s, rss_mib.empty() ? 0.0 : rss_mib.back(), total_s, growth, from_s);
     std::printf(
         "samples: %llu periods, CSV %llu rows (%s), plot ring overruns %llu, plots lost %llu: %s\n",
         static_cast<unsigned long long>(s->engine.periods),
@@ -146,12 +166,12 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
         lossless ? "none lost" : "LOST SAMPLES");
     std::printf(
         "{\"fps\":%.2f,\"replot_ms\":%.3f,\"p99_window_us\":%.1f,\"p99_headless_us\":%.1f,"
-        "\"rss_start_mib\":%.1f,\"rss_end_mib\":%.1f,\"rss_growth_mib_per_min\":%.4f,\"seconds\":%."
-        "0f,"
-        "\"periods\":%llu,\"lossless\":%s}\n",
+        "\"p99_headless_after_us\":%.1f,\"rss_start_mib\":%.1f,\"rss_end_mib\":%.1f,"
+        "\"rss_growth_mib_per_min\":%.4f,\"seconds\":%.0f,\"periods\":%llu,\"lossless\":%s}\n",
         fps, replot_ms / std::max<std::uint64_t>(1, replots_all), us(gui.p99_ns), us(ref.p99_ns),
-        rss_mib.empty() ? 0.0 : rss_mib.front(), rss_mib.empty() ? 0.0 : rss_mib.back(), growth,
-        total_s, static_cast<unsigned long long>(s->engine.periods), lossless ? "true" : "false");
+        us(ref_after.p99_ns), rss_mib.empty() ? 0.0 : rss_mib.front(),
+        rss_mib.empty() ? 0.0 : rss_mib.back(), growth, total_s,
+        static_cast<unsigned long long>(s->engine.periods), lossless ? "true" : "false");
     return lossless ? 0 : 1;
 }
 

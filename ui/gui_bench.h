@@ -9,6 +9,7 @@ class MainWindow;
 struct GuiBenchOptions {
     double seconds = 60.0;           // the streaming run with the window (simulated = wall)
     double headless_seconds = 20.0;  // the headless paced run it is compared with
+    int tick_hz = 0;                 // the window's drain/replot rate; 0 = its default
 };
 
 // `hilbench gui-bench`: the Speed figures of issue 4. A headless paced run first (RT latency

@@ -71,7 +71,9 @@ LivePlot::LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget*
         graph->setName(s.name);
         graph->setPen(QPen(s.color, 1.4, s.style));
         graph->setAdaptiveSampling(true);
+        graph->data()->setAutoSqueeze(false);  // see trim_before
         graphs_.append(graph);
+        trimmed_.append(0);
     }
     // The legend: one line above the plot (never over the data) when the first row has several
     // series.
@@ -107,6 +109,10 @@ LivePlot::LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget*
     set_time_range(0.0, 10.0);
 }
 
+void LivePlot::set_streaming(bool streaming) {
+    setNotAntialiasedElements(streaming ? QCP::aePlottables : QCP::aeNone);
+}
+
 void LivePlot::set_time_label(bool shown) {
     rects_.last()->axis(QCPAxis::atBottom)->setLabel(shown ? "t [s]" : QString());
 }
@@ -126,11 +132,23 @@ void LivePlot::append(int index, const QVector<double>& t_s, const QVector<doubl
 }
 
 void LivePlot::trim_before(double t_s) {
-    for (QCPGraph* graph : graphs_) graph->data()->removeBefore(t_s);
+    for (int i = 0; i < graphs_.size(); ++i) {
+        QCPGraphDataContainer& data = *graphs_[i]->data();
+        const int before = data.size();
+        data.removeBefore(t_s);
+        trimmed_[i] += before - data.size();
+        // Move the kept points to the front in place once a quarter has been trimmed: the buffer
+        // keeps its capacity, so a long run reaches a steady state without any reallocation.
+        if (trimmed_[i] > data.size() / 4) {
+            data.squeeze(true, false);
+            trimmed_[i] = 0;
+        }
+    }
 }
 
 void LivePlot::clear_data() {
     for (QCPGraph* graph : graphs_) graph->data()->clear();
+    trimmed_.fill(0);
     trim_markers_before(std::numeric_limits<double>::infinity());
 }
 

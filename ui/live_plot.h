@@ -35,6 +35,8 @@ class LivePlot : public QCustomPlot {
     QCPGraph* series_graph(int index) const { return graphs_[index]; }
     void set_series_visible(int index, bool visible);
     void set_time_label(bool shown);  // "t [s]" under the last row
+    // Streaming: lines drawn without antialiasing (about twice as fast); inspecting: smooth.
+    void set_streaming(bool streaming);
 
     void append(int index, const QVector<double>& t_s, const QVector<double>& values);
     void trim_before(double t_s);
@@ -66,6 +68,7 @@ class LivePlot : public QCustomPlot {
     QList<QCPAxisRect*> rects_;
     QList<Series> specs_;
     QList<QCPGraph*> graphs_;
+    QList<int> trimmed_;  // points removed since the last in-place compaction, per series
     QList<QCPItemStraightLine*> cursors_;
     QList<QList<QCPItemStraightLine*>> marker_items_;  // per marker, one line per row
     QVector<double> marker_times_;

@@ -78,6 +78,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
                 [this](const QCPRange& r) { sync_time_range(r.lower, r.upper); });
         connect(p, &LivePlot::cursor_moved, this, &PlotPanel::show_cursor);
     }
+    for (LivePlot* p : plots_) p->set_streaming(true);
     connect(plots_[kTheta], &QCustomPlot::afterReplot, this, [this] { ++replots_; });
 
     window_ = new QDoubleSpinBox(this);
@@ -122,7 +123,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
         dirty_ = true;
         refresh();
     });
-    connect(live_, &QToolButton::toggled, this, [this] {
+    connect(live_, &QToolButton::toggled, this, [this](bool live) {
+        for (LivePlot* p : plots_) p->set_streaming(live);
         dirty_ = true;
         refresh();
     });

@@ -20,7 +20,7 @@ class RunController : public QObject {
     Q_OBJECT
   public:
     enum class State { Idle, Running, Paused, Ended };
-    static constexpr int kDefaultTickHz = 50;
+    static constexpr int kDefaultTickHz = 40;  // 30–60 Hz; 40 leaves the RT loop more room
 
     explicit RunController(QObject* parent = nullptr);
     ~RunController() override;

@@ -120,6 +120,11 @@ void StatusPanel::show_common(const RunController& run, bool final) {
 void StatusPanel::show_live(const RunController& run) {
     fields_[kState]->setText(run.state() == RunController::State::Paused ? "Paused" : "Running");
     fields_[kState]->setStyleSheet({});
+    // 5 Hz is plenty for reading numbers, and repaints less of the window than every tick.
+    if (text_age_.isValid() && text_age_.elapsed() < 200 &&
+        run.state() == RunController::State::Running)
+        return;
+    text_age_.restart();
     show_common(run, false);
 }
 

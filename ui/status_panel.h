@@ -50,6 +50,7 @@ class StatusPanel : public QWidget {
     QLabel* fields_[kFieldCount];
     LatencyChart* histogram_;
     QElapsedTimer histogram_age_;
+    QElapsedTimer text_age_;
 };
 
 }  // namespace hil::ui

@@ -1,5 +1,7 @@
 #include "ui/workbench.h"
 
+#include <malloc.h>
+
 #include <QApplication>
 #include <QStringList>
 #include <QTimer>
@@ -28,7 +30,8 @@ void usage_error(const QString& line) {
         stderr,
         "usage: hilbench [--config CONFIG.json]\n"
         "       hilbench --screenshot FILE.png [--config CONFIG.json] [--run-for SECONDS]\n"
-        "       hilbench gui-bench [--seconds N] [--headless-seconds M] [--config CONFIG.json]\n");
+        "       hilbench gui-bench [--seconds N] [--headless-seconds M] [--tick-hz 30..60] "
+        "[--config CONFIG.json]\n");
 }
 
 bool parse(const QStringList& args, Options& o) {
@@ -65,6 +68,13 @@ bool parse(const QStringList& args, Options& o) {
             if (!number(&o.run_for_s, 0.001)) return false;
         } else if (arg == "--seconds" && o.bench) {
             if (!number(&o.bench_options.seconds, 5)) return false;
+        } else if (arg == "--tick-hz" && o.bench) {
+            double hz = 0;
+            if (!number(&hz, 30) || hz > 60) {
+                usage_error("--tick-hz: 30 to 60 (the window drains and replots at this rate)");
+                return false;
+            }
+            o.bench_options.tick_hz = static_cast<int>(hz);
         } else if (arg == "--headless-seconds" && o.bench) {
             if (!number(&o.bench_options.headless_seconds, 1)) return false;
         } else {
@@ -98,6 +108,10 @@ int run_workbench(int argc, char** argv) {
             "(hilbench --help lists the commands that need no display)");
         return 2;
     }
+    // The plots' buffers (about 1–4 MB each) are reallocated as they trim their history: a fixed
+    // mmap threshold gives every such block back to the system when freed, so a long run's
+    // resident memory stays flat instead of creeping with heap fragmentation.
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024);
     QApplication application(argc, argv);
     QApplication::setOrganizationName("hilbench");
     QApplication::setApplicationName("workbench");
