@@ -63,8 +63,6 @@ class LivePlot : public QCustomPlot {
     void leaveEvent(QEvent* event) override;
 
   private:
-    QCPAxisRect* rect(int row) const { return rects_[row]; }
-
     QList<QCPAxisRect*> rects_;
     QList<Series> specs_;
     QList<QCPGraph*> graphs_;

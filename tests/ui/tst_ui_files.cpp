@@ -6,6 +6,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QSettings>
 
 #include "cli_runner.h"
 #include "ui/controller_panel.h"
@@ -94,6 +95,12 @@ class TestUiFiles : public QObject {
         const QString path = dir_.filePath("saved.json");
         QString error;
         QVERIFY2(w.save_config_to(path, &error), qPrintable(error));
+        // Remembered as a recent file, and offered in File ▸ Open recent.
+        QCOMPARE(QSettings().value("recent_configs").toStringList().value(0),
+                 QFileInfo(path).absoluteFilePath());
+        bool in_menu = false;
+        for (QAction* a : w.findChildren<QAction*>()) in_menu |= a->text().startsWith("saved.json");
+        QVERIFY(in_menu);
 
         QVERIFY(run_to_end(w));
         QStringList errors;

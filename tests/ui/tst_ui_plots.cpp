@@ -1,0 +1,133 @@
+// The live plots: bounded history, Live vs inspect, the cursor readout, markers, what is shown.
+#include <QCheckBox>
+#include <QLabel>
+
+#include "ui/live_plot.h"
+#include "ui/plot_panel.h"
+#include "ui_test_support.h"
+
+using hil::ui::LivePlot;
+using hil::ui::MainWindow;
+using hil::ui::PlotPanel;
+using namespace ui_test;
+
+namespace {
+
+// Samples at 1 kHz from t0 on, one batch; θ = t (rad) so values are easy to check.
+std::vector<hil::Sample> batch(double t0_s, int n, std::uint32_t generation = 0) {
+    std::vector<hil::Sample> out(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        hil::Sample& s = out[static_cast<std::size_t>(i)];
+        s.t_s = t0_s + i * 1e-3;
+        s.theta_rad = s.t_s;
+        s.settings_generation = generation;
+    }
+    return out;
+}
+
+QCPGraph* theta(PlotPanel& p) { return p.plot(PlotPanel::kTheta)->series_graph(0); }
+
+}  // namespace
+
+class TestUiPlots : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+
+  private slots:
+    void initTestCase() { isolate_settings(dir_); }
+
+    void history_is_bounded_and_the_window_follows() {
+        PlotPanel panel;
+        panel.resize(800, 900);
+        panel.show();
+        for (int second = 0; second < 150; ++second) {
+            panel.append(batch(second, 1000));
+            panel.refresh();
+        }
+        const double last = 149.999;
+        QCOMPARE(panel.last_time_s(), last);
+        // Only the last 60 s are kept (60 000 samples at 1 kHz), in order, up to the newest.
+        QVERIFY(theta(panel)->dataCount() <= 60001);
+        QVERIFY(theta(panel)->dataCount() >= 59999);
+        QVERIFY(theta(panel)->data()->constBegin()->key >= last - PlotPanel::kHistoryS - 1e-9);
+        QCOMPARE((theta(panel)->data()->constEnd() - 1)->key, last);
+        const QCPRange range = panel.plot(PlotPanel::kTheta)->time_range();
+        QCOMPARE(range.upper, last);
+        QCOMPARE(range.size(), PlotPanel::kDefaultWindowS);
+        // θ = t rad, shown in degrees.
+        QCOMPARE((theta(panel)->data()->constEnd() - 1)->value, last * 180.0 / M_PI);
+    }
+
+    void dragging_holds_the_view_for_inspection_and_live_returns() {
+        PlotPanel panel;
+        panel.resize(800, 900);
+        panel.show();
+        panel.append(batch(0.0, 12000));
+        panel.refresh();
+        LivePlot* plot = panel.plot(PlotPanel::kTheta);
+        QVERIFY(panel.following());
+        QTest::mousePress(plot, Qt::LeftButton, {}, plot->rect().center());
+        QTest::mouseMove(plot, plot->rect().center() + QPoint(120, 0));
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, plot->rect().center() + QPoint(120, 0));
+        QVERIFY(!panel.following());
+        const QCPRange held = plot->time_range();
+        QVERIFY(held.upper < 12.0);  // dragged to the right: earlier times come into view
+        // Every plot shows the same time span.
+        QCOMPARE(panel.plot(PlotPanel::kError)->time_range().lower, held.lower);
+        panel.append(batch(12.0, 3000));
+        panel.refresh();
+        QCOMPARE(plot->time_range().lower, held.lower);  // new data does not move the view
+        panel.set_following(true);
+        QCOMPARE(plot->time_range().upper, 14.999);
+    }
+
+    void cursor_readout_names_the_values_at_the_mouse() {
+        PlotPanel panel;
+        panel.resize(800, 900);
+        panel.show();
+        panel.append(batch(0.0, 10000));
+        panel.refresh();
+        LivePlot* plot = panel.plot(PlotPanel::kTheta);
+        QCPAxis* t_axis = plot->series_graph(0)->keyAxis();
+        plot->replot();
+        const int x = static_cast<int>(t_axis->coordToPixel(5.0));
+        QTest::mouseMove(plot, QPoint(x, plot->height() / 2));
+        const QString text = panel.readout()->text();
+        QVERIFY2(text.startsWith("t = 5.0") || text.startsWith("t = 4.9"), qPrintable(text));
+        QVERIFY2(text.contains("θ 28") || text.contains("θ 2.8e+02"),
+                 qPrintable(text));  // 5 rad ≈ 286°
+        QVERIFY(text.contains("deg"));
+    }
+
+    void a_live_change_is_marked_where_the_generation_changes() {
+        PlotPanel panel;
+        panel.show();
+        panel.append(batch(0.0, 500, 0));
+        panel.append(batch(0.5, 500, 1));
+        panel.append(batch(1.0, 500, 1));
+        panel.append(batch(1.5, 500, 2));
+        QCOMPARE(panel.change_marks_s(), (QVector<double>{0.5, 1.5}));
+        panel.clear();
+        QVERIFY(panel.change_marks_s().isEmpty());
+        QCOMPARE(theta(panel)->dataCount(), 0);
+    }
+
+    void reduced_model_hides_p1_p2_and_e2_e5_come_on_request() {
+        MainWindow w(false);
+        w.show();
+        LivePlot* pressure = w.plots()->plot(PlotPanel::kPressure);
+        QVERIFY(pressure->series_graph(1)->visible());
+        w.run_panel()->plant_model()->setCurrentIndex(1);  // reduced
+        free_running(w, 0.5);
+        QVERIFY(run_to_end(w));
+        QVERIFY(!pressure->series_graph(1)->visible() && !pressure->series_graph(2)->visible());
+        QVERIFY(pressure->series_graph(0)->visible());
+        QVERIFY(!w.plots()->plot(PlotPanel::kBackstepping)->isVisible());
+        w.plots()->set_backstepping_visible(true);
+        QVERIFY(w.plots()->plot(PlotPanel::kBackstepping)->isVisible());
+        QCOMPARE(w.plots()->plot(PlotPanel::kBackstepping)->series_graph(0)->dataCount(), 500);
+    }
+};
+
+QTEST_MAIN(TestUiPlots)
+#include "tst_ui_plots.moc"
