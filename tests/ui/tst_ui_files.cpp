@@ -1,11 +1,13 @@
 // Files: the run's CSV (every row, via the recorder), plot exports, and configs saved from the
 // window that re-open the same and run by `hilbench --batch` to the same summary.
 #include <QCheckBox>
+#include <QComboBox>
 #include <QFile>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLineEdit>
 #include <QSettings>
 
 #include "cli_runner.h"
@@ -133,6 +135,31 @@ class TestUiFiles : public QObject {
                  w.run().summary()->metrics().rms_error_deg);
         QCOMPARE(again.run().summary()->metrics().max_error_deg,
                  w.run().summary()->metrics().max_error_deg);
+    }
+
+    void a_csv_trajectory_drives_the_reference() {
+        MainWindow w(false);
+        w.show();
+        const QString trajectory = dir_.filePath("trajectory.csv");
+        QFile f(trajectory);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("t_s,theta_deg\n0,0\n0.25,5\n0.5,5\n");
+        f.close();
+        w.reference()->kind()->setCurrentIndex(static_cast<int>(hil::WaveKind::Table));
+        QVERIFY(w.reference()->file()->isVisibleTo(&w));
+        w.reference()->file()->setText(dir_.filePath("missing.csv"));
+        free_running(w, 1.0);
+        QVERIFY(!w.start_run());  // refused in words, naming the file
+        QVERIFY2(w.banner()->text().contains("missing.csv"), qPrintable(w.banner()->text()));
+        w.reference()->file()->setText(trajectory);
+        QVERIFY(run_to_end(w));
+        QString error;
+        const QString csv = dir_.filePath("trajectory_run.csv");
+        QVERIFY(w.export_csv(csv, &error));
+        const QStringList rows = csv_rows(csv);
+        const int ref = csv_column(csv, "theta_ref_deg");
+        QCOMPARE(rows[0].split(',')[ref].toDouble(), 0.0);
+        QCOMPARE(rows[800].split(',')[ref].toDouble(), 5.0);  // held after the last sample
     }
 
     void a_bad_config_is_refused_in_words() {
