@@ -7,6 +7,7 @@
 #include <QSaveFile>
 #include <numbers>
 
+#include "config_names.h"
 #include "config_overrides.h"
 #include "daq_setup.h"
 #include "daq/card_profile.h"
@@ -19,10 +20,10 @@ namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
-const QStringList kPlantModels{"two_chamber", "reduced"};
-const QStringList kControllers{"pid", "backstepping", "open_loop"};
-const QStringList kWaveKinds{"sine", "step", "square", "chirp", "csv"};
-const QStringList kIntegrators{"rk4", "gsl_rk4", "rk8pd", "rkf45"};
+const QStringList& kPlantModels = kPlantModelNames;
+const QStringList& kControllers = kControllerNames;
+const QStringList& kWaveKinds = kWaveKindNames;
+const QStringList& kIntegrators = kIntegratorNames;
 const QStringList kDaqBackends{"ideal", "sim", "udp"};
 
 // Units of a waveform's values: degrees for the reference (stored in rad), A for a stimulus.

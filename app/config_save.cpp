@@ -4,16 +4,17 @@
 #include <numbers>
 
 #include "config_json.h"
+#include "config_names.h"
 
 namespace hil::app {
 
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-const char* const kPlantModels[] = {"two_chamber", "reduced"};
-const char* const kControllers[] = {"pid", "backstepping", "open_loop"};
-const char* const kWaveKinds[] = {"sine", "step", "square", "chirp", "csv"};
-const char* const kIntegrators[] = {"rk4", "gsl_rk4", "rk8pd", "rkf45"};
+const QStringList& kPlantModels = kPlantModelNames;
+const QStringList& kControllers = kControllerNames;
+const QStringList& kWaveKinds = kWaveKindNames;
+const QStringList& kIntegrators = kIntegratorNames;
 
 QJsonObject wave_json(const WaveConfig& config, const QString& suffix, double scale) {
     const WaveShape& w = config.shape;
