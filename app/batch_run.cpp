@@ -63,14 +63,14 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         failed.message = thread_failure(error, "control loop's");
         if (options.record) {
             failed.engine.recorder.continuous = true;  // no row was made, none lost
-            csv.write_header();                        // the CSV stays, with no rows
+            csv.write_header(&controller_info(config.controller));  // the CSV stays, with no rows
             settle_csv(failed, csv);
         }
         return failed;
     }
     if (options.record) {
         if (paced) csv.comment("# " + engine.rt_status().text());
-        csv.write_header();
+        csv.write_header(&controller_info(config.controller));
         try {
             engine.attach_recorder([&csv](const Sample& sample) { csv.write(sample); });
         } catch (const std::system_error& error) {

@@ -55,8 +55,8 @@ int bench_command(const QStringList& args) {
     std::printf("%-12s %-13s %12s %14s\n", "plant", "controller", "us/period", "x real time");
     double target_us = 0.0;
     for (PlantKind plant : {PlantKind::TwoChamber, PlantKind::Reduced}) {
-        for (ControllerKind controller :
-             {ControllerKind::Backstepping, ControllerKind::Pid, ControllerKind::OpenLoop}) {
+        for (const ControllerInfo& row : controller_table()) {
+            const ControllerKind controller = row.kind;
             RunConfig config;
             config.plant_model = plant;
             config.controller = controller;

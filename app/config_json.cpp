@@ -211,24 +211,18 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
         const QString type = qt_name(c.controller);
         const QJsonObject gains = r.object("gains");
         ObjectReader g(gains, "controller.gains", errors);
-        if (c.controller == ControllerKind::Pid) {
-            c.pid.k_P = g.number("k_P", c.pid.k_P, kGainRange, "A/rad");
-            c.pid.k_I = g.number("k_I", c.pid.k_I, kGainRange, "A/(rad·s)");
-            c.pid.k_D = g.number("k_D", c.pid.k_D, kGainRange, "A·s/rad");
-        } else if (c.controller == ControllerKind::Backstepping) {
-            auto& b = c.backstepping;
-            b.k_1 = g.number("k_1", b.k_1, kGainRange, "1/s");
-            b.k_2 = g.number("k_2", b.k_2, kGainRange, "1/s");
-            b.k_3 = g.number("k_3", b.k_3, kGainRange, "1/s");
-            b.k_4 = g.number("k_4", b.k_4, kGainRange, "1/s");
-            b.k_5 = g.number("k_5", b.k_5, kGainRange, "1/s");
+        const ControllerInfo& info = controller_info(c.controller);
+        GainValues& values = c.gains.edit(c.controller);
+        for (const GainInfo& gain : info.gains) {
+            values[gain.member] =
+                g.number(qt_text(gain.key), values[gain.member], gain.range, qt_text(gain.unit));
         }
         g.finish("a " + type + " controller");
-        if (c.controller == ControllerKind::OpenLoop) {
+        if (info.uses_stimulus) {
             c.stimulus =
                 read_wave(r, "stimulus", c.stimulus, {"_A", "A", 1.0, kStimulusRange}, base_dir);
         }
-        if (c.controller != ControllerKind::OpenLoop) read_overrides(r, "model_overrides", c);
+        if (info.uses_model) read_overrides(r, "model_overrides", c);
         r.finish("a " + type + " controller");
     }
     c.reference = read_wave(top, "reference", c.reference, {"_deg", "deg", kRadPerDeg, {0.0, 89.0}},

@@ -71,17 +71,15 @@ QJsonObject config_to_json(const RunConfig& c) {
         parameters[QString::fromUtf8(info.key.data(), info.key.size())] = c.plant.*info.member;
     }
     QJsonObject controller{{"type", qt_name(c.controller)}};
-    if (c.controller == ControllerKind::Pid) {
-        controller["gains"] =
-            QJsonObject{{"k_P", c.pid.k_P}, {"k_I", c.pid.k_I}, {"k_D", c.pid.k_D}};
-    } else if (c.controller == ControllerKind::Backstepping) {
-        const auto& b = c.backstepping;
-        controller["gains"] = QJsonObject{
-            {"k_1", b.k_1}, {"k_2", b.k_2}, {"k_3", b.k_3}, {"k_4", b.k_4}, {"k_5", b.k_5}};
-    } else {
-        controller["stimulus"] = wave_json(c.stimulus, "_A", 1.0);
+    const ControllerInfo& info = controller_info(c.controller);
+    if (!info.gains.empty()) {
+        QJsonObject gains;
+        const GainValues values = c.gains.get(c.controller);
+        for (const GainInfo& gain : info.gains) gains[qt_text(gain.key)] = values[gain.member];
+        controller["gains"] = gains;
     }
-    if (c.controller != ControllerKind::OpenLoop) {
+    if (info.uses_stimulus) controller["stimulus"] = wave_json(c.stimulus, "_A", 1.0);
+    if (info.uses_model) {
         QJsonObject overrides;
         for (const auto& [key, value] : c.controller_model_overrides)
             overrides[QString::fromStdString(key)] = value;

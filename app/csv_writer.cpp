@@ -3,10 +3,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numbers>
 
 namespace hil::app {
@@ -22,11 +24,26 @@ char* put(char* out, double value, bool first = false) {
     return std::to_chars(out, out + 32, value).ptr;
 }
 
+// The internal-signal columns: every controller's, in table order, each name once.
+std::vector<std::string_view> internal_columns() {
+    std::vector<std::string_view> columns;
+    for (const ControllerInfo& row : controller_table()) {
+        for (const SignalInfo& signal : row.internal_signals) {
+            if (std::find(columns.begin(), columns.end(), signal.column) == columns.end())
+                columns.push_back(signal.column);
+        }
+    }
+    return columns;
+}
+
 }  // namespace
 
-const char* CsvWriter::header() {
-    return "t_s,theta_deg,theta_ref_deg,error_deg,theta_dot_rad_s,p_L_Pa,p1_Pa,p2_Pa,x_v_m,"
-           "x_v_dot_m_s,u_A,e1_rad,e2_rad_s,e3_Pa,e4_m,e5_m_s,command_clipped,endstop_hit";
+std::string CsvWriter::header() {
+    std::string line =
+        "t_s,theta_deg,theta_ref_deg,error_deg,theta_dot_rad_s,p_L_Pa,p1_Pa,p2_Pa,x_v_m,"
+        "x_v_dot_m_s,u_A";
+    for (std::string_view column : internal_columns()) (line += ',') += column;
+    return line + ",command_clipped,endstop_hit";
 }
 
 CsvWriter::~CsvWriter() {
@@ -57,10 +74,22 @@ void CsvWriter::append_line(const char* text, std::size_t size, bool row) {
 
 void CsvWriter::comment(const std::string& line) { append_line(line.data(), line.size(), false); }
 
-void CsvWriter::write_header() { append_line(header(), std::strlen(header()), false); }
+void CsvWriter::write_header(const ControllerInfo* active) {
+    internal_slots_.clear();
+    for (std::string_view column : internal_columns()) {
+        int slot = -1;
+        for (std::size_t i = 0; active && i < active->internal_signals.size(); ++i) {
+            if (active->internal_signals[i].column == column) slot = static_cast<int>(i);
+        }
+        internal_slots_.push_back(slot);
+    }
+    line_.resize(33 * (internal_slots_.size() + 16));  // <= 33 chars a field, 13 fixed fields
+    const std::string text = header();
+    append_line(text.data(), text.size(), false);
+}
 
 void CsvWriter::write(const Sample& s) {
-    char line[1024];
+    char* const line = line_.data();
     char* out = put(line, s.t_s, true);
     out = put(out, s.theta_rad * kDegPerRad);
     out = put(out, s.theta_ref_rad * kDegPerRad);
@@ -72,7 +101,10 @@ void CsvWriter::write(const Sample& s) {
     out = put(out, s.x_v_m);
     out = put(out, s.x_v_dot_m_s);
     out = put(out, s.u_a);
-    for (double e : s.backstepping_e) out = put(out, e);
+    for (int slot : internal_slots_) {
+        out = put(out, slot < 0 ? std::numeric_limits<double>::quiet_NaN()
+                                : s.internal[static_cast<std::size_t>(slot)]);
+    }
     *out++ = ',';
     *out++ = s.command_clipped ? '1' : '0';
     *out++ = ',';

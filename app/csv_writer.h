@@ -4,14 +4,17 @@
 #include <string>
 #include <vector>
 
+#include "core/controllers/controller_info.h"
 #include "core/sample.h"
 
 namespace hil::app {
 
 // The run's CSV: one header line, then one row per control period. The first eleven columns
-// are the contract of the foundation issue; the backstepping errors and flags follow.
+// are the contract of the foundation issue; then one column per internal signal any
+// controller of the table declares (backstepping's e1..e5; a name two controllers share is
+// one column), filled from Sample::internal for the run's controller; then the flags.
 // Numbers are shortest round-trip doubles with '.' decimals whatever the locale; NaN
-// (p1/p2 of the reduced model, e_i of other controllers) is an empty field.
+// (p1/p2 of the reduced model, the internal signals of other controllers) is an empty field.
 //
 // Honest about the disk: lines are buffered and written with write(2); rows() counts only the
 // rows whose bytes the kernel took. On the first failed write (a full disk, /dev/full) the
@@ -24,10 +27,11 @@ class CsvWriter {
     CsvWriter(const CsvWriter&) = delete;
     CsvWriter& operator=(const CsvWriter&) = delete;
 
-    // Creates the file. Then: any comment() lines, write_header(), rows.
+    // Creates the file. Then: any comment() lines, write_header(active), rows.
     bool open(const std::string& path, std::string* error);
     void comment(const std::string& line);  // "# ..." before the header
-    void write_header();
+    // `active`: whose internal signals the rows carry (null: none, e.g. the plant node).
+    void write_header(const ControllerInfo* active);
     void write(const Sample& sample);
     // Flushes and closes; false (with *error: the path, the errno's text, the rows kept and
     // lost) if anything failed to reach the file.
@@ -37,7 +41,7 @@ class CsvWriter {
     std::uint64_t rows() const { return rows_on_disk_; }  // complete rows in the file
     std::uint64_t rows_lost() const { return rows_given_ - rows_on_disk_; }
 
-    static const char* header();
+    static std::string header();
 
   private:
     void append_line(const char* text, std::size_t size, bool row);
@@ -58,6 +62,8 @@ class CsvWriter {
     std::uint64_t rows_given_ = 0;
     std::uint64_t rows_on_disk_ = 0;
     std::string error_;
+    std::vector<char> line_;  // one row's text, sized by write_header
+    std::vector<int> internal_slots_;  // per internal-signal column: its Sample::internal index or -1
 };
 
 }  // namespace hil::app

@@ -10,11 +10,14 @@
 
 namespace hil::app {
 
+inline QString qt_text(std::string_view text) {
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
 // An enum's names (its table in core) as Qt strings, for JSON and messages.
 template <class E>
 QString qt_name(E value) {
-    const std::string_view name = name_of(value);
-    return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+    return qt_text(name_of(value));
 }
 template <class E>
 QStringList qt_names() {

@@ -141,7 +141,7 @@ int run_plant(const RunConfig& config, const QString& csv_path) {
     std::unique_ptr<rt::Recorder> recorder;
     if (csv.is_open()) {
         csv.comment("# plant node of a split HIL run; " + node.rt_status().text());
-        csv.write_header();
+        csv.write_header(nullptr);  // the internal signals are the controller node's
         recorder =
             std::make_unique<rt::Recorder>(node.ring(), [&csv](const Sample& s) { csv.write(s); });
         recorder->start();

@@ -22,12 +22,16 @@ constexpr PaperCase kCases[] = {
     {"paper_backstepping_2", "Backstepping (Table 6)", "about +-0.2 deg in steady state (Fig. 16)"},
 };
 
+// "k_P,k_I,k_D = 25,265,2": the controller's gains in its table's order.
 std::string gains_text(const RunConfig& c) {
-    if (c.controller == ControllerKind::Pid) {
-        return format("kP=%g kI=%g kD=%g", c.pid.k_P, c.pid.k_I, c.pid.k_D);
+    std::string keys, values;
+    const GainValues gains = c.gains.get(c.controller);
+    for (const GainInfo& gain : controller_info(c.controller).gains) {
+        if (!keys.empty()) keys += ',', values += ',';
+        keys += gain.key;
+        values += format("%g", gains[gain.member]);
     }
-    const auto& b = c.backstepping;
-    return format("k=%g,%g,%g,%g,%g", b.k_1, b.k_2, b.k_3, b.k_4, b.k_5);
+    return keys + " = " + values;
 }
 
 }  // namespace
@@ -41,7 +45,7 @@ int paper_command(const QStringList& args) {
     std::printf(
         "Paper reproduction: 10 deg at 1 Hz for 5 s, two-chamber plant, T = 1 ms, RK4 x10;\n"
         "steady state is t >= 2 s. Errors in degrees.\n\n");
-    std::printf("%-24s %-24s %9s %9s %9s %7s  %s\n", "controller", "gains", "rms", "max", "ss max",
+    std::printf("%-24s %-40s %9s %9s %9s %7s  %s\n", "controller", "gains", "rms", "max", "ss max",
                 "clip s", "the paper reports");
     double ss[3] = {};
     int index = 0;
@@ -59,7 +63,7 @@ int paper_command(const QStringList& args) {
             return kExitNonFinite;
         }
         ss[index++] = s.metrics().ss_max_error_deg;
-        std::printf("%-24s %-24s %9.4f %9.4f %9.4f %7.3f  %s\n", c.label,
+        std::printf("%-24s %-40s %9.4f %9.4f %9.4f %7.3f  %s\n", c.label,
                     gains_text(*config).c_str(), s.metrics().rms_error_deg,
                     s.metrics().max_error_deg, s.metrics().ss_max_error_deg,
                     s.metrics().clipped_time_s, c.paper_says);

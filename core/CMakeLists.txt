@@ -6,7 +6,10 @@ add_library(hil_core STATIC
   plant_model.cpp
   integrator.cpp
   reference.cpp
-  controller.cpp
+  controllers/pid.cpp
+  controllers/backstepping.cpp
+  controllers/open_loop.cpp
+  controllers/controller_table.cpp
   metrics.cpp
   plant_stage.cpp
   control_stage.cpp

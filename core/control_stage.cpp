@@ -19,7 +19,9 @@ ControlOutput ControlStage::compute(const Measurement& seen, double t_s) {
                                                            : WaveSample{};
     out.reference = {wave.value, wave.first_derivative, wave.second_derivative};
     const double u_raw = controller_->update(seen, out.reference, t_s);
-    out.errors = controller_->errors();
+    const std::span<const double> internal = controller_->internal();
+    std::copy_n(internal.begin(), std::min(internal.size(), out.internal.size()),
+                out.internal.begin());
     out.finite = std::isfinite(u_raw);
     out.u_a = out.finite ? std::clamp(u_raw, -i_max_a_, i_max_a_) : 0.0;
     out.clipped = out.finite && out.u_a != u_raw;

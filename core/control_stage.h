@@ -14,7 +14,7 @@ struct ControlOutput {
     double u_a = 0.0;  // clipped to ±i_max
     bool clipped = false;
     bool finite = true;  // false: the controller produced a non-finite command
-    std::array<double, 5> errors{};
+    InternalSignals internal = no_internal_signals();  // the controller's, as it declares them
 };
 
 // The controller half of the loop: the reference, the controller and the valve's current

@@ -24,17 +24,13 @@ std::unique_ptr<Waveform> make_waveform(const WaveConfig& w) {
 }
 
 std::unique_ptr<Controller> make_controller(const RunConfig& config) {
-    switch (config.controller) {
-        case ControllerKind::Pid:
-            return std::make_unique<PidController>(config.pid, controller_model(config),
-                                                   config.control_period_s);
-        case ControllerKind::OpenLoop:
-            return std::make_unique<OpenLoopController>(make_waveform(config.stimulus));
-        case ControllerKind::Backstepping:
-            break;
-    }
-    return std::make_unique<BacksteppingController>(config.backstepping, controller_model(config),
-                                                    config.control_period_s);
+    const ControllerInfo& info = controller_info(config.controller);
+    ControllerSetup setup;
+    setup.gains = config.gains.get(config.controller);
+    setup.model = controller_model(config);
+    setup.period_s = config.control_period_s;
+    if (info.uses_stimulus) setup.stimulus = make_waveform(config.stimulus);
+    return info.make(std::move(setup));
 }
 
 SimulationSetup make_setup(const RunConfig& config) {
@@ -51,7 +47,7 @@ SimulationSetup make_setup(const RunConfig& config) {
 }
 
 LiveSettings live_settings(const RunConfig& config) {
-    return {{config.pid, config.backstepping, controller_model(config)},
+    return {{config.gains.get(config.controller), controller_model(config)},
             config.reference.shape,
             config.plant};
 }

@@ -4,21 +4,15 @@
 #include <utility>
 #include <vector>
 
-#include "controller.h"
+#include "controllers/controller_info.h"
 #include "integrator.h"
 #include "parameters.h"
 #include "plant_model.h"
+#include "range.h"
 #include "reference.h"
 #include "simulation.h"
 
 namespace hil {
-
-// An allowed closed interval [min, max] for a configuration value.
-struct Range {
-    double min;
-    double max;
-    bool contains(double v) const { return v >= min && v <= max; }  // false for NaN
-};
 
 // One waveform in the units of its use: rad for the reference θ_d, A for the stimulus u.
 struct WaveConfig {
@@ -63,8 +57,7 @@ struct RunConfig {
     PlantKind plant_model = PlantKind::TwoChamber;
     PlantParameters plant;
     ControllerKind controller = ControllerKind::Backstepping;
-    PidGains pid;
-    BacksteppingGains backstepping = kTable6Gains;
+    ControllerGains gains;  // every controller's; the run uses those of `controller`
     // The controller's own model: the plant's parameters with these replaced.
     std::vector<std::pair<std::string, double>> controller_model_overrides;
     WaveConfig stimulus;                       // open loop only, in A
@@ -84,7 +77,6 @@ inline constexpr Range kControlPeriodRange{1e-4, 1e-2};
 inline constexpr Range kSubstepRange{1, 1000};
 inline constexpr Range kDurationRange{1e-3, 86400.0};
 inline constexpr Range kToleranceRange{1e-14, 1e-2};
-inline constexpr Range kGainRange{0.0, 1e6};
 inline constexpr Range kFrequencyRange{1e-3, 100.0};
 inline constexpr Range kSweepDurationRange{1e-3, 86400.0};
 inline constexpr Range kStimulusRange{-1.0, 1.0};  // A

@@ -1,9 +1,22 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 
 namespace hil {
+
+// Room for a controller's internal signals in a Sample (fixed: the ring stays plain data).
+inline constexpr std::size_t kMaxInternalSignals = 8;
+using InternalSignals = std::array<double, kMaxInternalSignals>;
+
+// No internal signals: every slot NaN.
+constexpr InternalSignals no_internal_signals() {
+    InternalSignals s{};
+    for (double& v : s) v = std::numeric_limits<double>::quiet_NaN();
+    return s;
+}
 
 // One control period as it leaves the loop: plain data, copyable into a lock-free ring.
 // Row k holds the plant state measured at t_k = k·T and the command u held over [t_k, t_k + T).
@@ -19,9 +32,11 @@ struct Sample {
     double p2_pa = 0.0;  // NaN for the reduced model
     double x_v_m = 0.0;
     double x_v_dot_m_s = 0.0;
-    double u_a = 0.0;                        // command after clipping to ±i_max
-    std::array<double, 5> backstepping_e{};  // e_1..e_5 (NaN for other controllers)
-    std::uint32_t settings_generation = 0;   // counts live changes applied before this row
+    double u_a = 0.0;  // command after clipping to ±i_max
+    // The controller's internal signals (ControllerInfo::internal_signals gives their meaning
+    // and order; NaN beyond them), e.g. backstepping's e_1..e_5.
+    InternalSignals internal{};
+    std::uint32_t settings_generation = 0;  // counts live changes applied before this row
     bool command_clipped = false;
     bool endstop_hit = false;  // an end-stop contact began during this period
 };

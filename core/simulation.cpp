@@ -18,7 +18,7 @@ void fill_sample(Sample& out, std::uint64_t sequence, double t_s, const Measurem
     out.x_v_m = truth.x_v_m;
     out.x_v_dot_m_s = truth.x_v_dot_m_s;
     out.u_a = control.u_a;
-    out.backstepping_e = control.errors;
+    out.internal = control.internal;
     out.command_clipped = control.clipped;
     out.endstop_hit = false;
 }

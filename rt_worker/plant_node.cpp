@@ -122,7 +122,7 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
     applied.u_a = u_a;
     applied.clipped =
         live && (valve_volts <= ao.config().v_min || valve_volts >= ao.config().v_max);
-    applied.errors.fill(std::numeric_limits<double>::quiet_NaN());  // the controller's own
+    // applied.internal stays NaN: the internal signals are the controller node's own.
     fill_sample(sample_, k, t, truth, applied);
 
     const StepStatus status = plant_.advance(u_a, period_s_, sample_.endstop_hit);

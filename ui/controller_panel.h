@@ -1,6 +1,8 @@
 #pragma once
 
 #include <QWidget>
+#include <string_view>
+#include <vector>
 
 #include "core/run_config.h"
 
@@ -13,15 +15,14 @@ namespace hil::ui {
 class ExactSpinBox;
 class WaveEditor;
 
-// The Controller dock: PID, backstepping or open loop; the gains with the paper's presets one
-// click away (Table 4: PID, Tables 5 and 6: backstepping); the open-loop stimulus. While a run
-// goes on the gains stay editable (the window posts them to the loop's mailbox, taking effect
-// at the next period); the kind, and presets of another kind, wait for the next run.
+// The Controller dock, built from the controller table: the kind; each controller's gains
+// (shown for the chosen kind) with its presets one click away (the paper's Table 4: PID,
+// Tables 5 and 6: backstepping); the open-loop stimulus. While a run goes on the gains stay
+// editable (the window posts them to the loop's mailbox, taking effect at the next period);
+// the kind, and presets of another kind, wait for the next run.
 class ControllerPanel : public QWidget {
     Q_OBJECT
   public:
-    enum Gain { kP, kI, kD, k1, k2, k3, k4, k5, kGainCount };
-
     explicit ControllerPanel(QWidget* parent = nullptr);
 
     void read(const RunConfig& config);
@@ -29,8 +30,9 @@ class ControllerPanel : public QWidget {
     void set_running(bool running);
 
     QComboBox* kind() const { return kind_; }
-    ExactSpinBox* gain(Gain g) const { return gains_[g]; }
-    QPushButton* table_button(int table) const;  // 4, 5 or 6
+    // The field of one gain of one controller (null if the table has none such).
+    ExactSpinBox* gain(ControllerKind kind, std::string_view key) const;
+    QPushButton* table_button(int table) const;  // the paper's Table 4, 5 or 6
     WaveEditor* stimulus() const { return stimulus_; }
 
   signals:
@@ -38,13 +40,25 @@ class ControllerPanel : public QWidget {
     void gains_changed();  // gains only: a running loop can take these
 
   private:
+    struct GainField {
+        ControllerKind kind;
+        std::string_view key;
+        std::size_t member;
+        ExactSpinBox* box;
+    };
+    struct PresetButton {
+        ControllerKind kind;
+        GainValues values;
+        QPushButton* button;
+    };
+
     void show_rows();
-    void set_backstepping(const BacksteppingGains& gains);
+    void apply_preset(const PresetButton& preset);
 
     QFormLayout* form_;
     QComboBox* kind_;
-    ExactSpinBox* gains_[kGainCount];
-    QPushButton* tables_[3];
+    std::vector<GainField> gains_;
+    std::vector<PresetButton> presets_;
     WaveEditor* stimulus_;
     bool running_ = false;
 };

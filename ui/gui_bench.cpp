@@ -64,7 +64,7 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
     const app::RunSummary before = run_headless();
 
     // 2. The window, every plot on, a 10 s window, continuous paced run.
-    window.plots()->set_backstepping_visible(true);
+    window.plots()->set_internal_visible(true);
     window.plots()->set_window_s(10.0);
     window.run_panel()->set_mode({true, true});
     if (options.tick_hz > 0) window.run().set_tick_hz(options.tick_hz);

@@ -142,6 +142,7 @@ void MainWindow::load(const RunConfig& config, const QString& source) {
     reference_->read(config.reference);
     run_panel_->read(config);
     plots_->set_two_chamber(config.plant_model == PlantKind::TwoChamber);
+    plots_->set_controller(config.controller);
     config_path_ = source.startsWith(":") ? QString() : source;
     const QString name = source.startsWith(":/presets/")
                              ? "preset " + QFileInfo(source).completeBaseName()

@@ -38,6 +38,7 @@ bool MainWindow::start_run() {
     }
     plots_->clear();
     plots_->set_two_chamber(config->plant_model == PlantKind::TwoChamber);
+    plots_->set_controller(config->controller);
     warned_endstop_ = false;
     QString error;
     if (!run_.start(*config, run_panel_->mode(), &error)) {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 
+#include "app/json_reader.h"
 #include "ui/live_plot.h"
 #include "ui/units.h"
 
@@ -35,14 +36,26 @@ const Channel kChannels[] = {
     {PlotPanel::kValve, 0, [](const Sample& s) { return s.x_v_m * kMmPerM; }},
     {PlotPanel::kValve, 1, [](const Sample& s) { return s.u_a * kMaPerA; }},
     {PlotPanel::kError, 0, [](const Sample& s) { return s.error_rad * kDegPerRad; }},
-    {PlotPanel::kBackstepping, 0, [](const Sample& s) { return s.backstepping_e[1] * kDegPerRad; }},
-    {PlotPanel::kBackstepping, 1, [](const Sample& s) { return s.backstepping_e[2] * kMpaPerPa; }},
-    {PlotPanel::kBackstepping, 2, [](const Sample& s) { return s.backstepping_e[3] * kMmPerM; }},
-    {PlotPanel::kBackstepping, 3, [](const Sample& s) { return s.backstepping_e[4] * kMmPerM; }},
 };
 
 const QColor kBlue(31, 102, 196), kRed(200, 40, 40), kBlack(30, 30, 30), kGreen(30, 140, 70),
     kPurple(130, 60, 170), kOrange(225, 120, 20);
+
+// One row per plotted internal signal of the controller (a placeholder row if it has none).
+LivePlot* internal_plot(const ControllerInfo* info, QWidget* parent) {
+    const QColor colors[] = {kPurple, kBlack, kBlue, kGreen, kRed, kOrange};
+    QList<LivePlot::Row> rows;
+    QList<LivePlot::Series> series;
+    for (const SignalInfo& signal : info ? info->internal_signals : std::span<const SignalInfo>{}) {
+        if (!signal.plotted) continue;
+        const QString symbol = app::qt_text(signal.symbol);
+        rows.append(LivePlot::Row{symbol + " [" + app::qt_text(signal.display_unit) + "]", {}});
+        series.append(
+            LivePlot::Series{symbol, colors[series.size() % 6], static_cast<int>(rows.size() - 1)});
+    }
+    if (rows.isEmpty()) rows.append(LivePlot::Row{"(no internal signals)", {}});
+    return new LivePlot(rows, series, parent);
+}
 
 }  // namespace
 
@@ -57,29 +70,18 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
         new LivePlot({Row{"x_v [mm]", "u [mA]"}},
                      {Series{"x_v", kBlue}, Series{"u", kOrange, 0, true}}, area_),
         new LivePlot({Row{"e_1 [deg]", {}}}, {Series{"e_1", kRed}}, area_),
-        new LivePlot({Row{"e_2 [deg/s]", {}}, Row{"e_3 [MPa]", {}}, Row{"e_4 [mm]", {}},
-                      Row{"e_5 [mm/s]", {}}},
-                     {Series{"e_2", kPurple, 0}, Series{"e_3", kBlack, 1}, Series{"e_4", kBlue, 2},
-                      Series{"e_5", kGreen, 3}},
-                     area_),
+        internal_plot(find_controller(controller_), area_),
     };
     const char* names[kPlotCount] = {"plot_theta", "plot_pressure", "plot_valve", "plot_error",
-                                     "plot_backstepping"};
-    auto* plots_layout = new QVBoxLayout(area_);
-    plots_layout->setContentsMargins(0, 0, 0, 0);
-    plots_layout->setSpacing(2);
+                                     "plot_internal"};
+    plots_layout_ = new QVBoxLayout(area_);
+    plots_layout_->setContentsMargins(0, 0, 0, 0);
+    plots_layout_->setSpacing(2);
     for (int i = 0; i < kPlotCount; ++i) {
-        LivePlot* p = plots_[i];
-        p->setObjectName(names[i]);
-        p->setMinimumHeight(120);
-        plots_layout->addWidget(p, i == kBackstepping ? 3 : 2);
-        connect(p, &LivePlot::user_interacted, this, [this] { set_following(false); });
-        connect(p, &LivePlot::time_range_changed, this,
-                [this](const QCPRange& r) { sync_time_range(r.lower, r.upper); });
-        connect(p, &LivePlot::cursor_moved, this, &PlotPanel::show_cursor);
+        plots_[i]->setObjectName(names[i]);
+        plots_layout_->addWidget(plots_[i], i == kInternal ? 3 : 2);
+        wire(plots_[i]);
     }
-    for (LivePlot* p : plots_) p->set_streaming(true);
-    connect(plots_[kTheta], &QCustomPlot::afterReplot, this, [this] { ++replots_; });
 
     window_ = new QDoubleSpinBox(this);
     window_->setRange(0.5, kHistoryS);
@@ -97,8 +99,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
     autoscale_->setChecked(true);
     auto* fit = new QPushButton("Fit all", this);
     fit->setToolTip("show the whole kept history (the last 60 s) and stop following");
-    backstepping_ = new QCheckBox("e_2…e_5", this);
-    backstepping_->setToolTip("the backstepping errors (backstepping controller only)");
+    internal_ = new QCheckBox(this);
+    label_internal();
     readout_ = new QLabel("move the mouse over a plot for values", this);
     readout_->setObjectName("plot_readout");
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -111,7 +113,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
     bar->addWidget(live_);
     bar->addWidget(autoscale_);
     bar->addWidget(fit);
-    bar->addWidget(backstepping_);
+    bar->addWidget(internal_);
     bar->addStretch();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
@@ -139,8 +141,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
         dirty_ = true;
         refresh();
     });
-    connect(backstepping_, &QCheckBox::toggled, this, &PlotPanel::set_backstepping_visible);
-    set_backstepping_visible(false);
+    connect(internal_, &QCheckBox::toggled, this, &PlotPanel::set_internal_visible);
+    set_internal_visible(false);
 }
 
 void PlotPanel::append(const std::vector<Sample>& batch) {
@@ -151,6 +153,16 @@ void PlotPanel::append(const std::vector<Sample>& batch) {
     for (const Channel& c : kChannels) {
         for (qsizetype i = 0; i < n; ++i) v[i] = c.value(batch[static_cast<std::size_t>(i)]);
         plots_[c.plot]->append(c.series, t, v);
+    }
+    if (const ControllerInfo* info = find_controller(controller_)) {
+        int series = 0;
+        for (std::size_t slot = 0; slot < info->internal_signals.size(); ++slot) {
+            const SignalInfo& signal = info->internal_signals[slot];
+            if (!signal.plotted) continue;
+            for (qsizetype i = 0; i < n; ++i)
+                v[i] = batch[static_cast<std::size_t>(i)].internal[slot] * signal.display_scale;
+            plots_[kInternal]->append(series++, t, v);
+        }
     }
     for (const Sample& s : batch) {
         if (have_samples_ && s.settings_generation != generation_) {
@@ -204,13 +216,55 @@ double PlotPanel::window_s() const { return window_->value(); }
 void PlotPanel::set_following(bool follow) { live_->setChecked(follow); }
 bool PlotPanel::following() const { return live_->isChecked(); }
 
-void PlotPanel::set_backstepping_visible(bool visible) {
-    if (backstepping_->isChecked() != visible) backstepping_->setChecked(visible);
-    plots_[kBackstepping]->setVisible(visible);
+void PlotPanel::set_internal_visible(bool visible) {
+    if (internal_->isChecked() != visible) internal_->setChecked(visible);
+    plots_[kInternal]->setVisible(visible);
     plots_[kError]->set_time_label(!visible);  // "t [s]" under the lowest plot only
-    plots_[kBackstepping]->set_time_label(visible);
+    plots_[kInternal]->set_time_label(visible);
     dirty_ = true;
     refresh();
+}
+
+void PlotPanel::set_controller(ControllerKind kind) {
+    if (kind == controller_) return;
+    controller_ = kind;
+    LivePlot* old = plots_[kInternal];
+    LivePlot* fresh = internal_plot(find_controller(kind), area_);
+    fresh->setObjectName(old->objectName());
+    plots_layout_->replaceWidget(old, fresh);
+    plots_[kInternal] = fresh;
+    delete old;
+    wire(fresh);
+    fresh->set_streaming(following());
+    const QCPRange r = plots_[kTheta]->time_range();
+    fresh->set_time_range(r.lower, r.upper);
+    label_internal();
+    set_internal_visible(internal_->isChecked());
+}
+
+void PlotPanel::wire(LivePlot* p) {
+    p->setMinimumHeight(120);
+    p->set_streaming(true);
+    connect(p, &LivePlot::user_interacted, this, [this] { set_following(false); });
+    connect(p, &LivePlot::time_range_changed, this,
+            [this](const QCPRange& r) { sync_time_range(r.lower, r.upper); });
+    connect(p, &LivePlot::cursor_moved, this, &PlotPanel::show_cursor);
+    if (p == plots_[kTheta]) connect(p, &QCustomPlot::afterReplot, this, [this] { ++replots_; });
+}
+
+// "e_2…e_5": the plotted internal signals of the controller, first to last.
+void PlotPanel::label_internal() {
+    QStringList symbols;
+    const ControllerInfo* info = find_controller(controller_);
+    for (const SignalInfo& signal : info ? info->internal_signals : std::span<const SignalInfo>{}) {
+        if (signal.plotted) symbols << app::qt_text(signal.symbol);
+    }
+    internal_->setText(symbols.isEmpty()     ? QString("internal signals")
+                       : symbols.size() == 1 ? symbols.front()
+                                             : symbols.front() + "…" + symbols.back());
+    internal_->setToolTip(info ? "the " + app::qt_text(info->label) +
+                                     " controller's internal signals"
+                               : QString("the controller's internal signals"));
 }
 
 QVector<double> PlotPanel::change_marks_s() const { return plots_[kTheta]->markers(); }

@@ -23,7 +23,7 @@ RunSession::RunSession(const RunConfig& config, RunMode mode, const std::string&
     engine_->start();
     // As run_batch: the status line says whether a paced run was real-time.
     if (mode.paced) csv_.comment("# " + engine_->rt_status().text());
-    csv_.write_header();
+    csv_.write_header(&controller_info(config.controller));
     engine_->attach_recorder([this](const Sample& sample) { csv_.write(sample); });
 }
 

@@ -5,6 +5,8 @@
 #include "app/batch_run.h"
 #include "app/config_json.h"
 #include "app/json_reader.h"
+#include "core/controllers/backstepping.h"
+#include "core/controllers/pid.h"
 #include "daq/backend.h"
 
 using namespace hil;
@@ -26,9 +28,9 @@ class TestConfig : public QObject {
         QStringList errors;
         const auto pid = load_config(preset_path("paper_pid"), {}, &errors);
         QCOMPARE(pid->controller, ControllerKind::Pid);
-        QCOMPARE(pid->pid.k_I, 265.0);
+        QCOMPARE(pid->gains.get(ControllerKind::Pid)[PidGain::k_I], 265.0);
         const auto t5 = load_config(preset_path("paper_backstepping_1"), {}, &errors);
-        QCOMPARE(t5->backstepping.k_4, 280.0);
+        QCOMPARE(t5->gains.get(ControllerKind::Backstepping)[BacksteppingGain::k_4], 280.0);
         const auto open = load_config(preset_path("open_loop_sine"), {}, &errors);
         QCOMPARE(open->stimulus.shape.amplitude, 1e-4);
         QCOMPARE(open->duration_s, 5.0);

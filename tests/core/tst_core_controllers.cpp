@@ -3,7 +3,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/controller.h"
+#include "core/controllers/backstepping.h"
+#include "core/controllers/open_loop.h"
+#include "core/controllers/pid.h"
 #include "core/kinematics.h"
 #include "core/metrics.h"
 #include "core/run_config.h"
@@ -86,7 +88,7 @@ class TestControllers : public QObject {
         RunConfig pid;
         pid.controller = ControllerKind::Pid;
         RunConfig table5;
-        table5.backstepping = kTable5Gains;
+        table5.gains.set(ControllerKind::Backstepping, kTable5Gains);
         RunConfig table6;
         const RunMetrics m_pid = run(pid), m5 = run(table5), m6 = run(table6);
         QCOMPARE(m6.samples, 5000ull);
@@ -109,7 +111,7 @@ class TestControllers : public QObject {
             QCOMPARE(b.u_a, a.u_a);
         }
         LiveSettings live = live_settings(config);
-        live.controller.backstepping.k_5 = 80.0;
+        live.controller.gains[BacksteppingGain::k_5] = 80.0;
         changed.apply(live);
         QCOMPARE(steady.step(a), StepStatus::Ok);
         QCOMPARE(changed.step(b), StepStatus::Ok);

@@ -10,6 +10,7 @@
 
 #include "alloc_counter.h"
 #include "app/daq_setup.h"
+#include "core/controllers/backstepping.h"
 #include "core/run_config.h"
 #include "rt_test_config.h"
 #include "rt_worker/run_engine.h"
@@ -88,7 +89,8 @@ class TestEngineNoAllocation : public QObject {
         int posts = 0;
         for (auto start = std::chrono::steady_clock::now();
              std::chrono::steady_clock::now() - start < 500ms; ++posts) {
-            live.controller.backstepping.k_1 = 200.0 + posts % 10;  // gains change while it runs
+            live.controller.gains[hil::BacksteppingGain::k_1] =
+                200.0 + posts % 10;  // gains change while it runs
             live.reference.amplitude = (10.0 + (posts % 3)) * 3.14159265358979 / 180.0;
             engine.post(live);
             std::this_thread::sleep_for(5ms);

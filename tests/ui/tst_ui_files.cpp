@@ -85,7 +85,7 @@ class TestUiFiles : public QObject {
     void config_saved_from_the_window_reopens_and_batch_gives_the_same_summary() {
         MainWindow w(false);
         w.show();
-        type_into(w.controller()->gain(ControllerPanel::k1), "150");
+        type_into(w.controller()->gain(hil::ControllerKind::Backstepping, "k_1"), "150");
         type_into(w.reference()->field(WaveEditor::kAmplitude), "8");
         type_into(w.reference()->field(WaveEditor::kFrequency), "0.7");
         QVERIFY(type_into_cell(w.parameters()->view(), row_of(w, "m"), ParameterTableModel::kPlant,
@@ -128,7 +128,8 @@ class TestUiFiles : public QObject {
         QCOMPARE(hil::app::config_to_json(again.edited_config()),
                  hil::app::config_to_json(w.edited_config()));
         QVERIFY(!again.parameters()->same_as_plant()->isChecked());
-        QCOMPARE(again.controller()->gain(ControllerPanel::k1)->value(), 150.0);
+        QCOMPARE(again.controller()->gain(hil::ControllerKind::Backstepping, "k_1")->value(),
+                 150.0);
         again.run_panel()->set_mode({false, false});
         QVERIFY(run_to_end(again));
         QCOMPARE(again.run().summary()->metrics().rms_error_deg,

@@ -1,5 +1,6 @@
 // A gain typed while the run goes on reaches the loop through the mailbox: from the marked period
 // on the command differs from a run without the change, and not one period before.
+#include "core/controllers/backstepping.h"
 #include "ui/controller_panel.h"
 #include "ui/exact_spin_box.h"
 #include "ui/plot_panel.h"
@@ -27,8 +28,10 @@ class TestUiLiveGain : public QObject {
         QTest::mouseClick(w.run_panel()->start_button(), Qt::LeftButton);
         QVERIFY(QTest::qWaitFor([&] { return w.run().last_time_s() > 0.4; }, 5000));
         QCOMPARE(w.run().state(), hil::ui::RunController::State::Running);
-        QVERIFY(w.controller()->gain(ControllerPanel::k5)->isEnabled());  // editable while running
-        type_into(w.controller()->gain(ControllerPanel::k5), "90");
+        QVERIFY(w.controller()
+                    ->gain(hil::ControllerKind::Backstepping, "k_5")
+                    ->isEnabled());  // editable while running
+        type_into(w.controller()->gain(hil::ControllerKind::Backstepping, "k_5"), "90");
         QVERIFY(wait_for_state(w, hil::ui::RunController::State::Ended));
         QCOMPARE(w.run().summary()->outcome, hil::app::RunOutcome::Completed);
 
@@ -63,7 +66,9 @@ class TestUiLiveGain : public QObject {
         QVERIFY(differing > (1500 - k_change) * 9 / 10);
 
         // The window now holds the new gain for the next run too.
-        QCOMPARE(w.edited_config().backstepping.k_5, 90.0);
+        QCOMPARE(w.edited_config().gains.get(
+                     hil::ControllerKind::Backstepping)[hil::BacksteppingGain::k_5],
+                 90.0);
     }
 };
 

@@ -122,10 +122,10 @@ class TestUiPlots : public QObject {
         QVERIFY(run_to_end(w));
         QVERIFY(!pressure->series_graph(1)->visible() && !pressure->series_graph(2)->visible());
         QVERIFY(pressure->series_graph(0)->visible());
-        QVERIFY(!w.plots()->plot(PlotPanel::kBackstepping)->isVisible());
-        w.plots()->set_backstepping_visible(true);
-        QVERIFY(w.plots()->plot(PlotPanel::kBackstepping)->isVisible());
-        QCOMPARE(w.plots()->plot(PlotPanel::kBackstepping)->series_graph(0)->dataCount(), 500);
+        QVERIFY(!w.plots()->plot(PlotPanel::kInternal)->isVisible());
+        w.plots()->set_internal_visible(true);
+        QVERIFY(w.plots()->plot(PlotPanel::kInternal)->isVisible());
+        QCOMPARE(w.plots()->plot(PlotPanel::kInternal)->series_graph(0)->dataCount(), 500);
     }
 };
 

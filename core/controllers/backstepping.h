@@ -1,0 +1,39 @@
+#pragma once
+
+#include "core/controllers/controller_info.h"
+
+namespace hil {
+
+// The backstepping gains' slots in GainValues (the rows of its gain table).
+struct BacksteppingGain {
+    enum : std::size_t { k_1, k_2, k_3, k_4, k_5 };
+};
+inline constexpr GainValues kTable5Gains{200.0, 80.0, 100.0, 280.0, 80.0};
+inline constexpr GainValues kTable6Gains{200.0, 200.0, 400.0, 400.0, 40.0};  // the good set
+
+// MODEL.md section 4: the five-step backstepping design of section 2.3, using its own model
+// parameters; ẋ_3d, ẋ_4d, ẋ_5d by backward differences over T (0 at the first sample).
+// Internal signals: the errors e_1..e_5 of the last update.
+class BacksteppingController final : public Controller {
+  public:
+    BacksteppingController(const GainValues& gains, const PlantParameters& model, double period_s);
+    ControllerKind kind() const override { return ControllerKind::Backstepping; }
+    double update(const Measurement& y, const ReferenceSample& reference, double t_s) override;
+    void reset() override;
+    void apply(const ControllerSettings& settings) override;
+    std::span<const double> internal() const override { return errors_; }
+    const std::array<double, 5>& errors() const { return errors_; }
+
+  private:
+    GainValues gains_;
+    PlantParameters model_;
+    DerivedParameters derived_;
+    double period_s_;
+    double previous_x3d_ = 0.0, previous_x4d_ = 0.0, previous_x5d_ = 0.0;
+    bool first_ = true;
+    std::array<double, 5> errors_{};
+};
+
+const ControllerInfo& backstepping_controller();
+
+}  // namespace hil

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/controller.h"
+#include "core/range.h"
+
+namespace hil {
+
+// One gain of a controller: how it is named, shown, bounded and where it lives.
+struct GainInfo {
+    std::string_view key;     // config key under controller.gains (ASCII)
+    std::string_view symbol;  // as the window shows it
+    std::string_view unit;
+    Range range;
+    std::size_t member;  // its slot in the controller's GainValues
+    double default_value;
+};
+
+// A signal the controller computes besides u (e.g. backstepping's e_1..e_5), carried in
+// Sample::internal in this order and written to the CSV and the plots.
+struct SignalInfo {
+    std::string_view column;        // CSV column, e.g. "e1_rad"
+    std::string_view symbol;        // e.g. "e_1"
+    std::string_view display_unit;  // in the plots, e.g. "deg"
+    double display_scale;           // plotted value = SI value × display_scale
+    bool plotted;                   // false: shown elsewhere already (e_1 is the error plot)
+};
+
+// A named set of gains one click away in the window (the paper's tables).
+struct GainPreset {
+    std::string_view name;
+    std::string_view tip;
+    GainValues values;
+};
+
+// What a controller is built from (make).
+struct ControllerSetup {
+    GainValues gains{};
+    PlantParameters model;  // the controller's own model of the plant
+    double period_s = 1e-3;
+    std::unique_ptr<Waveform> stimulus;  // uses_stimulus only
+};
+
+// One row of the controller table: everything the config, the window, the CSV, the summary
+// and the bench need to know about a controller. Adding one: a file under core/controllers/
+// with its class and this row, listed in controller_table.cpp (README "Adding a controller").
+struct ControllerInfo {
+    ControllerKind kind;
+    std::string_view json_name;  // controller.type
+    std::string_view label;      // the window's controller list
+    std::span<const GainInfo> gains;
+    std::span<const SignalInfo> internal_signals;
+    std::unique_ptr<Controller> (*make)(ControllerSetup setup);
+    std::span<const GainPreset> presets = {};
+    bool uses_model = true;      // reads controller.model_overrides
+    bool uses_stimulus = false;  // reads controller.stimulus (the open loop's u)
+};
+
+// The table: the built-in controllers, then any registered.
+std::span<const ControllerInfo> controller_table();
+const ControllerInfo* find_controller(ControllerKind kind);
+// The row of `kind`; throws std::invalid_argument for a kind nobody registered.
+const ControllerInfo& controller_info(ControllerKind kind);
+// Adds a row (e.g. a test's throwaway controller) before any config or window uses it; the
+// spans must outlive the table. Throws std::invalid_argument if the kind or name is taken,
+// or it has more gains or signals than GainValues and Sample::internal hold.
+void register_controller(const ControllerInfo& info);
+
+// The gains of a row as its table gives them.
+GainValues default_gains(const ControllerInfo& info);
+const GainInfo* find_gain(const ControllerInfo& info, std::string_view key);
+
+// Every controller's gains, so switching the kind (in the window) keeps each one's values;
+// a run uses those of its kind.
+class ControllerGains {
+  public:
+    GainValues get(ControllerKind kind) const;  // the defaults until set
+    GainValues& edit(ControllerKind kind);      // starts from the defaults
+    void set(ControllerKind kind, const GainValues& gains) { edit(kind) = gains; }
+
+  private:
+    std::vector<std::pair<ControllerKind, GainValues>> sets_;
+};
+
+}  // namespace hil
