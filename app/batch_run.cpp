@@ -62,7 +62,7 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         failed.outcome = RunOutcome::Failed;
         failed.message = thread_failure(error, "control loop's");
         if (options.record) {
-            failed.engine.recorder.continuous = true;  // no row was made, none lost
+            failed.engine.recorder.continuous = true;               // no row was made, none lost
             csv.write_header(&controller_info(config.controller));  // the CSV stays, with no rows
             settle_csv(failed, csv);
         }

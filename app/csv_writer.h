@@ -63,7 +63,8 @@ class CsvWriter {
     std::uint64_t rows_on_disk_ = 0;
     std::string error_;
     std::vector<char> line_;  // one row's text, sized by write_header
-    std::vector<int> internal_slots_;  // per internal-signal column: its Sample::internal index or -1
+    std::vector<int>
+        internal_slots_;  // per internal-signal column: its Sample::internal index or -1
 };
 
 }  // namespace hil::app
