@@ -10,7 +10,9 @@ add_library(hil_core STATIC
   controllers/backstepping.cpp
   controllers/open_loop.cpp
   controllers/controller_table.cpp
+  live_reference.cpp
   metrics.cpp
+  step_metrics.cpp
   plant_stage.cpp
   control_stage.cpp
   simulation.cpp

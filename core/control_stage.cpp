@@ -8,15 +8,15 @@ namespace hil {
 ControlStage::ControlStage(std::unique_ptr<Controller> controller, const WaveShape& reference,
                            std::unique_ptr<Waveform> table, double i_max_a)
     : controller_(std::move(controller)),
-      shape_(reference),
+      reference_(reference),
       table_(std::move(table)),
       i_max_a_(i_max_a) {}
 
 ControlOutput ControlStage::compute(const Measurement& seen, double t_s) {
     ControlOutput out;
-    const WaveSample wave = shape_.kind != WaveKind::Table ? evaluate(shape_, t_s)
-                            : table_                       ? table_->at(t_s)
-                                                           : WaveSample{};
+    const WaveSample wave = reference_.shape().kind != WaveKind::Table ? reference_.at(t_s)
+                            : table_                                   ? table_->at(t_s)
+                                                                       : WaveSample{};
     out.reference = {wave.value, wave.first_derivative, wave.second_derivative};
     const double u_raw = controller_->update(seen, out.reference, t_s);
     const std::span<const double> internal = controller_->internal();

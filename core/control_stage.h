@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "controller.h"
+#include "live_reference.h"
 #include "reference.h"
 
 namespace hil {
@@ -26,17 +27,20 @@ class ControlStage {
                  std::unique_ptr<Waveform> table, double i_max_a);
 
     ControlOutput compute(const Measurement& seen, double t_s);
-    void reset() { controller_->reset(); }
+    void reset() {
+        controller_->reset();
+        reference_.reset();
+    }
     Controller& controller() { return *controller_; }
-    // Live changes, whole and without allocation. A Table shape keeps the loaded samples
-    // (or, with none loaded, holds θ_d = 0).
-    void set_reference(const WaveShape& shape) { shape_ = shape; }
+    // Live changes, whole and without allocation, from t_s on: continuous (LiveReference). A
+    // Table shape keeps the loaded samples (or, with none loaded, holds θ_d = 0).
+    void set_reference(const WaveShape& shape, double t_s) { reference_.set(shape, t_s); }
     void set_current_limit(double i_max_a) { i_max_a_ = i_max_a; }
-    const WaveShape& reference() const { return shape_; }
+    const WaveShape& reference() const { return reference_.shape(); }
 
   private:
     std::unique_ptr<Controller> controller_;
-    WaveShape shape_;
+    LiveReference reference_;
     std::unique_ptr<Waveform> table_;
     double i_max_a_;
 };

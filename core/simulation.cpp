@@ -41,10 +41,10 @@ void Simulation::reset() {
 
 void Simulation::apply(const LiveSettings& settings) {
     control_.controller().apply(settings.controller);
-    control_.set_reference(settings.reference);
+    control_.set_reference(settings.reference, time_s());
     control_.set_current_limit(settings.plant.i_max);
     plant_.set_parameters(settings.plant);
-    ++settings_generation_;
+    settings_generation_ = settings.generation ? settings.generation : settings_generation_ + 1;
 }
 
 StepStatus Simulation::step(Sample& out) {

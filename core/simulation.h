@@ -28,6 +28,9 @@ struct LiveSettings {
     ControllerSettings controller;
     WaveShape reference;
     PlantParameters plant;
+    // Non-zero: the generation the rows carry from this change on (a poster numbering its
+    // changes can tell which of them reached the loop); 0: one more than before.
+    std::uint32_t generation = 0;
 };
 
 // Fills the row for t_k from the true plant outputs and the controller's output.

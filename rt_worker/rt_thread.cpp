@@ -202,14 +202,17 @@ void PeriodicThread::run_loop() noexcept {
                 while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {
                 }
             }
+            const bool counted = !uncounted_ || !uncounted_->load(std::memory_order_relaxed);
             const std::int64_t start_ns = monotonic_now_ns();
             const bool more = step_(period_index);
             const std::int64_t end_ns = monotonic_now_ns();
-            stats_.record_period(start_ns - deadline_ns, end_ns - start_ns,
-                                 previous_start_ns < 0 ? -1 : start_ns - previous_start_ns);
-            live_latency_.record(start_ns - deadline_ns);
-            live_periods_.store(stats_.periods_run(), std::memory_order_relaxed);
-            previous_start_ns = start_ns;
+            if (counted) {
+                stats_.record_period(start_ns - deadline_ns, end_ns - start_ns,
+                                     previous_start_ns < 0 ? -1 : start_ns - previous_start_ns);
+                live_latency_.record(start_ns - deadline_ns);
+                live_periods_.store(stats_.periods_run(), std::memory_order_relaxed);
+            }
+            previous_start_ns = counted ? start_ns : -1;  // no period measured across a pause
             if (!more) break;
             ++period_index;
             if (!paced) {
@@ -222,8 +225,10 @@ void PeriodicThread::run_loop() noexcept {
                     static_cast<std::uint64_t>((end_ns - deadline_ns) / period_ns) + 1;
                 deadline_ns += static_cast<std::int64_t>(missed) * period_ns;
                 period_index += missed;
-                stats_.add_missed(missed);
-                live_missed_.store(stats_.missed_periods(), std::memory_order_relaxed);
+                if (counted) {
+                    stats_.add_missed(missed);
+                    live_missed_.store(stats_.missed_periods(), std::memory_order_relaxed);
+                }
             }
         }
     } catch (...) {

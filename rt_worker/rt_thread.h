@@ -49,6 +49,9 @@ class PeriodicThread {
     void start(const RtConfig& config, Step step);
     void stop() noexcept;  // asks the loop to end after the current period; does not wait
     void join();           // waits for the loop to end; rethrows an exception from step
+    // Before start(): while *flag is true (a paused run) the periods are not counted in the
+    // timing statistics, the live latency or the missed deadlines. Null: every period counts.
+    void set_uncounted_flag(const std::atomic<bool>* flag) noexcept { uncounted_ = flag; }
 
     bool running() const noexcept { return running_.load(std::memory_order_acquire); }
     const RtStatus& status() const noexcept { return status_; }  // set by start()
@@ -88,6 +91,7 @@ class PeriodicThread {
     pthread_t thread_{};
     bool joinable_ = false;
     bool demote_to_other_ = false;
+    const std::atomic<bool>* uncounted_ = nullptr;
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> running_{false};
     std::atomic<std::uint64_t> live_periods_{0};

@@ -33,6 +33,7 @@ RunEngine::~RunEngine() {
 void RunEngine::start() {
     start_ns_ = monotonic_ns();
     rt_thread_started_ = false;
+    thread_.set_uncounted_flag(&paused_);
     thread_.start(options_.rt, [this](std::uint64_t) {
         if (!rt_thread_started_) {
             rt_thread_started_ = true;
@@ -40,6 +41,21 @@ void RunEngine::start() {
         }
         return step();
     });
+}
+
+void RunEngine::pause() {
+    if (!paused_.exchange(true, std::memory_order_acq_rel)) pause_began_ns_ = monotonic_ns();
+}
+
+void RunEngine::resume() {
+    if (paused_.exchange(false, std::memory_order_acq_rel))
+        paused_ns_ += monotonic_ns() - pause_began_ns_;
+}
+
+double RunEngine::paused_s() const {
+    const std::int64_t open =
+        paused_.load(std::memory_order_acquire) ? monotonic_ns() - pause_began_ns_ : 0;
+    return static_cast<double>(paused_ns_ + open) * 1e-9;
 }
 
 void RunEngine::attach_recorder(Recorder::Sink sink) {
@@ -96,7 +112,7 @@ EngineState RunEngine::state() const {
 EngineResult RunEngine::wait() {
     thread_.join();
     EngineResult result;
-    result.wall_time_s = static_cast<double>(monotonic_ns() - start_ns_) * 1e-9;
+    result.wall_time_s = static_cast<double>(monotonic_ns() - start_ns_) * 1e-9 - paused_s();
     if (recorder_) {
         result.recorder = recorder_->stop();
         recorder_.reset();

@@ -65,8 +65,11 @@ class RunEngine {
     // writer, opened once the real-time status is known). At most once.
     void attach_recorder(Recorder::Sink sink);
 
-    void pause() { paused_.store(true, std::memory_order_release); }
-    void resume() { paused_.store(false, std::memory_order_release); }
+    // Paused periods count in no timing figure (latency, missed deadlines) and the paused time
+    // is left out of the wall time. Called from one control thread.
+    void pause();
+    void resume();
+    double paused_s() const;
     void request_stop() { stop_requested_.store(true, std::memory_order_release); }
     void post(const LiveSettings& settings) { mailbox_.post(settings); }
 
@@ -82,6 +85,8 @@ class RunEngine {
     std::uint64_t missed_periods() const { return thread_.missed_periods(); }
     SampleRing* live_ring() { return live_ring_.get(); }
     std::uint64_t record_overruns() const { return record_ring_.overruns(); }
+    // Rows the recorder handed to its sink so far (live; 0 without a recorder).
+    std::uint64_t recorded_rows() const { return recorder_ ? recorder_->rows() : 0; }
     double period_s() const { return simulation_.period_s(); }
 
   private:
@@ -103,7 +108,9 @@ class RunEngine {
     Sample sample_;
     LiveSettings incoming_{};
     std::int64_t start_ns_ = 0;
-    bool rt_thread_started_ = false;  // RT thread only
+    std::int64_t pause_began_ns_ = 0;  // control thread only
+    std::int64_t paused_ns_ = 0;       // control thread only
+    bool rt_thread_started_ = false;   // RT thread only
 };
 
 }  // namespace hil::rt

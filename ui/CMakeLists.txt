@@ -10,9 +10,13 @@ find_package(QCustomPlotQt6 REQUIRED)
 add_library(hil_ui STATIC
   run_session.cpp
   run_controller.cpp
+  run_history.cpp
+  runs_panel.cpp
+  config_diff.cpp
   parameter_table_model.cpp
   parameter_delegate.cpp
   parameter_panel.cpp
+  exact_spin_box.cpp
   wave_editor.cpp
   controller_panel.cpp
   run_panel.cpp
@@ -24,6 +28,7 @@ add_library(hil_ui STATIC
   main_window.cpp
   main_window_run.cpp
   main_window_files.cpp
+  main_window_runs.cpp
   screenshot.cpp
   gui_bench.cpp
   workbench.cpp

@@ -31,7 +31,7 @@ ControllerPanel::ControllerPanel(QWidget* parent)
             box->setObjectName(qt_text(row.json_name) + "." + qt_text(gain.key));
             gains_.push_back({row.kind, gain.key, gain.member, box});
             form_->addRow(qt_text(gain.symbol), box);
-            connect(box, &QDoubleSpinBox::valueChanged, this, [this] {
+            connect(box, &ExactSpinBox::edited, this, [this] {
                 emit gains_changed();
                 emit changed();
             });

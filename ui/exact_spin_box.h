@@ -1,35 +1,53 @@
 #pragma once
 
 #include <QDoubleSpinBox>
-#include <QSignalBlocker>
+#include <QString>
 #include <limits>
 
 namespace hil::ui {
 
-// A spin box that shows a value in display units (SI × per_si, rounded to its decimals) but
-// gives back the exact SI value it was set to until the user changes it, so loading a config and
-// saving or running it again does not round anything the user did not touch. Reports a change
-// on Enter, arrows or leaving the field, not per keystroke.
+// A spin box that never changes what was typed. A typed number is taken exactly (no rounding to
+// a few decimals, no keystroke dropped because the number on its way would leave the range); one
+// outside the range, or not a number, is refused when committed (Enter, leaving the field): the
+// field keeps its value, refused() says why with the range in words (as the parameter table
+// does), and nothing is reported as edited. The value shows in display units (SI × per_si) in its
+// shortest form; si() gives back the exact SI value it was set to until the user changes it, so
+// loading a config and saving or running it again rounds nothing the user did not touch.
 class ExactSpinBox : public QDoubleSpinBox {
+    Q_OBJECT
   public:
-    explicit ExactSpinBox(double per_si = 1.0, QWidget* parent = nullptr)
-        : QDoubleSpinBox(parent), per_si_(per_si) {
-        setKeyboardTracking(false);
-        setAccelerated(true);
-    }
+    explicit ExactSpinBox(double per_si = 1.0, QWidget* parent = nullptr);
 
-    void set_si(double si) {
-        const QSignalBlocker block(this);
-        si_ = si;
-        setValue(si * per_si_);
-        shown_ = value();
-    }
-    double si() const { return value() == shown_ ? si_ : value() / per_si_; }
+    void set_si(double si);
+    double si() const;
+    // The name refusals use ("k_2", "Amplitude"); the object name when not set.
+    void set_label(const QString& label) { label_ = label; }
+    // Whole numbers only (sub-steps, delays in periods): 2.5 is refused, not rounded.
+    void set_integer(bool integer) { integer_ = integer; }
+    // Display decimals are not a limit here: every ExactSpinBox keeps what was typed.
+    void setDecimals(int) {}
+
+  signals:
+    // The user committed a new value (Enter, arrows, leaving the field): si() has it.
+    void edited();
+    void refused(const QString& message);
+
+  protected:
+    QValidator::State validate(QString& text, int& pos) const override;
+    void fixup(QString& input) const override;
+    QString textFromValue(double value) const override;
+    double valueFromText(const QString& text) const override;
 
   private:
+    bool parse(const QString& text, double* value) const;
+    QString plain(const QString& text) const;  // without prefix, suffix and spaces
+
     double per_si_;
     double si_ = 0.0;
     double shown_ = std::numeric_limits<double>::quiet_NaN();
+    double last_edited_ = std::numeric_limits<double>::quiet_NaN();
+    QString label_;
+    bool integer_ = false;
 };
 
 }  // namespace hil::ui

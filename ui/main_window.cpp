@@ -18,7 +18,9 @@
 #include "ui/parameter_panel.h"
 #include "ui/plot_panel.h"
 #include "ui/recent_files.h"
+#include "ui/run_history.h"
 #include "ui/run_panel.h"
+#include "ui/runs_panel.h"
 #include "ui/status_panel.h"
 #include "ui/units.h"
 #include "ui/wave_editor.h"
@@ -33,7 +35,9 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
       run_panel_(new RunPanel),
       plots_(new PlotPanel),
       status_(new StatusPanel),
-      banner_(new QLabel) {
+      banner_(new QLabel),
+      history_(new RunHistory(this)) {
+    runs_panel_ = new RunsPanel(*history_, this);
     setWindowTitle("HIL Bench");
     setDockNestingEnabled(true);
     banner_->setObjectName("banner");
@@ -53,8 +57,10 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
     QString error;
     open_config(app::preset_path("paper_backstepping_2"), &error);  // the paper's Table 6 case
     resize(1600, 1000);
+    QSettings settings;
+    set_recordings_folder(
+        settings.value("recording/folder", RunController::default_folder()).toString());
     if (restore_layout) {
-        QSettings settings;
         restoreGeometry(settings.value("window/geometry").toByteArray());
         restoreState(settings.value("window/state").toByteArray());
         plots_->set_window_s(
@@ -88,11 +94,14 @@ void MainWindow::build_docks() {
     QDockWidget* reference =
         dock("Reference θ_d", "dock_reference", reference_box, Qt::LeftDockWidgetArea);
     QDockWidget* status = dock("Status", "dock_status", status_, Qt::RightDockWidgetArea);
+    QDockWidget* runs = dock("Runs", "dock_runs", runs_panel_, Qt::RightDockWidgetArea);
     QDockWidget* parameters =
         dock("Parameters (MODEL.md §1)", "dock_parameters", parameters_, Qt::RightDockWidgetArea);
     splitDockWidget(run, controller, Qt::Vertical);
     splitDockWidget(controller, reference, Qt::Vertical);
     splitDockWidget(status, parameters, Qt::Vertical);
+    tabifyDockWidget(status, runs);  // more panels (faults, filters) can join these tabs
+    status->raise();
     resizeDocks({run, status}, {330, 470}, Qt::Horizontal);
     resizeDocks({status, parameters}, {430, 520}, Qt::Vertical);
     resizeDocks({run, controller, reference}, {330, 300, 260}, Qt::Vertical);
@@ -144,17 +153,39 @@ void MainWindow::load(const RunConfig& config, const QString& source) {
     plots_->set_two_chamber(config.plant_model == PlantKind::TwoChamber);
     plots_->set_controller(config.controller);
     config_path_ = source.startsWith(":") ? QString() : source;
-    const QString name = source.startsWith(":/presets/")
-                             ? "preset " + QFileInfo(source).completeBaseName()
-                             : QFileInfo(source).fileName();
-    setWindowTitle(QString("HIL Bench — %1%2")
-                       .arg(name, config.description.empty()
-                                      ? QString()
-                                      : ": " + QString::fromStdString(config.description)));
+    title_source_ = source.startsWith(":/presets/")
+                        ? "preset " + QFileInfo(source).completeBaseName()
+                        : QFileInfo(source).fileName();
+    saved_json_ = app::config_to_json(edited_config());
+    update_title();
     refresh_setup_status();
 }
 
+bool MainWindow::unsaved() const { return app::config_to_json(edited_config()) != saved_json_; }
+
+void MainWindow::update_title() {
+    // "HIL Bench — run.json*: description", the star while the settings differ from the file.
+    setWindowTitle(QString("HIL Bench — %1%2%3")
+                       .arg(title_source_, unsaved() ? "*" : "",
+                            base_.description.empty()
+                                ? QString()
+                                : ": " + QString::fromStdString(base_.description)));
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (run_.active() && !closing_) {
+        const int choice =
+            ask("Quit during a run",
+                "A run is going. Its CSV is kept in " + run_.folder() + " when you stop it.",
+                {"Stop and keep", "Export first…", "Cancel"});
+        if (choice == 2 || choice < 0) {
+            event->ignore();
+            return;
+        }
+        run_.stop();
+        if (choice == 1) export_run_dialog(history_->size() - 1);
+        statusBar()->showMessage("the run's CSV is kept at " + run_.csv_path());
+    }
     run_.reset();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QJsonObject>
 #include <QMainWindow>
 #include <QString>
 #include <QStringList>
@@ -9,6 +10,7 @@
 #include "core/run_config.h"
 #include "ui/run_controller.h"
 
+class QAction;
 class QLabel;
 class QDockWidget;
 class QMenu;
@@ -19,7 +21,9 @@ class ControllerPanel;
 class ParameterPanel;
 class PlotPanel;
 class RecentFiles;
+class RunHistory;
 class RunPanel;
+class RunsPanel;
 class StatusPanel;
 class WaveEditor;
 
@@ -50,8 +54,16 @@ class MainWindow : public QMainWindow {
     void stop_run();
     void reset_run();
 
-    bool export_csv(const QString& path, QString* error) const;
+    // The current run's CSV: while it runs, the rows so far (whole rows, continuous).
+    bool export_csv(const QString& path, QString* error);
+    bool export_run(int history_index, const QString& path, QString* error);
     bool export_plots(const QString& path, QString* error) const;  // .png or .pdf
+
+    // A question with buttons (the first is the default); the index clicked, -1 for Escape.
+    int ask(const QString& title, const QString& text, const QStringList& buttons);
+    // SIGTERM/SIGINT: stop a run, keep its CSV; says where it is (for stderr).
+    QString stop_for_signal();
+    void set_recordings_folder(const QString& folder);
 
     RunController& run() { return run_; }
     ParameterPanel* parameters() const { return parameters_; }
@@ -60,6 +72,10 @@ class MainWindow : public QMainWindow {
     RunPanel* run_panel() const { return run_panel_; }
     PlotPanel* plots() const { return plots_; }
     StatusPanel* status() const { return status_; }
+    RunHistory& history() { return *history_; }
+    RunsPanel* runs_panel() const { return runs_panel_; }
+    QAction* run_action(const QString& name) const;  // "start", "pause", "resume", "stop", "reset"
+    bool unsaved() const;
     QLabel* banner() const { return banner_; }
     void show_banner(const QString& text, Severity severity);
 
@@ -80,6 +96,12 @@ class MainWindow : public QMainWindow {
     void open_dialog();
     void save_dialog(bool ask);
     void export_dialog(const QString& what);
+    void export_run_dialog(int history_index);
+    bool copy_csv(const QString& source, const QString& path, bool partial, QString* error) const;
+    bool make_room_for_a_run();
+    void set_keep(int runs);
+    void update_run_actions();
+    void update_title();
 
     RunController run_;
     RunConfig base_;
@@ -91,6 +113,14 @@ class MainWindow : public QMainWindow {
     PlotPanel* plots_;
     StatusPanel* status_;
     QLabel* banner_;
+    RunsPanel* runs_panel_ = nullptr;
+    RunHistory* history_;
+    QList<QAction*> run_actions_;
+    QString title_source_;
+    QJsonObject live_json_;   // the config the running loop has now (for the change log)
+    QJsonObject saved_json_;  // the config as last opened or saved: the unsaved mark compares to it
+    bool closing_ = false;
+    int run_number_ = 0;
     RecentFiles* recent_ = nullptr;
     QMenu* recent_menu_ = nullptr;
     bool warned_endstop_ = false;

@@ -37,17 +37,26 @@ void MainWindow::build_menus() {
     file->addAction("Save config &as…", QKeySequence::SaveAs, this, [this] { save_dialog(true); });
     file->addSeparator();
     file->addAction("Export run &CSV…", this, [this] { export_dialog("csv"); });
+    file->addAction("Recordings &folder…", this, [this] {
+        const QString folder =
+            QFileDialog::getExistingDirectory(this, "Recordings folder", run_.folder());
+        if (!folder.isEmpty()) set_recordings_folder(folder);
+    });
     file->addAction("Export plots as &PNG…", this, [this] { export_dialog("png"); });
     file->addAction("Export plots as P&DF…", this, [this] { export_dialog("pdf"); });
     file->addSeparator();
     file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 
     QMenu* run = menuBar()->addMenu("&Run");
-    run->addAction("&Start", QKeySequence(Qt::Key_F5), this, &MainWindow::start_run);
-    run->addAction("&Pause", QKeySequence(Qt::Key_F6), this, &MainWindow::pause_run);
-    run->addAction("&Resume", QKeySequence(Qt::Key_F7), this, &MainWindow::resume_run);
-    run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), this, &MainWindow::stop_run);
-    run->addAction("R&eset", this, &MainWindow::reset_run);
+    run_actions_ = {
+        run->addAction("&Start", QKeySequence(Qt::Key_F5), this, &MainWindow::start_run),
+        run->addAction("&Pause", QKeySequence(Qt::Key_F6), this, &MainWindow::pause_run),
+        run->addAction("&Resume", QKeySequence(Qt::Key_F7), this, &MainWindow::resume_run),
+        run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), this, &MainWindow::stop_run),
+        run->addAction("R&eset", this, &MainWindow::reset_run)};
+    const char* names[] = {"start", "pause", "resume", "stop", "reset"};
+    for (int i = 0; i < 5; ++i) run_actions_[i]->setObjectName(QString("action_") + names[i]);
+    update_run_actions();
 
     QMenu* view = menuBar()->addMenu("&View");
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
@@ -85,32 +94,11 @@ bool MainWindow::save_config_to(const QString& path, QString* error) {
     // The panels' config itself: reading the file back gives exactly what the window runs.
     if (!app::save_config(edited_config(), path, error)) return false;
     config_path_ = path;
+    title_source_ = QFileInfo(path).fileName();
+    saved_json_ = app::config_to_json(edited_config());
+    update_title();
     if (recent_) recent_->add(path);
     statusBar()->showMessage("saved " + path, 5000);
-    return true;
-}
-
-bool MainWindow::export_csv(const QString& path, QString* error) const {
-    const QString source = run_.csv_path();
-    if (source.isEmpty() || run_.state() == RunController::State::Idle) {
-        *error = "Nothing to export yet: start a run first (every run is recorded)";
-        return false;
-    }
-    if (run_.active()) {
-        *error =
-            "The run is still going: stop it (or let it finish) first; its CSV is complete once it "
-            "has ended";
-        return false;
-    }
-    if (QFileInfo(path).absoluteFilePath() == QFileInfo(source).absoluteFilePath()) return true;
-    if (QFile::exists(path) && !QFile::remove(path)) {
-        *error = "Cannot replace " + path;
-        return false;
-    }
-    if (!QFile::copy(source, path)) {
-        *error = "Cannot write " + path;
-        return false;
-    }
     return true;
 }
 
@@ -140,6 +128,11 @@ void MainWindow::save_dialog(bool ask) {
 }
 
 void MainWindow::export_dialog(const QString& what) {
+    if (what == "csv" && !run_.session()) {  // said before any file dialog opens
+        show_banner("Nothing to export yet: start a run first (every run is recorded)",
+                    Severity::Warning);
+        return;
+    }
     const QString filter = what == "csv"   ? "CSV (*.csv)"
                            : what == "pdf" ? "PDF (*.pdf)"
                                            : "PNG (*.png)";

@@ -1,13 +1,23 @@
 // MainWindow: running — start, pause, resume, stop, reset, live changes, what the run says.
+#include <QAction>
+#include <QDateTime>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
+#include <QPushButton>
 #include <QStatusBar>
 
+#include "app/config_json.h"
+#include "ui/config_diff.h"
 #include "ui/controller_panel.h"
+#include "ui/exact_spin_box.h"
 #include "ui/main_window.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_table_model.h"
 #include "ui/plot_panel.h"
+#include "ui/run_history.h"
 #include "ui/run_panel.h"
+#include "ui/runs_panel.h"
 #include "ui/status_panel.h"
 #include "ui/wave_editor.h"
 
@@ -27,6 +37,28 @@ void MainWindow::connect_panels() {
     connect(&run_, &RunController::samples_arrived, this, &MainWindow::on_samples);
     connect(&run_, &RunController::state_changed, this, &MainWindow::on_state);
     connect(&run_, &RunController::run_ended, this, &MainWindow::on_ended);
+    connect(&run_, &RunController::disk_low, this, [this](const QString& message, bool stopped) {
+        show_banner(message, stopped ? Severity::Error : Severity::Warning);
+    });
+    // A refused value in any field: said in the banner, with the range; nothing was applied.
+    for (ExactSpinBox* box : findChildren<ExactSpinBox*>()) {
+        connect(box, &ExactSpinBox::refused, this,
+                [this](const QString& message) { show_banner(message, Severity::Error); });
+    }
+    connect(run_panel_, &RunPanel::notice, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 10000); });
+    connect(runs_panel_, &RunsPanel::export_requested, this, &MainWindow::export_run_dialog);
+    connect(runs_panel_, &RunsPanel::keep_requested, this, &MainWindow::set_keep);
+    connect(runs_panel_, &RunsPanel::folder_requested, this, [this] {
+        const QString folder =
+            QFileDialog::getExistingDirectory(this, "Recordings folder", run_.folder());
+        if (!folder.isEmpty()) set_recordings_folder(folder);
+    });
+    // Anything edited: the title's unsaved mark follows.
+    connect(controller_, &ControllerPanel::changed, this, &MainWindow::update_title);
+    connect(reference_, &WaveEditor::changed, this, &MainWindow::update_title);
+    connect(parameters_, &ParameterPanel::changed, this, &MainWindow::update_title);
+    connect(run_panel_, &RunPanel::changed, this, &MainWindow::update_title);
 }
 
 bool MainWindow::start_run() {
@@ -36,15 +68,22 @@ bool MainWindow::start_run() {
         show_banner("Cannot start, the setup has problems:\n" + errors.join("\n"), Severity::Error);
         return false;
     }
+    if (!make_room_for_a_run()) return false;
+    QString error;
+    // The previous run, its plots and its CSV stay as they are unless the new one starts.
+    if (!run_.start(*config, run_panel_->mode(), &error)) {
+        show_banner("Cannot start: " + error +
+                        (run_.session() ? "\nThe previous run is kept as it was." : ""),
+                    Severity::Error);
+        return false;
+    }
+    history_->make_room(1);
+    live_json_ = app::config_to_json(*config);
+    ++run_number_;
     plots_->clear();
     plots_->set_two_chamber(config->plant_model == PlantKind::TwoChamber);
     plots_->set_controller(config->controller);
     warned_endstop_ = false;
-    QString error;
-    if (!run_.start(*config, run_panel_->mode(), &error)) {
-        show_banner("Cannot start: " + error, Severity::Error);
-        return false;
-    }
     show_banner({}, Severity::Info);
     statusBar()->showMessage(run_panel_->mode().paced ? "running in real time"
                                                       : "running free (as fast as it goes)");
@@ -56,6 +95,11 @@ void MainWindow::resume_run() { run_.resume(); }
 void MainWindow::stop_run() { run_.stop(); }
 
 void MainWindow::reset_run() {
+    if (run_.active()) {
+        run_.stop();  // kept in the run history, not thrown away
+        statusBar()->showMessage("the run was stopped and kept in the Runs history: " +
+                                 run_.csv_path());
+    }
     run_.reset();
     plots_->clear();
     show_banner({}, Severity::Info);
@@ -73,7 +117,13 @@ void MainWindow::post_live() {
         show_banner("Not sent to the running loop:\n" + errors.join("\n"), Severity::Error);
         return;
     }
-    run_.post(live_settings(*config));
+    const QJsonObject now = app::config_to_json(*config);
+    const std::vector<std::string> changes = config_changes(live_json_, now);
+    if (changes.empty()) return;  // nothing new for the loop (e.g. Enter on the same value)
+    run_.post(live_settings(*config), changes);
+    live_json_ = now;
+    if (banner_->text().startsWith("Refused") || banner_->text().startsWith("Not sent"))
+        show_banner({}, Severity::Info);
     statusBar()->showMessage(
         QString("live change sent to the loop at t ≈ %1 s (marked on the plots)")
             .arg(run_.last_time_s(), 0, 'f', 3),
@@ -106,6 +156,7 @@ void MainWindow::on_samples(const std::vector<Sample>& batch) {
 
 void MainWindow::on_state(RunController::State state) {
     run_panel_->set_state(state);
+    update_run_actions();
     const bool active = run_.active();
     controller_->set_running(active);
     reference_->set_running(active);
@@ -114,6 +165,17 @@ void MainWindow::on_state(RunController::State state) {
 }
 
 void MainWindow::on_ended(const app::RunSummary& summary) {
+    RunRecord record;
+    record.csv_path = run_.csv_path();
+    record.started = QDateTime::currentDateTime();
+    record.config = run_.session()->config();
+    record.summary = summary;
+    record.label = QString("Run %1 · %2 · %3")
+                       .arg(run_number_)
+                       .arg(QFileInfo(record.csv_path).lastModified().toString("HH:mm:ss"))
+                       .arg(app::controller_name(record.config->controller));
+    history_->add(record);
+    runs_panel_->select(history_->size() - 1);
     plots_->refresh();
     status_->show_result(run_);
     const QString rows = QString("%1 rows").arg(summary.csv_rows);
@@ -143,6 +205,15 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
                         Severity::Error);
             break;
     }
+}
+
+void MainWindow::update_run_actions() {
+    // The menu's actions are enabled exactly when the Run panel's buttons are.
+    const QPushButton* buttons[] = {run_panel_->start_button(), run_panel_->pause_button(),
+                                    run_panel_->resume_button(), run_panel_->stop_button(),
+                                    run_panel_->reset_button()};
+    for (int i = 0; i < run_actions_.size() && i < 5; ++i)
+        run_actions_[i]->setEnabled(buttons[i]->isEnabled());
 }
 
 void MainWindow::refresh_setup_status() {

@@ -1,5 +1,11 @@
 #include "ui/run_controller.h"
 
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QStandardPaths>
+#include <QStorageInfo>
 #include <exception>
 
 namespace hil::ui {
@@ -21,30 +27,62 @@ const app::RunSummary* RunController::summary() const {
     return session_ && session_->finished() ? &session_->summary() : nullptr;
 }
 
+QString RunController::default_folder() {
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("runs");
+}
+
+qint64 RunController::free_bytes() const {
+    QStorageInfo storage(folder_);
+    return storage.isValid() ? storage.bytesAvailable() : -1;
+}
+
+qint64 RunController::csv_bytes() const { return session_ ? QFileInfo(csv_path()).size() : 0; }
+
+std::uint64_t RunController::csv_rows_so_far() const {
+    if (!session_) return 0;
+    return session_->finished() ? session_->summary().csv_rows : session_->engine().recorded_rows();
+}
+
 bool RunController::start(const RunConfig& config, RunMode mode, QString* error) {
     if (active()) {
         *error = "a run is already going: stop it first";
         return false;
     }
-    if (!dir_.isValid()) {
-        *error = "no temporary folder for the run's CSV: " + dir_.errorString();
+    const QDir dir(folder_);
+    if (!dir.mkpath(".")) {
+        *error = "cannot create the recordings folder " + folder_;
         return false;
     }
-    session_.reset();
+    const qint64 free = free_bytes();
+    if (free >= 0 && free < min_free_bytes_) {
+        *error = QString(
+                     "only %1 MB free on the disk of the recordings folder %2 (at least %3 MB "
+                     "needed): free some space or choose another folder")
+                     .arg(free / (1024 * 1024))
+                     .arg(folder_)
+                     .arg(min_free_bytes_ / (1024 * 1024));
+        return false;
+    }
+    const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss-zzz");
+    QString path = dir.filePath("run-" + stamp + ".csv");
+    for (int n = 2; QFile::exists(path); ++n)
+        path = dir.filePath(QString("run-%1-%2.csv").arg(stamp).arg(n));
+    // The new session first: only once it runs is the previous one let go.
+    std::unique_ptr<RunSession> fresh;
+    try {
+        fresh = std::make_unique<RunSession>(config, mode, path.toStdString());
+    } catch (const std::exception& failure) {
+        *error = QString::fromUtf8(failure.what());
+        QFile::remove(path);
+        return false;
+    }
+    session_ = std::move(fresh);
     checker_ = rt::SequenceChecker{};
     metrics_ = std::make_unique<MetricsAccumulator>(config.control_period_s, config.t_ss_s);
     last_time_s_ = 0.0;
     samples_seen_ = 0;
     ticks_ = 0;
-    try {
-        session_ =
-            std::make_unique<RunSession>(config, mode, dir_.filePath("run.csv").toStdString());
-    } catch (const std::exception& failure) {
-        *error = QString::fromUtf8(failure.what());
-        session_.reset();
-        set_state(State::Idle);
-        return false;
-    }
+    warned_disk_ = false;
     timer_.start();
     set_state(State::Running);
     return true;
@@ -79,10 +117,32 @@ void RunController::reset() {
     emit run_reset();
 }
 
-bool RunController::post(const LiveSettings& settings) {
+bool RunController::post(const LiveSettings& settings,
+                         const std::vector<std::string>& description) {
     if (!active()) return false;
-    session_->post(settings);
+    session_->post(settings, description);
     return true;
+}
+
+void RunController::check_disk() {
+    const qint64 free = free_bytes();
+    if (free < 0) return;
+    const auto mb = [](qint64 bytes) { return QString::number(bytes / (1024 * 1024)); };
+    if (free < min_free_bytes_) {
+        stop();  // the recorder drains and closes the CSV: every row so far is in it
+        emit disk_low(QString("The recording was stopped: only %1 MB were free on the disk of %2 "
+                              "(the limit is %3 MB). The run's CSV is complete up to the stop (%4 "
+                              "rows).")
+                          .arg(mb(free), folder_, mb(min_free_bytes_))
+                          .arg(csv_rows_so_far()),
+                      true);
+    } else if (free < 2 * min_free_bytes_ && !warned_disk_) {
+        warned_disk_ = true;
+        emit disk_low(QString("The disk of %1 is filling: %2 MB free; the recording stops at %3 "
+                              "MB. Stop the run, free space, or use a bounded recording.")
+                          .arg(folder_, mb(free), mb(min_free_bytes_)),
+                      false);
+    }
 }
 
 void RunController::drain() {
@@ -108,6 +168,7 @@ void RunController::on_tick() {
     }
     drain();
     emit samples_arrived(batch_);
+    if (ticks_ % 20 == 0) check_disk();  // twice a second at 40 Hz
 }
 
 void RunController::end_run() {

@@ -2,7 +2,6 @@
 
 #include <QObject>
 #include <QString>
-#include <QTemporaryDir>
 #include <QTimer>
 #include <memory>
 #include <vector>
@@ -25,14 +24,30 @@ class RunController : public QObject {
     explicit RunController(QObject* parent = nullptr);
     ~RunController() override;
 
-    // Starts a run of a validated config; false with *error in words if it cannot start.
+    // Starts a run of a validated config, recorded into a new file of the recordings folder;
+    // false with *error in words if it cannot start, and then the previous run (its session,
+    // summary and CSV) is left exactly as it was.
     bool start(const RunConfig& config, RunMode mode, QString* error);
     void pause();
     void resume();
     void stop();   // ends the run now; the CSV keeps every row so far
-    void reset();  // ends any run and forgets it: back to Idle, t = 0
-    // A live change (gains, reference shape, parameters) for the running loop's mailbox.
-    bool post(const LiveSettings& settings);
+    void reset();  // ends any run and lets it go (its file stays): back to Idle, t = 0
+    // A live change (gains, reference shape, parameters) for the running loop's mailbox, with the
+    // lines the CSV logs for it ("key old -> new").
+    bool post(const LiveSettings& settings, const std::vector<std::string>& description = {});
+
+    // Where runs are recorded (created when needed). Default: the application's data folder
+    // (QStandardPaths::AppDataLocation)/runs.
+    static QString default_folder();
+    void set_folder(const QString& folder) { folder_ = folder; }
+    QString folder() const { return folder_; }
+    // A running recording stops cleanly (the run is stopped, its CSV complete) when the disk
+    // holding the folder has less than this free; a warning comes at twice that.
+    void set_min_free_bytes(qint64 bytes) { min_free_bytes_ = bytes; }
+    qint64 min_free_bytes() const { return min_free_bytes_; }
+    qint64 free_bytes() const;  // on the folder's disk; -1 if unknown
+    qint64 csv_bytes() const;   // the current run's file so far
+    std::uint64_t csv_rows_so_far() const;
 
     State state() const { return state_; }
     bool active() const { return state_ == State::Running || state_ == State::Paused; }
@@ -61,14 +76,19 @@ class RunController : public QObject {
     void samples_arrived(const std::vector<hil::Sample>& batch);
     void run_ended(const hil::app::RunSummary& summary);
     void run_reset();
+    // The disk is filling: warning (the run goes on) or stopped (the recording was ended).
+    void disk_low(const QString& message, bool stopped);
 
   private:
     void on_tick();
     void end_run();
     void drain();
     void set_state(State state);
+    void check_disk();
 
-    QTemporaryDir dir_;
+    QString folder_ = default_folder();
+    qint64 min_free_bytes_ = 200LL * 1024 * 1024;
+    bool warned_disk_ = false;
     std::unique_ptr<RunSession> session_;
     QTimer timer_;
     State state_ = State::Idle;

@@ -51,18 +51,26 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
     form->setContentsMargins(0, 0, 0, 0);
     duration_ = new ExactSpinBox(1.0, setup_);
     duration_->setRange(kDurationRange.min, kDurationRange.max);
-    duration_->setDecimals(3);
     duration_->setSuffix(" s");
+    duration_->set_label("Duration");
+    t_ss_ = new ExactSpinBox(1.0, setup_);
+    t_ss_->setRange(0.0, kDurationRange.max);
+    t_ss_->setSuffix(" s");
+    t_ss_->set_label("t_ss");
+    t_ss_->setToolTip(
+        "start of the steady state for the ss max error; at most the duration "
+        "(a shorter duration takes it along, and says so)");
     continuous_ = new QCheckBox("continuous (until Stop)", setup_);
     pacing_ = new QComboBox(setup_);
     pacing_->addItems({"real time (paced, SCHED_FIFO)", "free-running (as fast as it goes)"});
     period_ = new ExactSpinBox(1e3, setup_);
     period_->setRange(kControlPeriodRange.min * 1e3, kControlPeriodRange.max * 1e3);
-    period_->setDecimals(3);
     period_->setSuffix(" ms");
-    substeps_ = new QSpinBox(setup_);
-    substeps_->setRange(static_cast<int>(kSubstepRange.min), static_cast<int>(kSubstepRange.max));
-    substeps_->setKeyboardTracking(false);
+    period_->set_label("Control period");
+    substeps_ = new ExactSpinBox(1.0, setup_);
+    substeps_->setRange(kSubstepRange.min, kSubstepRange.max);
+    substeps_->set_integer(true);
+    substeps_->set_label("RK4 sub-steps");
     plant_model_ = new QComboBox(setup_);
     add_enum_items<PlantKind>(plant_model_);
     daq_backend_ = new QComboBox(setup_);
@@ -74,14 +82,39 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
     daq_profile_->setEditable(true);
     daq_profile_->addItems(kProfiles);
     daq_profile_->setToolTip("a card or card set, e.g. usb-5817+usb-5820+usb-4704 (daq/README.md)");
+    daq_card_ = new QWidget(setup_);
+    auto* card = new QFormLayout(daq_card_);
+    card->setContentsMargins(0, 0, 0, 0);
+    const struct {
+        ExactSpinBox** box;
+        const char* label;
+        Range range;
+        const char* suffix;
+        bool integer;
+    } card_fields[] = {{&ai_noise_, "AI noise σ", kNoiseRange, " V", false},
+                       {&ao_noise_, "AO noise σ", kNoiseRange, " V", false},
+                       {&ai_delay_, "AI delay", kDelayPeriodsRange, " periods", true},
+                       {&ao_delay_, "AO delay", kDelayPeriodsRange, " periods", true}};
+    for (const auto& f : card_fields) {
+        *f.box = new ExactSpinBox(1.0, daq_card_);
+        (*f.box)->setRange(f.range.min, f.range.max);
+        (*f.box)->setSuffix(f.suffix);
+        (*f.box)->set_integer(f.integer);
+        (*f.box)->set_label(f.label);
+        if (!f.integer) (*f.box)->setSingleStep(0.001);
+        card->addRow(f.label, *f.box);
+        connect(*f.box, &ExactSpinBox::edited, this, &RunPanel::changed);
+    }
     form->addRow("Duration", duration_);
     form->addRow("", continuous_);
+    form->addRow("Steady state from", t_ss_);
     form->addRow("Mode", pacing_);
     form->addRow("Control period", period_);
     form->addRow("RK4 sub-steps", substeps_);
     form->addRow("Plant model", plant_model_);
     form->addRow("DAQ backend", daq_backend_);
     form->addRow("DAQ profile", daq_profile_);
+    form->addRow(daq_card_);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -97,12 +130,26 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
     connect(continuous_, &QCheckBox::toggled, duration_, &QWidget::setDisabled);
     connect(continuous_, &QCheckBox::toggled, this, &RunPanel::changed);
     connect(pacing_, &QComboBox::currentIndexChanged, this, &RunPanel::changed);
-    connect(duration_, &QDoubleSpinBox::valueChanged, this, &RunPanel::changed);
-    connect(period_, &QDoubleSpinBox::valueChanged, this, &RunPanel::changed);
-    connect(substeps_, &QSpinBox::valueChanged, this, &RunPanel::changed);
+    connect(duration_, &ExactSpinBox::edited, this, [this] {
+        // t_ss ≤ duration (as --batch checks): a shorter run takes t_ss along, visibly.
+        if (t_ss_->si() > duration_->si()) {
+            const double before = t_ss_->si();
+            t_ss_->set_si(duration_->si());
+            emit notice(QString("t_ss moved from %1 s to %2 s, the new duration (t_ss must not "
+                                "exceed it)")
+                            .arg(before, 0, 'g', 12)
+                            .arg(duration_->si(), 0, 'g', 12));
+        }
+        emit changed();
+    });
+    connect(t_ss_, &ExactSpinBox::edited, this, &RunPanel::changed);
+    connect(period_, &ExactSpinBox::edited, this, &RunPanel::changed);
+    connect(substeps_, &ExactSpinBox::edited, this, &RunPanel::changed);
     connect(plant_model_, &QComboBox::currentIndexChanged, this, &RunPanel::changed);
     connect(daq_backend_, &QComboBox::currentIndexChanged, this, [this] {
-        daq_profile_->setEnabled(enum_value<daq::Backend>(daq_backend_) != daq::Backend::Ideal);
+        const bool card = enum_value<daq::Backend>(daq_backend_) != daq::Backend::Ideal;
+        daq_profile_->setEnabled(card);
+        daq_card_->setEnabled(card);
         emit changed();
     });
     connect(daq_profile_, &QComboBox::currentTextChanged, this, &RunPanel::changed);
@@ -110,22 +157,37 @@ RunPanel::RunPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void RunPanel::read(const RunConfig& config) {
-    const QSignalBlocker b1(plant_model_), b2(daq_backend_), b3(daq_profile_), b4(substeps_);
+    const QSignalBlocker b1(plant_model_), b2(daq_backend_), b3(daq_profile_);
     duration_->set_si(config.duration_s);
+    t_ss_->set_si(config.t_ss_s);
     period_->set_si(config.control_period_s);
-    substeps_->setValue(config.integrator.substeps);
+    substeps_->set_si(config.integrator.substeps);
+    ai_noise_->set_si(config.daq.ai_noise_v);
+    ao_noise_->set_si(config.daq.ao_noise_v);
+    ai_delay_->set_si(config.daq.ai_delay_periods);
+    ao_delay_->set_si(config.daq.ao_delay_periods);
     set_enum_value(plant_model_, config.plant_model);
     set_enum_value(daq_backend_,
                    value_of<daq::Backend>(config.daq.backend).value_or(daq::Backend::Ideal));
     daq_profile_->setCurrentText(QString::fromStdString(config.daq.profile));
-    daq_profile_->setEnabled(enum_value<daq::Backend>(daq_backend_) != daq::Backend::Ideal);
+    const bool card = enum_value<daq::Backend>(daq_backend_) != daq::Backend::Ideal;
+    daq_profile_->setEnabled(card);
+    daq_card_->setEnabled(card);
+}
+
+QList<ExactSpinBox*> RunPanel::spin_fields() const {
+    return {duration_, t_ss_, period_, substeps_, ai_noise_, ao_noise_, ai_delay_, ao_delay_};
 }
 
 void RunPanel::write(RunConfig& config) const {
     config.duration_s = duration_->si();
-    config.t_ss_s = std::min(config.t_ss_s, config.duration_s);
+    config.t_ss_s = t_ss_->si();  // as shown: never moved without a word
     config.control_period_s = period_->si();
-    config.integrator.substeps = substeps_->value();
+    config.integrator.substeps = static_cast<int>(substeps_->si());
+    config.daq.ai_noise_v = ai_noise_->si();
+    config.daq.ao_noise_v = ao_noise_->si();
+    config.daq.ai_delay_periods = static_cast<int>(ai_delay_->si());
+    config.daq.ao_delay_periods = static_cast<int>(ao_delay_->si());
     config.plant_model = enum_value<PlantKind>(plant_model_);
     config.daq.backend = std::string(name_of(enum_value<daq::Backend>(daq_backend_)));
     config.daq.profile = daq_profile_->currentText().trimmed().toStdString();

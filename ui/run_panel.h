@@ -18,7 +18,8 @@ class ExactSpinBox;
 
 // The Run dock: start, pause, resume, stop, reset; a duration or continuous; real time (paced on
 // the RT thread) or free-running; the control period, RK4 sub-steps, plant model and the DAQ
-// backend with its card profile. The setup fields are locked while a run goes on.
+// backend with its card profile, noise and delays; t_ss for the steady-state metric. The setup
+// fields are locked while a run goes on.
 class RunPanel : public QWidget {
     Q_OBJECT
   public:
@@ -38,8 +39,15 @@ class RunPanel : public QWidget {
     ExactSpinBox* duration() const { return duration_; }
     QCheckBox* continuous() const { return continuous_; }
     QComboBox* pacing() const { return pacing_; }
+    ExactSpinBox* t_ss() const { return t_ss_; }
     ExactSpinBox* period() const { return period_; }
-    QSpinBox* substeps() const { return substeps_; }
+    ExactSpinBox* substeps() const { return substeps_; }
+    ExactSpinBox* ai_noise() const { return ai_noise_; }
+    ExactSpinBox* ao_noise() const { return ao_noise_; }
+    ExactSpinBox* ai_delay() const { return ai_delay_; }
+    ExactSpinBox* ao_delay() const { return ao_delay_; }
+    // Every spin field of the panel (for the window to show their refusals).
+    QList<ExactSpinBox*> spin_fields() const;
     QComboBox* plant_model() const { return plant_model_; }
     QComboBox* daq_backend() const { return daq_backend_; }
     QComboBox* daq_profile() const { return daq_profile_; }
@@ -52,14 +60,19 @@ class RunPanel : public QWidget {
     void stop_requested();
     void reset_requested();
     void changed();
+    // Something the panel did on its own, said in words (t_ss following a shorter duration).
+    void notice(const QString& text);
 
   private:
     QPushButton *start_, *pause_, *resume_, *stop_, *reset_;
     ExactSpinBox* duration_;
     QCheckBox* continuous_;
     QComboBox* pacing_;
+    ExactSpinBox* t_ss_;
     ExactSpinBox* period_;
-    QSpinBox* substeps_;
+    ExactSpinBox* substeps_;
+    ExactSpinBox *ai_noise_, *ao_noise_, *ai_delay_, *ao_delay_;
+    QWidget* daq_card_;  // the card model's noise and delays: sim and udp only
     QComboBox* plant_model_;
     QComboBox* daq_backend_;
     QComboBox* daq_profile_;

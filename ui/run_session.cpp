@@ -1,5 +1,6 @@
 #include "ui/run_session.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "app/daq_setup.h"
@@ -24,7 +25,31 @@ RunSession::RunSession(const RunConfig& config, RunMode mode, const std::string&
     // As run_batch: the status line says whether a paced run was real-time.
     if (mode.paced) csv_.comment("# " + engine_->rt_status().text());
     csv_.write_header(&controller_info(config.controller));
-    engine_->attach_recorder([this](const Sample& sample) { csv_.write(sample); });
+    engine_->attach_recorder([this](const Sample& sample) { record(sample); });
+}
+
+void RunSession::post(LiveSettings settings, const std::vector<std::string>& description) {
+    settings.generation = ++posted_;
+    {
+        const std::lock_guard<std::mutex> lock(changes_mutex_);
+        for (const std::string& line : description) changes_.emplace_back(posted_, line);
+    }
+    engine_->post(settings);
+}
+
+void RunSession::record(const Sample& sample) {
+    if (sample.settings_generation != written_gen_) {
+        written_gen_ = sample.settings_generation;
+        char time[48];
+        std::snprintf(time, sizeof time, "# change: t=%.6g s: ", sample.t_s);
+        const std::lock_guard<std::mutex> lock(changes_mutex_);
+        // Posts the mailbox overwrote before the loop saw them are listed with the one it took.
+        while (!changes_.empty() && changes_.front().first <= written_gen_) {
+            csv_.comment(time + changes_.front().second);
+            changes_.pop_front();
+        }
+    }
+    csv_.write(sample);
 }
 
 RunSession::~RunSession() {

@@ -1,7 +1,12 @@
 #pragma once
 
+#include <cstdint>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/batch_run.h"
 #include "app/csv_writer.h"
@@ -35,7 +40,10 @@ class RunSession {
     void pause() { engine_->pause(); }
     void resume() { engine_->resume(); }
     void request_stop() { engine_->request_stop(); }
-    void post(const LiveSettings& settings) { engine_->post(settings); }
+    // A live change for the loop, with the lines that describe it ("controller.gains.k_2 200 ->
+    // 400"): the recorder writes them as "# change: t=... s ..." comment lines just before the
+    // first row that ran with it, so the CSV alone tells what happened and when.
+    void post(LiveSettings settings, const std::vector<std::string>& description);
 
     // The loop has ended by itself (duration reached, a failure) or after request_stop().
     bool ended() const { return !engine_->running(); }
@@ -63,7 +71,13 @@ class RunSession {
     RunMode mode_;
     std::string csv_path_;
     app::CsvWriter csv_;
+    void record(const Sample& sample);  // recorder thread
+
     std::unique_ptr<rt::RunEngine> engine_;
+    std::uint32_t posted_ = 0;       // the generation of the last post (GUI thread)
+    std::uint32_t written_gen_ = 0;  // recorder thread
+    std::mutex changes_mutex_;       // GUI thread ↔ recorder thread (neither is the RT loop)
+    std::deque<std::pair<std::uint32_t, std::string>> changes_;
     app::RunSummary summary_;
     bool finished_ = false;
 };

@@ -1,5 +1,6 @@
 #include "ui/status_panel.h"
 
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QLabel>
 #include <QVBoxLayout>
@@ -24,6 +25,25 @@ QString metrics_text(const RunMetrics& m) {
 const char* kLabels[StatusPanel::kFieldCount] = {"State",    "Real time", "Period",    "Latency",
                                                  "Overruns", "End stops", "Clipped u", "Plots",
                                                  "CSV",      "Error"};
+
+QString size_text(qint64 bytes) {
+    if (bytes < 0) return "unknown";
+    if (bytes < 10LL * 1024 * 1024) return QString("%1 kB").arg(bytes / 1024);
+    if (bytes < 10LL * 1024 * 1024 * 1024) return QString("%1 MB").arg(bytes / (1024 * 1024));
+    return QString("%1 GB").arg(static_cast<double>(bytes) / (1024.0 * 1024 * 1024), 0, 'f', 1);
+}
+
+// The current run's recording: rows so far (or the recorder's final word), file size, where, and
+// the disk's free space.
+QString csv_text(const RunController& run, bool final) {
+    const RunSession* session = run.session();
+    const QString rows = final && session->finished()
+                             ? QString::fromStdString(session->summary().engine.recorder.text())
+                             : QString("%1 rows so far").arg(run.csv_rows_so_far());
+    return QString("%1 · %2 in %3 · disk %4 free")
+        .arg(rows, size_text(run.csv_bytes()), QFileInfo(run.csv_path()).fileName(),
+             size_text(run.free_bytes()));
+}
 
 }  // namespace
 
@@ -111,6 +131,8 @@ void StatusPanel::show_common(const RunController& run, bool final) {
             .arg(run.samples_seen())
             .arg(run.view_lost() ? QString("%1 lost").arg(run.view_lost()) : QString("none lost")));
     fields_[kMetrics]->setText(metrics_text(m));
+    fields_[kCsv]->setText(csv_text(run, final));
+    fields_[kCsv]->setToolTip(run.csv_path());
     if (paced && (final || histogram_age_.elapsed() > 500)) {
         histogram_->show_histogram(latency);
         histogram_age_.restart();
@@ -156,7 +178,6 @@ void StatusPanel::show_result(const RunController& run) {
                                          .arg(s->engine.wall_time_s, 0, 'g', 3)
                                          .arg(s->realtime_factor, 0, 'g', 3));
     fields_[kState]->setStyleSheet(bad ? "QLabel { color: #a00000; font-weight: bold; }" : "");
-    fields_[kCsv]->setText(QString::fromStdString(s->engine.recorder.text()));
 }
 
 }  // namespace hil::ui

@@ -57,7 +57,8 @@ WaveEditor::WaveEditor(const Units& units, QWidget* parent)
         fields_[f] = spin(this, specs[f].per_si, specs[f].min, specs[f].max, specs[f].decimals,
                           specs[f].suffix);
         form_->addRow(specs[f].label, fields_[f]);
-        connect(fields_[f], &QDoubleSpinBox::valueChanged, this, &WaveEditor::changed);
+        fields_[f]->set_label(specs[f].label);
+        connect(fields_[f], &ExactSpinBox::edited, this, &WaveEditor::changed);
     }
     file_row_ = new QWidget(this);
     auto* row = new QHBoxLayout(file_row_);

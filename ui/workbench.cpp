@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/stop_signals.h"
 #include "ui/gui_bench.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
@@ -20,6 +21,7 @@ struct Options {
     QString config;
     QString screenshot;
     double run_for_s = 0.0;
+    bool start = false;  // --start: press Start once the window is up
     bool bench = false;
     GuiBenchOptions bench_options;
 };
@@ -28,7 +30,7 @@ void usage_error(const QString& line) {
     std::fprintf(stderr, "hilbench: %s\n", qPrintable(line));
     std::fprintf(
         stderr,
-        "usage: hilbench [--config CONFIG.json]\n"
+        "usage: hilbench [--config CONFIG.json] [--start]\n"
         "       hilbench --screenshot FILE.png [--config CONFIG.json] [--run-for SECONDS]\n"
         "       hilbench gui-bench [--seconds N] [--headless-seconds M] [--tick-hz 30..60] "
         "[--config CONFIG.json]\n");
@@ -64,6 +66,8 @@ bool parse(const QStringList& args, Options& o) {
             if (!value(&o.config)) return false;
         } else if (arg == "--screenshot" && !o.bench) {
             if (!value(&o.screenshot)) return false;
+        } else if (arg == "--start" && !o.bench) {
+            o.start = true;
         } else if (arg == "--run-for" && !o.bench) {
             if (!number(&o.run_for_s, 0.001)) return false;
         } else if (arg == "--seconds" && o.bench) {
@@ -93,7 +97,7 @@ bool parse(const QStringList& args, Options& o) {
 
 bool is_workbench_command(int argc, char** argv) {
     if (argc < 2) return true;
-    for (const char* gui : {"--config", "--screenshot", "--run-for", "gui-bench"}) {
+    for (const char* gui : {"--config", "--screenshot", "--run-for", "--start", "gui-bench"}) {
         if (std::strcmp(argv[1], gui) == 0) return true;
     }
     return false;
@@ -136,6 +140,18 @@ int run_workbench(int argc, char** argv) {
         QTimer::singleShot(200, &shot, &Screenshot::begin);
         return QApplication::exec();
     }
+    // SIGTERM/SIGINT: the handler only sets a flag; here the run is stopped, its CSV kept, and
+    // where it is said before the window goes.
+    app::install_stop_signals();
+    QTimer signal_poll;
+    QObject::connect(&signal_poll, &QTimer::timeout, [&window] {
+        if (!app::stop_signal_received().load(std::memory_order_relaxed)) return;
+        std::fprintf(stderr, "hilbench: stopped by a signal: %s\n",
+                     qPrintable(window.stop_for_signal()));
+        QApplication::quit();
+    });
+    signal_poll.start(100);
+    if (options.start) QTimer::singleShot(0, &window, [&window] { window.start_run(); });
     return QApplication::exec();
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/live_reference.h"
 #include "core/metrics.h"
 #include "core/reference.h"
 
@@ -11,7 +12,8 @@ using namespace hil;
 namespace {
 
 // The waveform's derivatives against central differences of its values.
-void check_derivatives(const Waveform& w, double t0, double t1) {
+template <class W>  // a Waveform or a LiveReference
+void check_derivatives(const W& w, double t0, double t1) {
     const double h = 1e-5;
     for (double t = t0; t < t1; t += (t1 - t0) / 37) {
         const WaveSample s = w.at(t);
@@ -44,6 +46,66 @@ WaveShape step_at(double amplitude, double at, double initial) {
 class TestReferences : public QObject {
     Q_OBJECT
   private slots:
+    // A live frequency change keeps the phase: no step bigger than one period's at the faster rate.
+    void live_frequency_change_is_phase_continuous() {
+        const double a = 10.0 * std::numbers::pi / 180, T = 1e-3;
+        WaveShape sine{WaveKind::Sine, a};
+        LiveReference live(sine);
+        for (double t = 0; t < 0.3; t += T) QCOMPARE(live.at(t).value, evaluate(sine, t).value);
+        const double t0 = 0.3;
+        const double before = live.at(t0 - T).value;
+        WaveShape slower = sine;
+        slower.frequency_hz = 0.5;
+        live.set(slower, t0);
+        const double max_step = a * 2 * std::numbers::pi * 1.0 * T * 1.01;
+        double previous = before;
+        for (double t = t0; t < 3.0; t += T) {
+            const double v = live.at(t).value;
+            QVERIFY2(std::abs(v - previous) <= max_step,
+                     qPrintable(QString("step %1 at t = %2").arg(v - previous).arg(t)));
+            previous = v;
+        }
+        // Then it is the new sine, shifted: period 2 s.
+        QVERIFY(std::abs(live.at(2.5).value - live.at(4.5).value) < 1e-12);
+        check_derivatives(live, t0 + 1e-4, t0 + 0.6);
+        // The same on a square: the level goes on; the next edge comes at the new rate.
+        WaveShape square{WaveKind::Square, a};
+        LiveReference sq(square);
+        sq.set(
+            [&] {
+                WaveShape s = square;
+                s.frequency_hz = 0.25;
+                return s;
+            }(),
+            0.2);
+        QCOMPARE(sq.at(0.2).value, a);
+        QCOMPARE(sq.at(0.2 + 1.0).value, a);  // 0.3 of 0.5 high cycles at 1 Hz → 1.2 s at 0.25 Hz
+        QCOMPARE(sq.at(0.2 + 1.6).value, -a);
+    }
+
+    // Amplitude, offset and step values are reached smoothly over kRampS, then exactly.
+    void live_amplitude_change_fades_in() {
+        const double a = 0.1;
+        WaveShape sine{WaveKind::Sine, a};
+        LiveReference live(sine);
+        const double t0 = 0.25;  // the top of the sine: the biggest jump if applied at once
+        const WaveSample before = live.at(t0);
+        WaveShape bigger = sine;
+        bigger.amplitude = 2 * a;
+        bigger.offset = 0.05;
+        live.set(bigger, t0);
+        QVERIFY(std::abs(live.at(t0).value - before.value) < 1e-15);
+        QVERIFY(std::abs(live.at(t0).first_derivative - before.first_derivative) < 1e-12);
+        check_derivatives(live, t0 + 1e-4, t0 + LiveReference::kRampS - 1e-4);
+        for (double t = t0 + LiveReference::kRampS; t < 2; t += 0.01)
+            QCOMPARE(live.at(t).value, evaluate(bigger, t).value);
+        // A step moved to the past while holding: from its value to the new one, continuously.
+        LiveReference step(step_at(a, 10.0, 0.0));
+        step.set(step_at(a, 0.0, 0.0), 1.0);
+        QVERIFY(std::abs(step.at(1.0).value) < 1e-15);
+        QCOMPARE(step.at(1.0 + LiveReference::kRampS).value, a);
+        QVERIFY(step.at(1.2).value > 0 && step.at(1.2).value < a);
+    }
     void sine_is_the_papers() {
         const auto w = make_waveform(WaveShape{WaveKind::Sine, 0.1745, 1.0});
         QVERIFY(std::abs(w->at(0.25).value - 0.1745) < 1e-12);

@@ -62,15 +62,17 @@ class TestUiFiles : public QObject {
         QCOMPARE(read_all(exported), read_all(batch));
     }
 
-    void csv_export_waits_for_the_end_of_a_run_and_keeps_every_row() {
+    void csv_export_works_mid_run_and_keeps_every_row_once_stopped() {
         MainWindow w(false);
         w.show();
         w.run_panel()->set_mode({true, true});
         QTest::mouseClick(w.run_panel()->start_button(), Qt::LeftButton);
         QVERIFY(QTest::qWaitFor([&] { return w.run().last_time_s() > 0.3; }, 5000));
         QString error;
-        QVERIFY(!w.export_csv(dir_.filePath("early.csv"), &error));
-        QVERIFY2(error.contains("still going"), qPrintable(error));
+        // Mid-run (issue 9): the rows so far, whole and continuous; the run goes on.
+        QVERIFY2(w.export_csv(dir_.filePath("early.csv"), &error), qPrintable(error));
+        QVERIFY(!csv_rows(dir_.filePath("early.csv")).isEmpty());
+        QCOMPARE(w.run().state(), hil::ui::RunController::State::Running);
         w.stop_run();
         const QString exported = dir_.filePath("stopped.csv");
         QVERIFY2(w.export_csv(exported, &error), qPrintable(error));

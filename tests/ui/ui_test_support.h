@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QFile>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QTableView>
@@ -25,6 +26,7 @@ namespace ui_test {
 // Keeps QSettings (recent files, layout) of the tests away from the user's.
 inline void isolate_settings(const QTemporaryDir& dir) {
     qputenv("XDG_CONFIG_HOME", dir.filePath("config").toUtf8());
+    qputenv("XDG_DATA_HOME", dir.filePath("data").toUtf8());  // the recordings folder
     QCoreApplication::setOrganizationName("hilbench-tests");
     QCoreApplication::setApplicationName("workbench-tests");
 }
@@ -58,6 +60,25 @@ inline QLineEdit* type_into_cell(QTableView* view, int row, int column, const QS
         QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
     }
     return editor;
+}
+
+// Clicks the button labelled `button` of the next message box (whose exec() blocks the caller),
+// from a timer; the box's text goes to *text_seen. The timer goes once it has clicked.
+inline void answer_next_dialog(const QString& button, QString* text_seen = nullptr) {
+    auto* timer = new QTimer(qApp);
+    QObject::connect(timer, &QTimer::timeout, [timer, button, text_seen] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) return;
+        for (QAbstractButton* b : box->buttons()) {
+            if (b->text() != button) continue;
+            if (text_seen) *text_seen = box->text();
+            timer->stop();
+            timer->deleteLater();
+            b->click();
+            return;
+        }
+    });
+    timer->start(20);
 }
 
 inline bool wait_for_state(hil::ui::MainWindow& w, hil::ui::RunController::State state,

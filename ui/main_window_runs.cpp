@@ -1,0 +1,153 @@
+// MainWindow: keeping runs — the history, exports (also mid-run), the recordings folder, asking
+// before anything unexported is dropped, quitting on a signal.
+#include <QAction>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSettings>
+#include <QStatusBar>
+
+#include "ui/main_window.h"
+#include "ui/run_history.h"
+#include "ui/runs_panel.h"
+
+namespace hil::ui {
+
+int MainWindow::ask(const QString& title, const QString& text, const QStringList& buttons) {
+    QMessageBox box(QMessageBox::Question, title, text, QMessageBox::NoButton, this);
+    QList<QAbstractButton*> added;
+    for (const QString& b : buttons) added << box.addButton(b, QMessageBox::ActionRole);
+    if (!added.isEmpty()) box.setDefaultButton(static_cast<QPushButton*>(added.front()));
+    box.setEscapeButton(added.isEmpty() ? nullptr : added.back());
+    box.exec();
+    return static_cast<int>(added.indexOf(box.clickedButton()));
+}
+
+QString MainWindow::stop_for_signal() {
+    closing_ = true;
+    if (!run_.session()) return "no run was recorded";
+    const bool was_running = run_.active();
+    run_.stop();
+    return QString("%1; its CSV (%2 rows) is kept at %3")
+        .arg(was_running ? "the run was stopped" : "the last run had ended")
+        .arg(run_.csv_rows_so_far())
+        .arg(run_.csv_path());
+}
+
+void MainWindow::set_recordings_folder(const QString& folder) {
+    run_.set_folder(folder);
+    runs_panel_->set_folder(folder);
+    QSettings().setValue("recording/folder", folder);
+}
+
+bool MainWindow::copy_csv(const QString& source, const QString& path, bool partial,
+                          QString* error) const {
+    if (QFileInfo(path).absoluteFilePath() == QFileInfo(source).absoluteFilePath()) return true;
+    QFile in(source);
+    if (!in.open(QIODevice::ReadOnly)) {
+        *error = "Cannot read the recording " + source;
+        return false;
+    }
+    QSaveFile out(path);
+    if (!out.open(QIODevice::WriteOnly)) {
+        *error = "Cannot write " + path + ": " + out.errorString();
+        return false;
+    }
+    QByteArray data = in.readAll();
+    // Mid-run the recorder may be half-way through a line: keep whole rows only.
+    if (partial) data.truncate(static_cast<qsizetype>(data.lastIndexOf('\n') + 1));
+    if (out.write(data) != data.size() || !out.commit()) {
+        *error = "Cannot write " + path + ": " + out.errorString();
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::export_csv(const QString& path, QString* error) {
+    if (!run_.session()) {
+        *error = "Nothing to export yet: start a run first (every run is recorded)";
+        return false;
+    }
+    const bool partial = run_.active();
+    if (!copy_csv(run_.csv_path(), path, partial, error)) return false;
+    if (!partial) history_->mark_exported(run_.csv_path());
+    return true;
+}
+
+bool MainWindow::export_run(int index, const QString& path, QString* error) {
+    if (index < 0 || index >= history_->size()) {
+        *error = "No such run in the history";
+        return false;
+    }
+    const RunRecord& record = history_->runs()[index];
+    if (!copy_csv(record.csv_path, path, false, error)) return false;
+    history_->mark_exported(record.csv_path);
+    return true;
+}
+
+void MainWindow::export_run_dialog(int index) {
+    if (index < 0 || index >= history_->size()) return;
+    const QString path = QFileDialog::getSaveFileName(
+        this, "Export " + history_->runs()[index].label, "run.csv", "CSV (*.csv)");
+    if (path.isEmpty()) return;
+    QString error;
+    if (export_run(index, path, &error)) {
+        statusBar()->showMessage("exported " + path, 5000);
+    } else {
+        show_banner(error, Severity::Error);
+    }
+}
+
+// Before a start: the history keeps N runs; one never exported is dropped only if the user says.
+bool MainWindow::make_room_for_a_run() {
+    for (int victim = history_->would_drop(); victim >= 0; victim = history_->would_drop()) {
+        const RunRecord& r = history_->runs()[victim];
+        const int choice =
+            ask("Run history full",
+                QString("The history keeps the last %1 runs: starting drops \"%2\", which was "
+                        "never exported (%3).")
+                    .arg(history_->capacity())
+                    .arg(r.label, r.csv_path),
+                {"Export it first…", "Drop it", "Cancel"});
+        if (choice == 0) {
+            export_run_dialog(victim);
+            if (!history_->runs()[victim].exported) return false;  // the dialog was cancelled
+        } else if (choice == 1) {
+            history_->remove(victim);
+        } else {
+            return false;
+        }
+    }
+    return true;
+}
+
+void MainWindow::set_keep(int runs) {
+    const int before = history_->capacity();
+    history_->set_capacity(runs);
+    while (history_->would_drop(0) >= 0) {
+        const int victim = history_->would_drop(0);
+        const int choice = ask("Keep fewer runs",
+                               QString("Keeping %1 runs drops \"%2\", which was never exported.")
+                                   .arg(runs)
+                                   .arg(history_->runs()[victim].label),
+                               {"Drop it", QString("Keep %1 runs").arg(before)});
+        if (choice != 0) {
+            history_->set_capacity(before);
+            return;
+        }
+        history_->remove(victim);
+    }
+    history_->make_room(0);
+}
+
+QAction* MainWindow::run_action(const QString& name) const {
+    for (QAction* a : run_actions_) {
+        if (a->objectName() == "action_" + name) return a;
+    }
+    return nullptr;
+}
+
+}  // namespace hil::ui

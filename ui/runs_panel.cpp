@@ -1,0 +1,129 @@
+#include "ui/runs_panel.h"
+
+#include <QDir>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "ui/run_history.h"
+
+namespace hil::ui {
+
+namespace {
+
+QString outcome_text(const RunRecord& r) {
+    if (!r.summary) return r.from_disk ? "from disk" : "—";
+    switch (r.summary->outcome) {
+        case app::RunOutcome::Completed:
+            return "finished";
+        case app::RunOutcome::Interrupted:
+            return "stopped";
+        case app::RunOutcome::NonFinite:
+            return "failed";
+        case app::RunOutcome::CsvFailed:
+            return "CSV incomplete";
+    }
+    return {};
+}
+
+}  // namespace
+
+RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
+    : QWidget(parent),
+      history_(history),
+      table_(new QTableWidget(0, 5, this)),
+      keep_(new QSpinBox(this)),
+      export_(new QPushButton("Export CSV…", this)),
+      folder_button_(new QPushButton("Folder…", this)),
+      folder_(new QLabel(this)) {
+    table_->setHorizontalHeaderLabels({"Run", "Outcome", "Rows", "rms / ss max e [°]", "Exported"});
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->verticalHeader()->hide();
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    keep_->setRange(1, RunHistory::kMaxCapacity);
+    keep_->setValue(history.capacity());
+    keep_->setKeyboardTracking(false);
+    keep_->setToolTip(
+        "older runs are dropped (their files deleted); you are asked first about a "
+        "run that was never exported");
+    folder_->setWordWrap(true);
+    folder_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    export_->setToolTip("copy the selected run's CSV to a file of your choice");
+    folder_button_->setToolTip("where runs are recorded");
+
+    auto* row = new QHBoxLayout;
+    row->addWidget(new QLabel("Keep the last", this));
+    row->addWidget(keep_);
+    row->addWidget(new QLabel("runs", this));
+    row->addStretch();
+    row->addWidget(export_);
+    auto* folder_row = new QHBoxLayout;
+    folder_row->addWidget(folder_, 1);
+    folder_row->addWidget(folder_button_);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(table_, 1);
+    layout->addLayout(row);
+    layout->addLayout(folder_row);
+
+    connect(&history_, &RunHistory::changed, this, &RunsPanel::refresh);
+    connect(export_, &QPushButton::clicked, this, [this] {
+        if (selected() >= 0) emit export_requested(selected());
+    });
+    connect(keep_, &QSpinBox::valueChanged, this, &RunsPanel::keep_requested);
+    connect(folder_button_, &QPushButton::clicked, this, &RunsPanel::folder_requested);
+    connect(table_, &QTableWidget::itemSelectionChanged, this,
+            [this] { export_->setEnabled(selected() >= 0); });
+    refresh();
+}
+
+void RunsPanel::set_folder(const QString& folder) {
+    folder_->setText("Recordings: " + QDir::toNativeSeparators(folder));
+}
+
+int RunsPanel::selected() const {
+    const auto rows = table_->selectionModel()->selectedRows();
+    return rows.isEmpty() ? -1 : rows.front().row();
+}
+
+void RunsPanel::select(int index) { table_->selectRow(index); }
+
+void RunsPanel::refresh() {
+    const int keep_selected = selected();
+    const QList<RunRecord>& runs = history_.runs();
+    table_->setRowCount(static_cast<int>(runs.size()));
+    for (int i = 0; i < runs.size(); ++i) {
+        const RunRecord& r = runs[i];
+        const QString rows = r.summary ? QString::number(r.summary->csv_rows) : QString("—");
+        const QString metrics = r.summary
+                                    ? QString("%1 / %2")
+                                          .arg(r.summary->metrics().rms_error_deg, 0, 'g', 3)
+                                          .arg(r.summary->metrics().ss_max_error_deg, 0, 'g', 3)
+                                    : QString("—");
+        const QString cells[5] = {r.label, outcome_text(r), rows, metrics,
+                                  r.from_disk  ? QString("—")
+                                  : r.exported ? "yes"
+                                               : "no"};
+        for (int c = 0; c < 5; ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            item->setToolTip(r.csv_path);
+            table_->setItem(i, c, item);
+        }
+    }
+    const QSignalBlocker block(keep_);
+    keep_->setValue(history_.capacity());
+    if (keep_selected >= 0 && keep_selected < runs.size()) select(keep_selected);
+    export_->setEnabled(selected() >= 0);
+}
+
+}  // namespace hil::ui

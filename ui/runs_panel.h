@@ -1,0 +1,48 @@
+#pragma once
+
+#include <QWidget>
+
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace hil::ui {
+
+class RunHistory;
+
+// The Runs dock: the run history (label, outcome, rows, error metrics, exported or not), how many
+// runs to keep, and the recordings folder. Selecting a run and "Export…" copies its CSV; the
+// window does the asking and the files.
+class RunsPanel : public QWidget {
+    Q_OBJECT
+  public:
+    explicit RunsPanel(RunHistory& history, QWidget* parent = nullptr);
+
+    void set_folder(const QString& folder);
+    int selected() const;  // history index, -1 for none
+    void select(int index);
+
+    QTableWidget* table() const { return table_; }
+    QSpinBox* keep() const { return keep_; }
+    QPushButton* export_button() const { return export_; }
+    QPushButton* folder_button() const { return folder_button_; }
+    QLabel* folder_label() const { return folder_; }
+
+  signals:
+    void export_requested(int index);
+    void keep_requested(int runs);
+    void folder_requested();
+
+  private:
+    void refresh();
+
+    RunHistory& history_;
+    QTableWidget* table_;
+    QSpinBox* keep_;
+    QPushButton* export_;
+    QPushButton* folder_button_;
+    QLabel* folder_;
+};
+
+}  // namespace hil::ui
