@@ -8,6 +8,7 @@
 #include <QStatusBar>
 
 #include "app/config_json.h"
+#include "core/enum_names.h"
 #include "ui/config_diff.h"
 #include "ui/controller_panel.h"
 #include "ui/exact_spin_box.h"
@@ -173,7 +174,9 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
     record.label = QString("Run %1 · %2 · %3")
                        .arg(run_number_)
                        .arg(QFileInfo(record.csv_path).lastModified().toString("HH:mm:ss"))
-                       .arg(app::controller_name(record.config->controller));
+                       .arg(QString::fromUtf8(
+                           name_of(record.config->controller).data(),
+                           static_cast<qsizetype>(name_of(record.config->controller).size())));
     history_->add(record);
     runs_panel_->select(history_->size() - 1);
     plots_->refresh();

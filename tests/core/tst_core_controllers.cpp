@@ -119,11 +119,19 @@ class TestControllers : public QObject {
         QCOMPARE(a.settings_generation, 0u);
         QVERIFY(b.u_a != a.u_a);             // the row right after the change already uses it
         QCOMPARE(b.theta_rad, a.theta_rad);  // and the state before it is the same
-        // A live reference change moves θ_d in the same period.
+        // A live reference change (issue 9) is reached continuously from the same period on: no
+        // jump in θ_d at the change, exactly the new amplitude once LiveReference's fade is over.
         live.reference.amplitude *= 0.5;
+        const double before = b.theta_ref_rad;
         changed.apply(live);
         QCOMPARE(changed.step(b), StepStatus::Ok);
         QCOMPARE(steady.step(a), StepStatus::Ok);
+        const double one_period_step = config.reference.shape.amplitude * 2 * M_PI * 1e-3 * 1.01;
+        QVERIFY(std::abs(b.theta_ref_rad - before) <= one_period_step);
+        for (int k = 0; k < 600; ++k) {
+            QCOMPARE(changed.step(b), StepStatus::Ok);
+            QCOMPARE(steady.step(a), StepStatus::Ok);
+        }
         QVERIFY(std::abs(b.theta_ref_rad - 0.5 * a.theta_ref_rad) < 1e-15);
     }
 
