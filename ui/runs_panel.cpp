@@ -28,6 +28,8 @@ QString outcome_text(const RunRecord& r) {
             return "failed";
         case app::RunOutcome::CsvFailed:
             return "CSV incomplete";
+        case app::RunOutcome::Failed:
+            return "could not run";
     }
     return {};
 }

@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QStatusBar>
 
+#include "core/controllers/backstepping.h"
 #include "ui/controller_panel.h"
 #include "ui/plot_panel.h"
 #include "ui/wave_editor.h"
@@ -16,6 +17,16 @@ using hil::ui::MainWindow;
 using hil::ui::WaveEditor;
 using State = hil::ui::RunController::State;
 using namespace ui_test;
+using hil::ControllerKind;
+
+namespace {
+double k_2_of(const hil::RunConfig& config) {
+    return config.gains.get(ControllerKind::Backstepping)[hil::BacksteppingGain::k_2];
+}
+double k_2_of(const std::optional<hil::RunConfig>& config) {
+    return config ? k_2_of(*config) : -1.0;  // -1: no config, fails every comparison here
+}
+}  // namespace
 
 class TestUiTyped : public QObject {
     Q_OBJECT
@@ -36,19 +47,19 @@ class TestUiTyped : public QObject {
     void out_of_range_is_refused_in_words_not_clipped() {
         MainWindow w(false);
         w.show();
-        ExactSpinBox* k2 = w.controller()->gain(ControllerPanel::k2);
+        ExactSpinBox* k2 = w.controller()->gain(ControllerKind::Backstepping, "k_2");
         type_into(k2, "2000000");  // used to become 200000 by dropping the last keystroke
         QVERIFY2(w.banner()->isVisible(), "the refusal is shown");
         const QString message = w.banner()->text();
         QVERIFY2(message.contains("k_2") && message.contains("2000000") &&
                      message.contains("[0, 1000000]") && message.contains("stays 200"),
                  qPrintable(message));
-        QCOMPARE(w.edited_config().backstepping.k_2, 200.0);
+        QCOMPARE(k_2_of(w.edited_config()), 200.0);
         QCOMPARE(k2->text(), QString("200 1/s"));
 
         type_into(k2, "-5");  // used to revert without a word
         QVERIFY2(w.banner()->text().contains("-5 is outside"), qPrintable(w.banner()->text()));
-        QCOMPARE(w.edited_config().backstepping.k_2, 200.0);
+        QCOMPARE(k_2_of(w.edited_config()), 200.0);
 
         ExactSpinBox* amplitude = w.reference()->field(WaveEditor::kAmplitude);
         type_into(amplitude, "100");  // used to become 10
@@ -67,15 +78,15 @@ class TestUiTyped : public QObject {
     void typed_values_are_taken_exactly() {
         MainWindow w(false);
         w.show();
-        type_into(w.controller()->gain(ControllerPanel::k2), "123.456789");
-        QCOMPARE(w.edited_config().backstepping.k_2, 123.456789);
+        type_into(w.controller()->gain(ControllerKind::Backstepping, "k_2"), "123.456789");
+        QCOMPARE(k_2_of(w.edited_config()), 123.456789);
         type_into(w.reference()->field(WaveEditor::kFrequency), "0.12345");
         QCOMPARE(w.edited_config().reference.shape.frequency_hz, 0.12345);
-        type_into(w.controller()->gain(ControllerPanel::k2), "999999.5");
-        QCOMPARE(w.edited_config().backstepping.k_2, 999999.5);
+        type_into(w.controller()->gain(ControllerKind::Backstepping, "k_2"), "999999.5");
+        QCOMPARE(k_2_of(w.edited_config()), 999999.5);
         // The exact value survives the JSON the window saves and runs.
         QStringList errors;
-        QCOMPARE(w.checked_config(&errors)->backstepping.k_2, 999999.5);
+        QCOMPARE(k_2_of(w.checked_config(&errors)), 999999.5);
     }
 
     void refused_while_running_reaches_nothing() {
@@ -85,7 +96,7 @@ class TestUiTyped : public QObject {
         type_into(w.run_panel()->duration(), "1");
         QTest::mouseClick(w.run_panel()->start_button(), Qt::LeftButton);
         QVERIFY(QTest::qWaitFor([&] { return w.run().last_time_s() > 0.3; }, 5000));
-        type_into(w.controller()->gain(ControllerPanel::k2), "2000000");
+        type_into(w.controller()->gain(ControllerKind::Backstepping, "k_2"), "2000000");
         QVERIFY(w.banner()->text().startsWith("Refused"));
         QVERIFY(wait_for_state(w, State::Ended));
         QVERIFY(w.plots()->change_marks_s().isEmpty());  // no live change reached the loop
