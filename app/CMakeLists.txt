@@ -32,6 +32,8 @@ add_library(hil_app STATIC
   sweep_command.cpp
   merge_command.cpp
   bench_sweep.cpp
+  tuner.cpp
+  tune_command.cpp
 )
 add_library(hil::app ALIAS hil_app)
 target_link_libraries(hil_app PUBLIC hil::nodes)  # plant-node, controller-node

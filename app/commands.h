@@ -16,6 +16,7 @@ int controller_node_command(const QStringList& args);  // hilbench controller-no
 int sweep_command(const QStringList& args);            // hilbench sweep SPEC.json [--jobs N] [...]
 int bench_sweep(const QStringList& args);              // hilbench bench --sweep [--runs N]
 int merge_command(const QStringList& args);            // hilbench merge OUT.csv SHARD.csv...
+int tune_command(const QStringList& args);             // hilbench tune CONFIG --objective ... [...]
 void print_usage();
 
 }  // namespace hil::app

@@ -36,6 +36,10 @@ void print_usage() {
         "  hilbench sweep SPEC.json [--jobs N|all] [--shard I/N] [--out RESULTS.csv] [--progress]\n"
         "      many runs (grid and Monte Carlo) on a thread pool; one row per point\n"
         "  hilbench merge OUT.csv SHARD.csv...   the shards of one sweep in index order\n"
+        "  hilbench tune CONFIG [--gains k_1,...] --objective ise|itae|rms|ss_max [--robust "
+        "SPEC.json]\n"
+        "      [--aggregate worst|mean] [--max-evals N] [--max-clipped S] [--step S] [--jobs N]\n"
+        "      [--out TUNED.json] [--set k=v]...   tune the gains (Nelder-Mead in ln gain)\n"
         "exit status: 0 ok, 1 failure, 2 bad input, 3 the run turned non-finite\n");
 }
 
@@ -63,6 +67,7 @@ int main(int argc, char** argv) {
     if (command == "controller-node") return controller_node_command(args);
     if (command == "sweep") return sweep_command(args);
     if (command == "merge") return merge_command(args);
+    if (command == "tune") return tune_command(args);
     if (command == "presets") {
         for (const QString& name : preset_names())
             std::printf(":/presets/%s.json\n", qPrintable(name));

@@ -4,8 +4,6 @@
 
 namespace hil::app {
 
-namespace {
-
 const char* status_name(RunOutcome outcome) {
     switch (outcome) {
         case RunOutcome::Completed:
@@ -21,8 +19,6 @@ const char* status_name(RunOutcome outcome) {
     }
     return "csv_failed";
 }
-
-}  // namespace
 
 void set_rates(const RunConfig& config, RunSummary& s) {
     s.sim_time_s = static_cast<double>(s.engine.periods) * config.control_period_s;
@@ -77,6 +73,8 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
         .number("rms_error_deg", m.rms_error_deg)
         .number("max_error_deg", m.max_error_deg)
         .number("ss_max_error_deg", m.ss_max_error_deg)
+        .number("ise_deg2_s", m.ise_deg2_s)
+        .number("itae_deg_s2", m.itae_deg_s2)
         .count("endstop_hits", m.endstop_hits)
         .number("clipped_time_s", m.clipped_time_s)
         .count("periods", s.engine.periods)

@@ -16,6 +16,8 @@ class CsvWriter;
 // Failed: the run could not start or go on for a reason outside the physics (no thread could
 // be created, ...); the message says which.
 enum class RunOutcome { Completed, NonFinite, CsvFailed, Interrupted, Failed };
+// The summary's status: ok, non_finite, csv_failed, interrupted, failed.
+const char* status_name(RunOutcome outcome);
 
 // How a run went: built once by summarize_run (for --batch and the window alike) and written
 // by summary_fields. To report something new: a member here, filled in summarize_run (or by

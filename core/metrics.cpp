@@ -9,6 +9,9 @@ namespace hil {
 void MetricsAccumulator::add(const Sample& sample) {
     const double error_deg = std::abs(sample.error_rad) * 180.0 / std::numbers::pi;
     sum_squared_deg_ += error_deg * error_deg;
+    // Rectangle rule over the samples, one period each (as clipped_time_s).
+    metrics_.ise_deg2_s += error_deg * error_deg * period_s_;
+    metrics_.itae_deg_s2 += sample.t_s * error_deg * period_s_;
     metrics_.max_error_deg = std::max(metrics_.max_error_deg, error_deg);
     // Half a period of slack so t_ss = 2 s includes the sample at 2 s despite rounding.
     if (sample.t_s >= t_ss_s_ - 0.5 * period_s_) {

@@ -10,6 +10,8 @@ struct RunMetrics {
     double rms_error_deg = 0.0;
     double max_error_deg = 0.0;
     double ss_max_error_deg = 0.0;  // max |e| over t ≥ t_ss
+    double ise_deg2_s = 0.0;        // ∫ e² dt over the run (the tuner's objectives)
+    double itae_deg_s2 = 0.0;       // ∫ t·|e| dt over the run
     std::uint64_t endstop_hits = 0;
     double clipped_time_s = 0.0;
     std::uint64_t samples = 0;

@@ -9,36 +9,9 @@
 #include <QtTest>
 
 #include "cli_runner.h"
+#include "test_files.h"
 
 namespace {
-
-QString write_file(const QString& path, const QByteArray& text) {
-    QFile file(path);
-    file.open(QIODevice::WriteOnly);
-    file.write(text);
-    return path;
-}
-
-struct Csv {
-    QStringList comments;
-    QStringList header;
-    QList<QStringList> rows;
-};
-
-Csv read_csv(const QString& path) {
-    Csv csv;
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) return csv;
-    for (const QString& line : QString::fromUtf8(file.readAll()).split('\n', Qt::SkipEmptyParts)) {
-        if (line.startsWith('#'))
-            csv.comments.append(line);
-        else if (csv.header.isEmpty())
-            csv.header = line.split(',');
-        else
-            csv.rows.append(line.split(','));  // these tests' fields hold no commas
-    }
-    return csv;
-}
 
 // Rows without the columns that measure wall time.
 QList<QStringList> without_wall_time(const Csv& csv) {
