@@ -1,10 +1,12 @@
 // hilbench: the command line. Without arguments it opens the workbench window (ui/).
 #include <QCoreApplication>
 #include <cstdio>
+#include <cstring>
 
 #include "commands.h"
 #include "config_json.h"
 #ifdef HILBENCH_HAS_GUI
+#include "ui/results_plot.h"
 #include "ui/workbench.h"
 #endif
 
@@ -40,6 +42,8 @@ void print_usage() {
         "SPEC.json]\n"
         "      [--aggregate worst|mean] [--max-evals N] [--max-clipped S] [--step S] [--jobs N]\n"
         "      [--out TUNED.json] [--set k=v]...   tune the gains (Nelder-Mead in ln gain)\n"
+        "  hilbench plot RESULTS.csv --x KEY [--y METRIC] [--group KEY] [--log] [--bins N]\n"
+        "      [--size WxH] [--title T] -o FIG.png|FIG.pdf   a sweep's results, drawn offscreen\n"
         "exit status: 0 ok, 1 failure, 2 bad input, 3 the run turned non-finite\n");
 }
 
@@ -50,6 +54,8 @@ int main(int argc, char** argv) {
     // The window (no arguments, --config, --screenshot, gui-bench) needs a QApplication; every
     // other command runs on a QCoreApplication, without a display.
     if (hil::ui::is_workbench_command(argc, argv)) return hil::ui::run_workbench(argc, argv);
+    // plot draws with QCustomPlot (widgets) on the offscreen platform: no display needed.
+    if (argc > 1 && std::strcmp(argv[1], "plot") == 0) return hil::ui::plot_command(argc, argv);
 #endif
     QCoreApplication application(argc, argv);
     QStringList args = QCoreApplication::arguments().mid(1);
@@ -68,6 +74,12 @@ int main(int argc, char** argv) {
     if (command == "sweep") return sweep_command(args);
     if (command == "merge") return merge_command(args);
     if (command == "tune") return tune_command(args);
+    if (command == "plot") {
+        std::fprintf(stderr,
+                     "hilbench: plot needs the window's libraries (QCustomPlot): this "
+                     "binary was built with HILBENCH_BUILD_GUI=OFF\n");
+        return kExitFailure;
+    }
     if (command == "presets") {
         for (const QString& name : preset_names())
             std::printf(":/presets/%s.json\n", qPrintable(name));

@@ -54,6 +54,8 @@ int merge_command(const QStringList& args) {
             merged.spec_hash = table->spec_hash;
             merged.points = table->points;
             merged.columns = table->columns;
+            merged.grid = table->grid;
+            merged.grid_known = table->grid_known;
         } else if (table->spec_hash != merged.spec_hash) {
             error_line(path + ": spec_hash " + table->spec_hash + " differs from " + args[1] +
                        "'s " + merged.spec_hash +

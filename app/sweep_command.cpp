@@ -52,6 +52,8 @@ int sweep_command(const QStringList& args) {
     ResultsTable preamble;
     preamble.spec_hash = spec->hash;
     preamble.points = spec->points();
+    for (const SweepAxis& axis : spec->grid) preamble.grid.append(axis.key);
+    preamble.grid_known = true;
     if (!options->shard.whole())
         preamble.shard = QString("%1/%2").arg(options->shard.index).arg(options->shard.count);
     const std::vector<std::string> metrics =

@@ -68,6 +68,10 @@ std::optional<ResultsTable> read_results(const QString& path, QString* error) {
             const QString body = line.mid(1).trimmed();
             if (body.startsWith("spec_hash:")) table.spec_hash = body.mid(10).trimmed();
             if (body.startsWith("shard:")) table.shard = body.mid(6).trimmed();
+            if (body.startsWith("grid:")) {
+                table.grid = body.mid(5).trimmed().split(',', Qt::SkipEmptyParts);
+                table.grid_known = true;
+            }
             if (body.startsWith("points:")) {
                 bool ok = false;
                 table.points = body.mid(7).trimmed().toULongLong(&ok);
@@ -105,6 +109,7 @@ std::optional<ResultsTable> read_results(const QString& path, QString* error) {
 QString results_preamble(const ResultsTable& table) {
     QString text =
         "# spec_hash: " + table.spec_hash + "\n# points: " + QString::number(table.points) + "\n";
+    if (table.grid_known) text += "# grid: " + table.grid.join(',') + "\n";
     if (!table.shard.isEmpty()) text += "# shard: " + table.shard + "\n";
     return text + csv_line(table.columns) + "\n";
 }

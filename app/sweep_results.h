@@ -12,13 +12,16 @@
 namespace hil::app {
 
 // A sweep's RESULTS.csv: comment lines "# spec_hash: H", "# points: N" (the whole sweep's
-// point count) and, for one shard, "# shard: I/N"; the header `index, KEY..., status,
+// point count), "# grid: KEY,..." (the grid axes among the varied keys, for `plot`) and, for
+// one shard, "# shard: I/N"; the header `index, KEY..., status,
 // METRIC...`; one row per point in index order. Fields are quoted (RFC 4180) when they hold a
 // comma or a quote.
 struct ResultsTable {
     QString spec_hash;
     std::uint64_t points = 0;
-    QString shard;  // "I/N", empty for a whole sweep or a merge
+    QString shard;            // "I/N", empty for a whole sweep or a merge
+    QStringList grid;         // the grid axes' keys; the other varied keys are Monte Carlo's
+    bool grid_known = false;  // a "# grid:" line was there (files before it had none)
     QStringList columns;
     std::vector<QStringList> rows;  // each as many fields as columns
 

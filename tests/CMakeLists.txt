@@ -39,6 +39,10 @@ hil_add_cli_test(app_cli_batch app/tst_app_cli_batch.cpp)
 hil_add_cli_test(app_cli_errors app/tst_app_cli_errors.cpp)
 hil_add_cli_test(app_sweep app/tst_app_sweep.cpp)
 hil_add_cli_test(app_tune app/tst_app_tune.cpp)
+if(TARGET hil_ui)  # plot draws with QCustomPlot, part of the GUI build
+  hil_add_cli_test(app_plot app/tst_app_plot.cpp)
+  target_link_libraries(tst_app_plot PRIVATE hil::ui)  # QImage reads the figures back
+endif()
 hil_add_cli_test(app_cli_hostile_input app/tst_app_cli_hostile_input.cpp)
 hil_add_cli_test(app_cli_unlucky app/tst_app_cli_unlucky.cpp)
 hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)

@@ -31,6 +31,8 @@ add_library(hil_ui STATIC
   main_window_runs.cpp
   screenshot.cpp
   gui_bench.cpp
+  results_figures.cpp
+  results_plot.cpp
   workbench.cpp
 )
 add_library(hil::ui ALIAS hil_ui)

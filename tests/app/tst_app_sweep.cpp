@@ -265,11 +265,13 @@ class TstAppSweep : public QObject {
             "grid": {"controller.gains.k_5": {"from": 4, "to": 400, "steps": 3, "scale": "log"}}})");
         const CliResult r = run_hilbench({"sweep", spec});  // CSV on stdout, summary on stderr
         QCOMPARE(r.exit_code, 0);
-        const QStringList lines = r.out.split('\n', Qt::SkipEmptyParts);
-        QCOMPARE(lines.size(), 3 + 3);
-        QVERIFY(lines[3].startsWith("0,4,ok,"));
-        QVERIFY2(lines[4].startsWith("1,40,ok,"), qPrintable(lines[4]));
-        QVERIFY(lines[5].startsWith("2,400,ok,"));
+        // The header and three rows after the comment lines.
+        const QStringList lines =
+            r.out.split('\n', Qt::SkipEmptyParts).filter(QRegularExpression("^[^#]"));
+        QCOMPARE(lines.size(), 1 + 3);
+        QVERIFY(lines[1].startsWith("0,4,ok,"));
+        QVERIFY2(lines[2].startsWith("1,40,ok,"), qPrintable(lines[2]));
+        QVERIFY(lines[3].startsWith("2,400,ok,"));
         QCOMPARE(last_json(r.err)["done"].toInt(), 3);
     }
 

@@ -1,0 +1,242 @@
+#include "results_plot.h"
+
+#include <qcustomplot.h>
+
+#include <QApplication>
+#include <QFileInfo>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "app/json_fields.h"
+#include "app/sweep_results.h"
+#include "results_figures.h"
+
+namespace hil::ui {
+
+namespace {
+
+void error_line(const QString& line) { std::fprintf(stderr, "hilbench: %s\n", qPrintable(line)); }
+
+struct PlotArgs {
+    QString results, x, y = "ss_max_error_deg", group, out, title;
+    bool y_given = false;
+    bool log = false;
+    int bins = 20;
+    int width = 900, height = 600;
+};
+
+std::optional<PlotArgs> parse_plot_args(const QStringList& args) {
+    PlotArgs a;
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& arg = args[i];
+        if (arg == "--log") {
+            a.log = true;
+            continue;
+        }
+        if (!arg.startsWith('-')) {
+            if (!a.results.isEmpty()) {
+                error_line("only one RESULTS.csv may be given; got " + a.results + " and " + arg);
+                return std::nullopt;
+            }
+            a.results = arg;
+            continue;
+        }
+        if (i + 1 >= args.size()) {
+            error_line(arg + " needs a value (or is not an option of plot)");
+            return std::nullopt;
+        }
+        const QString value = args[++i];
+        bool ok = false;
+        if (arg == "--x") {
+            a.x = value;
+        } else if (arg == "--y") {
+            a.y = value;
+            a.y_given = true;
+        } else if (arg == "--group") {
+            a.group = value;
+        } else if (arg == "-o" || arg == "--out") {
+            a.out = value;
+        } else if (arg == "--title") {
+            a.title = value;
+        } else if (arg == "--bins") {
+            a.bins = value.toInt(&ok);
+            if (!ok || a.bins < 1 || a.bins > 1000) {
+                error_line("--bins " + value + ": expected a whole number in [1, 1000]");
+                return std::nullopt;
+            }
+        } else if (arg == "--size") {
+            const QStringList wh = value.split('x');
+            a.width = wh.value(0).toInt(&ok);
+            bool ok_h = false;
+            a.height = wh.value(1).toInt(&ok_h);
+            if (wh.size() != 2 || !ok || !ok_h || a.width < 200 || a.width > 8000 ||
+                a.height < 200 || a.height > 8000) {
+                error_line("--size " + value + ": expected WxH in pixels, each in [200, 8000]");
+                return std::nullopt;
+            }
+        } else {
+            error_line("unknown option " + arg +
+                       " for plot (allowed: --x, --y, --group, -o, --log, --bins, --size, "
+                       "--title)");
+            return std::nullopt;
+        }
+    }
+    if (a.results.isEmpty() || a.x.isEmpty() || a.out.isEmpty()) {
+        error_line("plot needs RESULTS.csv, --x KEY and -o FIG.png|FIG.pdf");
+        return std::nullopt;
+    }
+    const QString suffix = QFileInfo(a.out).suffix().toLower();
+    if (suffix != "png" && suffix != "pdf") {
+        error_line("-o " + a.out + ": expected a file name ending in .png or .pdf");
+        return std::nullopt;
+    }
+    return a;
+}
+
+// The rows with status ok, and each asked-for column of them as numbers.
+struct Columns {
+    std::vector<std::vector<double>> values;
+    std::size_t skipped = 0;  // rows whose status is not ok
+};
+
+std::optional<Columns> numeric(const app::ResultsTable& t, const QStringList& names,
+                               QString* error) {
+    const int status = t.column("status");
+    Columns out;
+    out.values.resize(std::size_t(names.size()));
+    for (const QStringList& row : t.rows) {
+        if (row[status] != "ok") {
+            ++out.skipped;
+            continue;
+        }
+        for (qsizetype n = 0; n < names.size(); ++n) {
+            bool ok = false;
+            const double v = row[t.column(names[n])].toDouble(&ok);
+            if (!ok || !std::isfinite(v)) {
+                *error = names[n] + ": \"" + row[t.column(names[n])] + "\" at index " + row[0] +
+                         " is not a finite number";
+                return std::nullopt;
+            }
+            out.values[std::size_t(n)].push_back(v);
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+int plot_command(int argc, char** argv) {
+    // Offscreen whatever the session: the figure goes to a file, never to a window.
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication application(argc, argv);
+    const auto a = parse_plot_args(QApplication::arguments().mid(2));
+    if (!a) return 2;
+    QString error;
+    const auto table = app::read_results(a->results, &error);
+    if (!table) {
+        error_line(error);
+        return 2;
+    }
+    const int status = table->column("status");
+    const QStringList keys = table->columns.mid(1, status - 1);
+    const QStringList metrics = table->columns.mid(status + 1);
+    // The grid axes (the file's "# grid:" line; older files: every varied key but daq.seed).
+    QStringList grid = table->grid;
+    if (!table->grid_known) {
+        grid = keys;
+        grid.removeAll("daq.seed");
+    }
+    const QString there = " (varied keys: " + (keys.isEmpty() ? "none" : keys.join(", ")) +
+                          "; metrics: " + metrics.join(", ") + ")";
+    if (!keys.contains(a->x) && !metrics.contains(a->x)) {
+        error_line("--x " + a->x + ": not a column of " + a->results + there);
+        return 2;
+    }
+    const bool histogram = metrics.contains(a->x);
+    if (!histogram && !metrics.contains(a->y)) {
+        error_line("--y " + a->y + ": not a metric column of " + a->results + there);
+        return 2;
+    }
+    if (histogram && (a->y_given || !a->group.isEmpty())) {
+        error_line(QString(a->y_given ? "--y" : "--group") + ": --x " + a->x +
+                   " is a metric, drawn as a histogram of its own; give a varied key as --x to "
+                   "plot a metric against it" +
+                   there);
+        return 2;
+    }
+    if (!a->group.isEmpty() && (!grid.contains(a->group) || a->group == a->x)) {
+        error_line("--group " + a->group + ": not another grid key of " + a->results +
+                   " (grid keys: " + (grid.isEmpty() ? "none" : grid.join(", ")) + ")");
+        return 2;
+    }
+    // The grid axes neither on x nor grouping: one may be the heat map's y, no more.
+    QStringList rest = grid;
+    rest.removeAll(a->x);
+    rest.removeAll(a->group);
+    const bool on_grid = grid.contains(a->x);
+    if (on_grid && (rest.size() > 1 || (rest.size() == 1 && !a->group.isEmpty()))) {
+        error_line("--x " + a->x + ": the grid has more axes (" + rest.join(", ") +
+                   ") than a figure shows: x and --group (lines) or x and one other (a heat map)");
+        return 2;
+    }
+    QString kind = histogram        ? "histogram"
+                   : !on_grid       ? "points"
+                   : rest.isEmpty() ? "lines"
+                                    : "heat_map";
+    QStringList wanted{a->x};
+    if (!histogram) wanted.append(a->y);
+    if (!a->group.isEmpty()) wanted.append(a->group);
+    if (kind == "heat_map") wanted.append(rest.first());
+    const auto columns = numeric(*table, wanted, &error);
+    if (!columns) {
+        error_line(a->results + ": " + error);
+        return 2;
+    }
+    const auto& v = columns->values;
+    if (v[0].empty()) {
+        error_line(a->results + ": no row with status ok to plot (" +
+                   QString::number(columns->skipped) + " rows not ok)");
+        return 1;
+    }
+    QCustomPlot plot;
+    plot.resize(a->width, a->height);
+    FigureSummary drawn;
+    if (histogram) {
+        drawn = draw_histogram(plot, a->x, v[0], a->bins);
+    } else if (kind == "heat_map") {
+        drawn = draw_heat_map(plot, a->x, rest.first(), a->y, v[0], v.back(), v[1], a->log);
+    } else {
+        drawn =
+            draw_lines(plot, a->x, a->y, a->group, v[0], v[1],
+                       a->group.isEmpty() ? std::vector<double>{} : v[2], kind == "lines", a->log);
+    }
+    plot.plotLayout()->insertRow(0);
+    QFont bold = plot.font();
+    bold.setBold(true);
+    bold.setPointSizeF(bold.pointSizeF() * 1.2);
+    plot.plotLayout()->addElement(
+        0, 0,
+        new QCPTextElement(&plot, a->title.isEmpty() ? QFileInfo(a->results).fileName() : a->title,
+                           bold));
+    const bool saved = a->out.endsWith(".pdf", Qt::CaseInsensitive)
+                           ? plot.savePdf(a->out, a->width, a->height)
+                           : plot.savePng(a->out, a->width, a->height);
+    if (!saved) {
+        error_line("-o " + a->out + ": could not write the figure");
+        return 1;
+    }
+    app::JsonFields out;
+    out.text("status", "ok")
+        .text("kind", kind.toStdString())
+        .count("rows", v[0].size())
+        .count("skipped", columns->skipped)
+        .count("series", std::uint64_t(drawn.series))
+        .number("min", drawn.min)
+        .number("max", drawn.max)
+        .text("out", a->out.toStdString());
+    std::printf("%s\n", out.object().c_str());
+    return 0;
+}
+
+}  // namespace hil::ui
