@@ -3,6 +3,7 @@
 # The config/JSON layer and the batch runner, shared by the command line, the GUI and tests.
 add_library(hil_app STATIC
   input_file.cpp
+  cli_args.cpp
   json_reader.cpp
   json_strict.cpp
   config_overrides.cpp

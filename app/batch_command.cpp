@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "batch_run.h"
+#include "cli_args.h"
 #include "commands.h"
 #include "config_json.h"
 #include "stop_signals.h"
@@ -20,38 +21,33 @@ int batch_command(const QStringList& args) {
     QString config_path, csv_path;
     bool paced = false;
     QStringList sets;
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        auto value = [&](const char* option) -> QString {
-            if (i + 1 >= args.size()) {
-                error_line(QString("%1 needs a value").arg(option));
-                return {};
-            }
-            return args[++i];
-        };
-        if (arg == "--realtime") {
+    const CliArgs parsed = parse_cli(args, {{"--realtime"}, {"--csv", "--set"}, true});
+    for (const CliItem& item : parsed.items) {
+        if (item.name == "--realtime") {
             paced = true;
-        } else if (arg == "--csv") {
-            csv_path = value("--csv");
-            if (csv_path.isEmpty()) return kExitBadInput;
-        } else if (arg == "--set") {
-            const QString line = value("--set");
-            if (line.isEmpty()) return kExitBadInput;
-            sets.append(line);
-        } else if (arg.startsWith("--set=")) {
-            sets.append(arg.mid(6));
-        } else if (arg.startsWith("--csv=")) {
-            csv_path = arg.mid(6);
-        } else if (arg.startsWith("-")) {
-            error_line("unknown option " + arg +
-                       " for --batch (allowed: --csv FILE, --set key=value, --realtime)");
-            return kExitBadInput;
+        } else if (item.name == "--csv") {
+            if (item.value.isEmpty()) {
+                error_line("--csv \"\": expected a file name for the CSV");
+                return kExitBadInput;
+            }
+            csv_path = item.value;
+        } else if (item.name == "--set") {
+            sets.append(item.value);  // an empty one is refused with the config, naming it
         } else if (config_path.isEmpty()) {
-            config_path = arg;
+            config_path = item.value;
         } else {
-            error_line("only one CONFIG file may be given; got " + config_path + " and " + arg);
+            error_line("only one CONFIG file may be given; got " + config_path + " and " +
+                       item.value);
             return kExitBadInput;
         }
+    }
+    if (parsed.error) {
+        if (parsed.error->kind == CliError::MissingValue)
+            error_line(parsed.error->arg + " needs a value");
+        else
+            error_line("unknown option " + parsed.error->arg +
+                       " for --batch (allowed: --csv FILE, --set key=value, --realtime)");
+        return kExitBadInput;
     }
     if (config_path.isEmpty()) config_path = preset_path("paper_backstepping_2");
 
@@ -65,7 +61,6 @@ int batch_command(const QStringList& args) {
         error_line("--csv " + csv_path + ": is a directory, expected a file name");
         return kExitBadInput;
     }
-    install_stop_signals();
     // Progress on a terminal only, on stderr, so scripts reading stdout see one JSON line.
     bool shown = false;
     const auto progress = [&shown](std::uint64_t done, std::uint64_t total) {

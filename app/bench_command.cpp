@@ -1,12 +1,13 @@
 // `hilbench bench`: the cost of one control period for each plant model with each controller.
 // Best of several repeats (the machine is shared, the minimum is the least disturbed figure).
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 
 #include "batch_run.h"
+#include "cli_args.h"
 #include "commands.h"
 #include "core/simulation.h"
+#include "rt_worker/monotonic_clock.h"
 
 namespace hil::app {
 
@@ -17,12 +18,11 @@ double microseconds_per_period(const RunConfig& config, long periods, int repeat
     for (int r = 0; r < repeats; ++r) {
         Simulation simulation(make_setup(config));
         Sample sample;
-        const auto start = std::chrono::steady_clock::now();
+        const std::int64_t start_ns = rt::monotonic_now_ns();
         for (long k = 0; k < periods; ++k) {
             if (simulation.step(sample) != StepStatus::Ok) simulation.reset();
         }
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double elapsed = static_cast<double>(rt::monotonic_now_ns() - start_ns) * 1e-9;
         best = std::min(best, elapsed * 1e6 / static_cast<double>(periods));
     }
     return best;
@@ -37,16 +37,19 @@ int bench_command(const QStringList& args) {
         return bench_sweep(rest);
     }
     long periods = 20000;
-    for (int i = 0; i < args.size(); ++i) {
+    const auto refuse = [&args](int from) {
+        std::fprintf(stderr,
+                     "hilbench: bench takes --periods N with N in [100, 100000000]; got %s\n",
+                     qPrintable(args.mid(from).join(' ')));
+        return kExitBadInput;
+    };
+    const CliArgs parsed = parse_cli(args, {{}, {"--periods"}});
+    for (const CliItem& item : parsed.items) {
         bool ok = false;
-        if (args[i] == "--periods" && i + 1 < args.size()) periods = args[++i].toLong(&ok);
-        if (!ok || periods < 100 || periods > 100000000) {
-            std::fprintf(stderr,
-                         "hilbench: bench takes --periods N with N in [100, 100000000]; got %s\n",
-                         qPrintable(args.mid(i).join(' ')));
-            return kExitBadInput;
-        }
+        if (!item.is_positional()) periods = item.value.toLong(&ok);
+        if (!ok || periods < 100 || periods > 100000000) return refuse(item.value_index);
     }
+    if (parsed.error) return refuse(parsed.error->index);
     const int repeats = 5;
     std::printf(
         "Cost of one 1 ms control period (controller + %s RK4 sub-steps + metrics-free step),\n"

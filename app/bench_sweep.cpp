@@ -3,13 +3,13 @@
 
 #include <QFile>
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <mutex>
 
 #include "commands.h"
 #include "config_json.h"
 #include "core/simulation.h"
+#include "rt_worker/monotonic_clock.h"
 #include "summary_columns.h"
 #include "sweep_pool.h"
 #include "sweep_results.h"
@@ -55,9 +55,9 @@ Timing time_sweep(const SweepSpec& spec, const SweepPlan& plan, int jobs) {
         if (r.status == "ok") ++t.ok;
     };
     const double cpu0 = cpu_seconds();
-    const auto start = std::chrono::steady_clock::now();
+    const double start = rt::monotonic_seconds();
     run_sweep(plan, options);
-    t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    t.wall_s = rt::monotonic_seconds() - start;
     t.cpu_s = cpu_seconds() - cpu0;
     writer.finish(&error);
     return t;
@@ -69,10 +69,9 @@ double bare_loop_seconds(const RunConfig& config) {
     for (int r = 0; r < 5; ++r) {
         Simulation simulation(make_setup(config));
         Sample sample;
-        const auto start = std::chrono::steady_clock::now();
+        const double start = rt::monotonic_seconds();
         for (unsigned long long k = 0; k < period_count(config); ++k) simulation.step(sample);
-        best = std::min(
-            best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        best = std::min(best, rt::monotonic_seconds() - start);
     }
     return best;
 }

@@ -9,9 +9,12 @@
 #include <numbers>
 
 #include "config_overrides.h"
+#include "core/format.h"
 #include "core/step_stability.h"
+#include "core/units.h"
 #include "daq/backend.h"
 #include "daq/card_profile.h"
+#include "daq/channel_map.h"
 #include "daq_setup.h"
 #include "input_file.h"
 #include "json_reader.h"
@@ -22,8 +25,6 @@
 namespace hil::app {
 
 namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // Units of a waveform's values: degrees for the reference (stored in rad), A for a stimulus.
 struct WaveUnits {
@@ -284,6 +285,19 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
                 QString::fromStdString(step) +
                     " (simulation.check_time_step = false runs it anyway, to watch it fail)");
         }
+    }
+    // The card model's pressure sensors read 0–25 MPa (channel_map.h): a supply above that
+    // would be clipped at the sensor, so with a card p_s is bounded by their range.
+    if (errors.empty() && c.daq.backend != "ideal" &&
+        c.plant.p_s > daq::scale::kChamberPressurePa) {
+        errors.add("plant.parameters.p_s",
+                   QString("value %1 Pa is outside the allowed range [%2, %3] Pa with daq.backend "
+                           "\"%4\": the card's pressure sensors read 0-25 MPa (or use "
+                           "daq.backend \"ideal\")")
+                       .arg(QString::fromStdString(shortest(c.plant.p_s)),
+                            QString::fromStdString(shortest(find_parameter("p_s")->min)),
+                            QString::fromStdString(shortest(daq::scale::kChamberPressurePa)),
+                            QString::fromStdString(c.daq.backend)));
     }
     if (errors.empty() && c.daq.backend != "ideal") {
         try {

@@ -1,16 +1,14 @@
 // RunConfig → JSON: the inverse of parse_config, so a saved config reads back the same run.
 #include <QJsonDocument>
 #include <QSaveFile>
-#include <numbers>
 
 #include "config_json.h"
+#include "core/units.h"
 #include "json_reader.h"
 
 namespace hil::app {
 
 namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 QJsonObject wave_json(const WaveConfig& config, const QString& suffix, double scale) {
     const WaveShape& w = config.shape;

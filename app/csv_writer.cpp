@@ -11,11 +11,11 @@
 #include <limits>
 #include <numbers>
 
+#include "core/units.h"
+
 namespace hil::app {
 
 namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // Appends ",value" (or "," for NaN); `first` omits the comma.
 char* put(char* out, double value, bool first = false) {

@@ -6,9 +6,23 @@ namespace hil::app {
 
 std::string json_escaped(std::string_view text) {
     std::string out;
-    for (char c : text) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
+    out.reserve(text.size());
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (byte < 0x20) {
+            out += format("\\u%04x", static_cast<unsigned>(byte));
+        } else {
+            out += c;
+        }
     }
     return out;
 }

@@ -27,7 +27,8 @@ class JsonFields {
     std::string body_;
 };
 
-// `text` as the inside of a JSON string: quote and backslash escaped.
+// `text` as the inside of a JSON string: the quote, the backslash and every control character
+// escaped, so that a summary stays one line of valid JSON whatever a message or path holds.
 std::string json_escaped(std::string_view text);
 
 }  // namespace hil::app

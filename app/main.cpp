@@ -2,9 +2,11 @@
 #include <QCoreApplication>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 
 #include "commands.h"
 #include "config_json.h"
+#include "stop_signals.h"
 #ifdef HILBENCH_HAS_GUI
 #include "ui/results_plot.h"
 #include "ui/workbench.h"
@@ -47,19 +49,19 @@ void print_usage() {
         "exit status: 0 ok, 1 failure, 2 bad input, 3 the run turned non-finite\n");
 }
 
-}  // namespace hil::app
+namespace {
 
-int main(int argc, char** argv) {
-#ifdef HILBENCH_HAS_GUI
-    // The window (no arguments, --config, --screenshot, gui-bench) needs a QApplication; every
-    // other command runs on a QCoreApplication, without a display.
-    if (hil::ui::is_workbench_command(argc, argv)) return hil::ui::run_workbench(argc, argv);
-    // plot draws with QCustomPlot (widgets) on the offscreen platform: no display needed.
-    if (argc > 1 && std::strcmp(argv[1], "plot") == 0) return hil::ui::plot_command(argc, argv);
-#endif
-    QCoreApplication application(argc, argv);
-    QStringList args = QCoreApplication::arguments().mid(1);
-    using namespace hil::app;
+int presets_command(const QStringList& args) {
+    if (!args.isEmpty()) {
+        std::fprintf(stderr, "hilbench: presets takes no arguments (got %s)\n",
+                     qPrintable(args.join(' ')));
+        return kExitBadInput;
+    }
+    for (const QString& name : preset_names()) std::printf(":/presets/%s.json\n", qPrintable(name));
+    return kExitOk;
+}
+
+int dispatch(QStringList args) {
     if (args.isEmpty() || args[0] == "--help" || args[0] == "-h") {
         print_usage();
         return args.isEmpty() ? kExitBadInput : kExitOk;
@@ -80,12 +82,39 @@ int main(int argc, char** argv) {
                      "binary was built with HILBENCH_BUILD_GUI=OFF\n");
         return kExitFailure;
     }
-    if (command == "presets") {
-        for (const QString& name : preset_names())
-            std::printf(":/presets/%s.json\n", qPrintable(name));
-        return kExitOk;
-    }
+    if (command == "presets") return presets_command(args);
     std::fprintf(stderr, "hilbench: unknown command %s\n", qPrintable(command));
     print_usage();
     return kExitBadInput;
+}
+
+}  // namespace
+
+}  // namespace hil::app
+
+int main(int argc, char** argv) {
+    using namespace hil::app;
+    // Whatever a command throws ends here, in words, with exit 1: never an abort (134). The
+    // stack unwinds first, so a CSV being written is flushed and closed with what it has.
+    try {
+#ifdef HILBENCH_HAS_GUI
+        // The window (no arguments, --config, --screenshot, gui-bench) needs a QApplication and
+        // keeps Ctrl-C's default; every other command runs on a QCoreApplication, no display.
+        if (hil::ui::is_workbench_command(argc, argv)) return hil::ui::run_workbench(argc, argv);
+        // plot draws with QCustomPlot (widgets) on the offscreen platform: no display needed.
+        if (argc > 1 && std::strcmp(argv[1], "plot") == 0) return hil::ui::plot_command(argc, argv);
+#endif
+        // First of all: a SIGINT/SIGTERM from here on stops a run at a period boundary with its
+        // summary (before, a signal while the config loads killed the process without one).
+        install_stop_signals();
+        QCoreApplication application(argc, argv);
+        return dispatch(QCoreApplication::arguments().mid(1));
+    } catch (const std::exception& error) {
+        std::fflush(stdout);
+        std::fprintf(stderr, "hilbench: failed: %s\n", error.what());
+    } catch (...) {
+        std::fflush(stdout);
+        std::fprintf(stderr, "hilbench: failed: an unknown error\n");
+    }
+    return kExitFailure;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "batch_run.h"
+#include "cli_args.h"
 #include "commands.h"
 #include "config_json.h"
 #include "core/format.h"
@@ -41,37 +42,34 @@ std::optional<NodeArgs> parse_args(const QStringList& args, const char* command,
     NodeArgs out;
     const QString allowed =
         csv_allowed ? "--set key=value, --duration S, --csv FILE" : "--set key=value, --duration S";
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        QString option = arg, value;
-        const bool takes_value =
-            arg == "--set" || arg == "--duration" || (csv_allowed && arg == "--csv");
-        if (takes_value) {
-            if (i + 1 >= args.size()) {
-                error_line(command, arg + " needs a value");
+    CliSpec spec{{}, {"--set", "--duration"}, true};
+    if (csv_allowed) spec.valued.append("--csv");
+    const CliArgs parsed = parse_cli(args, spec);
+    for (const CliItem& item : parsed.items) {
+        if (item.name == "--set") {
+            out.sets.append(item.value);
+        } else if (item.name == "--duration") {
+            out.sets.append("simulation.duration_s=" + item.value);  // validated with the config
+        } else if (item.name == "--csv") {
+            if (item.value.isEmpty()) {
+                error_line(command, "--csv \"\": expected a file name for the CSV");
                 return std::nullopt;
             }
-            value = args[++i];
-        } else if (arg.startsWith("--") && arg.contains('=')) {
-            option = arg.section('=', 0, 0);
-            value = arg.section('=', 1);
-        }
-        if (option == "--set") {
-            out.sets.append(value);
-        } else if (option == "--duration") {
-            out.sets.append("simulation.duration_s=" + value);  // validated with the config
-        } else if (csv_allowed && option == "--csv") {
-            out.csv_path = value;
-        } else if (arg.startsWith("-")) {
-            error_line(command, "unknown option " + arg + " (allowed: " + allowed + ")");
-            return std::nullopt;
+            out.csv_path = item.value;
         } else if (out.config_path.isEmpty()) {
-            out.config_path = arg;
+            out.config_path = item.value;
         } else {
-            error_line(command,
-                       "only one CONFIG file may be given; got " + out.config_path + " and " + arg);
+            error_line(command, "only one CONFIG file may be given; got " + out.config_path +
+                                    " and " + item.value);
             return std::nullopt;
         }
+    }
+    if (parsed.error) {
+        error_line(command,
+                   parsed.error->kind == CliError::MissingValue
+                       ? parsed.error->arg + " needs a value"
+                       : "unknown option " + parsed.error->arg + " (allowed: " + allowed + ")");
+        return std::nullopt;
     }
     if (out.config_path.isEmpty()) {
         error_line(command,
@@ -131,7 +129,6 @@ int run_plant(const RunConfig& config, const QString& csv_path) {
         return kExitBadInput;
     }
     rt::PlantNode node(std::move(setup));
-    install_stop_signals();
     node.start(engine_options(config, true).rt, &stop_signal_received());
     say_started(command, node.rt_status(),
                 QString("listening for u on %1:%2, sending the sensors to port %3")
@@ -202,7 +199,6 @@ int run_controller(const RunConfig& config) {
     setup.t_ss_s = config.t_ss_s;
 
     rt::ControllerNode node(std::move(setup));
-    install_stop_signals();
     error_line(command, QString("waiting for the plant node's sensors on %1:%2; u goes to port %3")
                             .arg(QString::fromStdString(config.daq.address))
                             .arg(config.daq.controller_port)

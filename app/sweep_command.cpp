@@ -2,12 +2,12 @@
 #include <unistd.h>
 
 #include <QFileInfo>
-#include <chrono>
 #include <cstdio>
 #include <mutex>
 
 #include "commands.h"
 #include "config_json.h"
+#include "rt_worker/monotonic_clock.h"
 #include "stop_signals.h"
 #include "sweep_args.h"
 #include "sweep_pool.h"
@@ -70,10 +70,8 @@ int sweep_command(const QStringList& args) {
     install_stop_signals();
     Counts counts;
     const std::size_t total = plan->configs.size();
-    const auto start = std::chrono::steady_clock::now();
-    auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
+    const double start = rt::monotonic_seconds();
+    auto elapsed = [&] { return rt::monotonic_seconds() - start; };
     const bool show = options->progress || isatty(STDERR_FILENO);
     const bool tty = isatty(STDERR_FILENO);
     double last_line = 0.0;

@@ -9,9 +9,11 @@
 #include <memory>
 #include <string>
 
+#include "cli_args.h"
 #include "commands.h"
 #include "daq/card_profile.h"
 #include "daq/channel.h"
+#include "json_fields.h"
 #include "rt_worker/waveform_timer_test.h"
 #include "timer_test_load.h"
 
@@ -42,15 +44,6 @@ bool parse_duration_ns(const QString& text, double bare_unit_ns, double* ns) {
 
 QString ms_text(double ns) { return QString::number(ns / 1e6, 'f', 3); }
 
-std::string json_escaped(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out;
-}
-
 struct Options {
     rt::WaveformTimerConfig test;
     bool model_load = false;
@@ -61,30 +54,26 @@ struct Options {
 int parse_options(const QStringList& args, Options& options) {
     double duration_ns = 5e9;
     QString duration_text = "5";
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        if (arg == "--json" || arg == "--no-lock") {
-            if (arg == "--json")
-                options.json = true;
-            else
-                options.test.rt.lock_memory = false;  // SCHED_FIFO can still be granted
+    const QString all_options =
+        " (allowed: --period, --wave, --load, --duration, --priority, --cpu, --no-lock, --json)";
+    const CliArgs parsed =
+        parse_cli(args, {{"--json", "--no-lock"},
+                         {"--period", "--wave", "--load", "--duration", "--priority", "--cpu"}});
+    for (const CliItem& item : parsed.items) {
+        const QString& arg = item.name;
+        if (item.is_positional()) {
+            error_line("timer-test: unexpected argument " + item.value + all_options);
+            return kExitBadInput;
+        }
+        if (arg == "--json") {
+            options.json = true;
             continue;
         }
-        static const QStringList kValued{"--period",   "--wave",     "--load",
-                                         "--duration", "--priority", "--cpu"};
-        if (!kValued.contains(arg)) {
-            error_line(
-                "timer-test: " +
-                (arg.startsWith("-") ? "unknown option " + arg : "unexpected argument " + arg) +
-                " (allowed: --period, --wave, --load, --duration, --priority, --cpu, --no-lock, "
-                "--json)");
-            return kExitBadInput;
+        if (arg == "--no-lock") {
+            options.test.rt.lock_memory = false;  // SCHED_FIFO can still be granted
+            continue;
         }
-        if (i + 1 >= args.size()) {
-            error_line("timer-test: " + arg + " needs a value");
-            return kExitBadInput;
-        }
-        const QString value = args[++i];
+        const QString& value = item.value;
         auto bad = [&](const QString& allowed) {
             error_line(QString("timer-test: %1 %2: %3").arg(arg, value, allowed));
             return kExitBadInput;
@@ -123,6 +112,12 @@ int parse_options(const QStringList& args, Options& options) {
             if (!ok || !options.test.rt.validate().empty())
                 return bad("-1 (no affinity) or a CPU index of this machine");
         }
+    }
+    if (parsed.error) {
+        error_line("timer-test: " + (parsed.error->kind == CliError::MissingValue
+                                         ? parsed.error->arg + " needs a value"
+                                         : "unknown option " + parsed.error->arg + all_options));
+        return kExitBadInput;
     }
     // At least two generated periods, so that one is measured between two edges.
     const std::int64_t steps =

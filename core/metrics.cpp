@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "units.h"
 
 namespace hil {
 
 void MetricsAccumulator::add(const Sample& sample) {
-    const double error_deg = std::abs(sample.error_rad) * 180.0 / std::numbers::pi;
+    // This arithmetic rather than * kDegPerRad: the summaries keep their last digit.
+    const double error_deg = std::abs(sample.error_rad) * 180.0 / kPi;
     sum_squared_deg_ += error_deg * error_deg;
     // Rectangle rule over the samples, one period each (as clipped_time_s).
     metrics_.ise_deg2_s += error_deg * error_deg * period_s_;

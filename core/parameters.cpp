@@ -2,19 +2,18 @@
 
 #include <array>
 #include <cmath>
-#include <numbers>
 
 #include "format.h"
 #include "kinematics.h"
+#include "units.h"
 
 namespace hil {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Cross-checks of what a physical rig can be (the paper's Table 3 is well inside each):
 constexpr double kMaxRodRatio = 0.894;     // d/D: rod side keeps ≥ 20 % of the area (paper 0.5)
-constexpr double kMinEndStopSpan = kDeg;   // θ_max − θ_min (paper 120°)
+constexpr double kMinEndStopSpan = kRadPerDeg; // θ_max − θ_min (paper 120°)
 constexpr double kMaxSpoolOpening = 2e-3;  // k_v·i_max, m (paper 0.33 mm)
 
 // Ranges are physical plausibility bounds for a small servo-hydraulic joint; they keep
@@ -62,9 +61,9 @@ constexpr std::array kParameters{
     // 1e-12 m³/(s·Pa) leaks 1.3 l/min at 21 MPa, a worn cylinder; 1e-9 would drain 420 l/min.
     ParameterInfo{"c_li", "c_li", "m³/(s·Pa)", "internal leakage coefficient", 0.0, 1e-12,
                   &PlantParameters::c_li},
-    ParameterInfo{"theta_min", "θ_min", "rad", "lower joint end stop", -89.0 * kDeg, 0.0,
+    ParameterInfo{"theta_min", "θ_min", "rad", "lower joint end stop", -89.0 * kRadPerDeg, 0.0,
                   &PlantParameters::theta_min},
-    ParameterInfo{"theta_max", "θ_max", "rad", "upper joint end stop", 0.0, 89.0 * kDeg,
+    ParameterInfo{"theta_max", "θ_max", "rad", "upper joint end stop", 0.0, 89.0 * kRadPerDeg,
                   &PlantParameters::theta_max},
 };
 
@@ -86,8 +85,8 @@ constexpr std::array kDerived{
 
 DerivedParameters derive(const PlantParameters& p) {
     DerivedParameters q;
-    q.A_1 = std::numbers::pi * p.D * p.D / 4.0;
-    q.A_2 = std::numbers::pi * (p.D * p.D - p.d * p.d) / 4.0;
+    q.A_1 = kPi * p.D * p.D / 4.0;
+    q.A_2 = kPi * (p.D * p.D - p.d * p.d) / 4.0;
     q.alpha = q.A_2 / q.A_1;
     q.k_q = p.C_d * p.w * std::sqrt(2.0 / p.rho);
     const double a3 = q.alpha * q.alpha * q.alpha;

@@ -3,15 +3,15 @@
 #include <gsl/gsl_spline.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "format.h"
+#include "units.h"
 
 namespace hil {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kTwoPi = 2.0 * kPi;
 
 WaveSample chirp(const WaveShape& s, double t) {
     // phase(t) = 2π (f0 t + ½ rate t²) while sweeping, continued at f1 afterwards.

@@ -1,6 +1,7 @@
 #include "run_config.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace hil {
 
@@ -20,7 +21,14 @@ unsigned long long period_count(const RunConfig& config) {
 std::unique_ptr<Waveform> make_waveform(const WaveConfig& w) {
     if (w.shape.kind != WaveKind::Table) return make_waveform(w.shape);
     std::string error;
-    return make_waveform(w.table, &error);
+    auto table = make_waveform(w.table, &error);
+    // Said, not silently replaced by a flat 0 (the config reader checks the samples first, so
+    // this is a caller's mistake, e.g. a table shape without its samples).
+    if (!table)
+        throw std::invalid_argument("the trajectory" +
+                                    (w.table_file.empty() ? std::string() : " " + w.table_file) +
+                                    ": " + error);
+    return table;
 }
 
 std::unique_ptr<Controller> make_controller(const RunConfig& config) {

@@ -11,6 +11,7 @@
 #include "range.h"
 #include "reference.h"
 #include "simulation.h"
+#include "units.h"
 
 namespace hil {
 
@@ -24,7 +25,7 @@ struct WaveConfig {
 // The paper's reference: θ_d = 10° sin(2π · 1 Hz · t).
 inline WaveConfig paper_reference() {
     WaveConfig w;
-    w.shape.amplitude = 10.0 * 3.14159265358979323846 / 180.0;
+    w.shape.amplitude = 10.0 * kRadPerDeg;
     return w;
 }
 
@@ -91,13 +92,15 @@ PlantParameters controller_model(const RunConfig& config);
 // Number of control periods the run lasts (duration rounded to whole periods).
 unsigned long long period_count(const RunConfig& config);
 
+// Throws std::invalid_argument, naming the problem, for a table whose samples cannot drive it.
 std::unique_ptr<Waveform> make_waveform(const WaveConfig& wave);
 std::unique_ptr<Controller> make_controller(const RunConfig& config);
 
 // The live part of a config: what the running loop can take through its mailbox.
 LiveSettings live_settings(const RunConfig& config);
 
-// The simulation of a validated config, with ideal wires; callers add a DAQ path.
+// The simulation of a validated config, with ideal wires; callers add a DAQ path. Throws
+// std::invalid_argument as make_waveform does.
 SimulationSetup make_setup(const RunConfig& config);
 
 }  // namespace hil

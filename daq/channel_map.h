@@ -3,13 +3,13 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <numbers>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/measurement.h"
+#include "core/units.h"
 #include "daq/card_profile.h"
 #include "daq/channel.h"
 
@@ -48,7 +48,7 @@ struct WiringParams {
 //   u    ±10 V                  ↔ ±i_max  (analog output)
 namespace scale {
 inline constexpr double kFullScaleV = 10.0;
-inline constexpr double kThetaRad = std::numbers::pi / 2.0;
+inline constexpr double kThetaRad = kPi / 2.0;
 inline constexpr double kThetaDotRadS = 10.0;
 inline constexpr double kChamberPressurePa = 25e6;
 inline constexpr double kLoadPressurePa = 25e6;
@@ -82,7 +82,6 @@ class ChannelMap {
     const WiringParams& wiring() const noexcept { return wiring_; }
     const std::vector<CardProfile>& cards() const noexcept { return cards_; }
     std::size_t ai_count() const noexcept { return ai_.size(); }
-    std::size_t ai_available() const noexcept { return total_ai(cards_); }
     Sensor ai_sensor(std::size_t i) const noexcept { return sensors_[i]; }
     const ChannelSlot& ai_slot(std::size_t i) const noexcept { return ai_slots_[i]; }
     AnalogChannel& ai(std::size_t i) noexcept { return ai_[i]; }

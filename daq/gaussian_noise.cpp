@@ -1,7 +1,8 @@
 #include "daq/gaussian_noise.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "core/units.h"
 
 namespace hil::daq {
 
@@ -14,7 +15,7 @@ double GaussianNoise::standard() noexcept {
     const double u1 = static_cast<double>((engine_() >> 11) + 1) * kTwoToMinus53;  // (0, 1]
     const double u2 = static_cast<double>(engine_() >> 11) * kTwoToMinus53;        // [0, 1)
     const double radius = std::sqrt(-2.0 * std::log(u1));
-    const double angle = 2.0 * std::numbers::pi * u2;
+    const double angle = 2.0 * kPi * u2;
     spare_ = radius * std::sin(angle);
     has_spare_ = true;
     return radius * std::cos(angle);

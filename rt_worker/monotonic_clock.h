@@ -14,6 +14,11 @@ inline std::int64_t monotonic_now_ns() noexcept {
     return static_cast<std::int64_t>(ts.tv_sec) * kNsPerSecond + ts.tv_nsec;
 }
 
+// The same clock in seconds, for durations outside the loop (benchmarks, progress, ETA).
+inline double monotonic_seconds() noexcept {
+    return static_cast<double>(monotonic_now_ns()) * 1e-9;
+}
+
 inline timespec to_timespec(std::int64_t t_ns) noexcept {
     timespec ts{};
     ts.tv_sec = static_cast<time_t>(t_ns / kNsPerSecond);

@@ -1,20 +1,11 @@
 #include "run_engine.h"
 
 #include <chrono>
-#include <ctime>
 #include <thread>
 
+#include "rt_worker/monotonic_clock.h"
+
 namespace hil::rt {
-
-namespace {
-
-std::int64_t monotonic_ns() {
-    timespec now{};
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
-}
-
-}  // namespace
 
 RunEngine::RunEngine(SimulationSetup setup, EngineOptions options)
     : simulation_(std::move(setup)),
@@ -31,7 +22,7 @@ RunEngine::~RunEngine() {
 }
 
 void RunEngine::start() {
-    start_ns_ = monotonic_ns();
+    start_ns_ = monotonic_now_ns();
     rt_thread_started_ = false;
     thread_.set_uncounted_flag(&paused_);
     thread_.start(options_.rt, [this](std::uint64_t) {
@@ -44,17 +35,17 @@ void RunEngine::start() {
 }
 
 void RunEngine::pause() {
-    if (!paused_.exchange(true, std::memory_order_acq_rel)) pause_began_ns_ = monotonic_ns();
+    if (!paused_.exchange(true, std::memory_order_acq_rel)) pause_began_ns_ = monotonic_now_ns();
 }
 
 void RunEngine::resume() {
     if (paused_.exchange(false, std::memory_order_acq_rel))
-        paused_ns_ += monotonic_ns() - pause_began_ns_;
+        paused_ns_ += monotonic_now_ns() - pause_began_ns_;
 }
 
 double RunEngine::paused_s() const {
     const std::int64_t open =
-        paused_.load(std::memory_order_acquire) ? monotonic_ns() - pause_began_ns_ : 0;
+        paused_.load(std::memory_order_acquire) ? monotonic_now_ns() - pause_began_ns_ : 0;
     return static_cast<double>(paused_ns_ + open) * 1e-9;
 }
 
@@ -112,7 +103,7 @@ EngineState RunEngine::state() const {
 EngineResult RunEngine::wait() {
     thread_.join();
     EngineResult result;
-    result.wall_time_s = static_cast<double>(monotonic_ns() - start_ns_) * 1e-9 - paused_s();
+    result.wall_time_s = static_cast<double>(monotonic_now_ns() - start_ns_) * 1e-9 - paused_s();
     if (recorder_) {
         result.recorder = recorder_->stop();
         recorder_.reset();

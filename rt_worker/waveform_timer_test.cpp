@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <stdexcept>
 #include <vector>
 
+#include "core/units.h"
 #include "rt_worker/monotonic_clock.h"
 #include "rt_worker/rt_thread.h"
 
@@ -43,7 +43,7 @@ WaveformTimerResult run_waveform_timer_test(const WaveformTimerConfig& config) {
     volatile double output = 0.0;
     const double threshold = config.waveform == Waveform::square ? 0.5 : 0.0;
     const bool square = config.waveform == Waveform::square;
-    const double radians_per_step = 2.0 * std::numbers::pi / static_cast<double>(steps_per_cycle);
+    const double radians_per_step = 2.0 * kPi / static_cast<double>(steps_per_cycle);
 
     auto step = [&](std::uint64_t period_index) {
         const auto phase =

@@ -46,6 +46,8 @@ endif()
 hil_add_cli_test(app_cli_hostile_input app/tst_app_cli_hostile_input.cpp)
 hil_add_cli_test(app_cli_unlucky app/tst_app_cli_unlucky.cpp)
 hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)
+hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)
+hil_add_test(app_cli_args hil::app app/tst_app_cli_args.cpp)
 
 # The DAQ layer's own suites (daq_*).
 add_subdirectory(daq)

@@ -48,7 +48,6 @@ void LatencyChart::clear() {
     series_->clear();
     x_->setRange(0, 50);
     y_->setRange(kEmptyBin, 10);
-    bins_shown_ = 0;
 }
 
 void LatencyChart::show_histogram(const rt::LiveLatency::Snapshot& s) {
@@ -75,7 +74,6 @@ void LatencyChart::show_histogram(const rt::LiveLatency::Snapshot& s) {
     x_->setRange(0, span_us);
     x_->applyNiceNumbers();
     y_->setRange(kEmptyBin, std::pow(10.0, std::ceil(std::log10(peak * 1.5))));
-    bins_shown_ = static_cast<int>(points.size() / 2);
 }
 
 }  // namespace hil::ui

@@ -18,13 +18,11 @@ class LatencyChart : public QChartView {
     explicit LatencyChart(QWidget* parent = nullptr);
     void show_histogram(const rt::LiveLatency::Snapshot& snapshot);
     void clear();
-    int bins_shown() const { return bins_shown_; }
 
   private:
     QLineSeries* series_;
     QValueAxis* x_;
     QLogValueAxis* y_;
-    int bins_shown_ = 0;
 };
 
 }  // namespace hil::ui

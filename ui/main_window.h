@@ -89,6 +89,8 @@ class MainWindow : public QMainWindow {
     QDockWidget* dock(const QString& title, const QString& name, QWidget* content,
                       Qt::DockWidgetArea area);
     void post_live();
+    // Why `edited` cannot go to the running loop live because of the card's scaling ("" if it can).
+    QString card_scaling_change(const RunConfig& edited) const;
     void on_samples(const std::vector<Sample>& batch);
     void on_state(RunController::State state);
     void on_ended(const app::RunSummary& summary);

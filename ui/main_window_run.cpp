@@ -10,6 +10,7 @@
 #include "app/config_json.h"
 #include "core/enum_names.h"
 #include "ui/config_diff.h"
+#include "core/units.h"
 #include "ui/controller_panel.h"
 #include "ui/exact_spin_box.h"
 #include "ui/main_window.h"
@@ -107,6 +108,23 @@ void MainWindow::reset_run() {
     refresh_setup_status();
 }
 
+QString MainWindow::card_scaling_change(const RunConfig& edited) const {
+    // The card model scales its channels from k_v, i_max and ω_v when the run starts
+    // (daq/channel_map.h: x_v ↔ ±k_v·i_max, ẋ_v ↔ ±k_v·i_max·ω_v, u ↔ ±i_max on ±10 V); the
+    // loop cannot rescale them live, so a change of those is refused rather than half applied.
+    const RunSession* session = run_.session();
+    if (!session || session->config().daq.backend == "ideal") return {};
+    const PlantParameters& running = session->config().plant;
+    QStringList changed;
+    if (edited.plant.k_v != running.k_v) changed << "k_v";
+    if (edited.plant.i_max != running.i_max) changed << "i_max";
+    if (edited.plant.omega_v != running.omega_v) changed << "omega_v";
+    if (changed.isEmpty()) return {};
+    return changed.join(", ") + " set the scaling of the card model's channels (daq.backend \"" +
+           QString::fromStdString(session->config().daq.backend) +
+           "\"), fixed when the run starts: stop the run and start it again to use the new value";
+}
+
 void MainWindow::post_live() {
     if (!run_.active()) {
         refresh_setup_status();
@@ -116,6 +134,10 @@ void MainWindow::post_live() {
     const auto config = checked_config(&errors);
     if (!config) {
         show_banner("Not sent to the running loop:\n" + errors.join("\n"), Severity::Error);
+        return;
+    }
+    if (const QString fixed = card_scaling_change(*config); !fixed.isEmpty()) {
+        show_banner("Not sent to the running loop: " + fixed, Severity::Error);
         return;
     }
     const QJsonObject now = app::config_to_json(*config);
@@ -142,7 +164,7 @@ void MainWindow::on_samples(const std::vector<Sample>& batch) {
                             "hit(s) so far. "
                             "The run goes on; reduce the amplitude or check the gains.")
                         .arg(s.t_s, 0, 'f', 3)
-                        .arg(s.theta_rad * 180.0 / 3.141592653589793, 0, 'f', 1)
+                        .arg(s.theta_rad * kDegPerRad, 0, 'f', 1)
                         .arg(m.endstop_hits),
                     Severity::Warning);
         warned_endstop_ = true;

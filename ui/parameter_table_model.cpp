@@ -205,12 +205,10 @@ bool ParameterTableModel::setData(const QModelIndex& index, const QVariant& valu
         why = refusal(info, number, model_column);
     }
     if (!why.isEmpty()) {
-        last_message_ =
-            "Refused, " + text_of(info.key) + " stays " + shortest_text(before) + ": " + why;
-        emit edit_refused(last_message_);
+        emit edit_refused("Refused, " + text_of(info.key) + " stays " + shortest_text(before) +
+                          ": " + why);
         return false;
     }
-    last_message_.clear();
     if (model_column) {
         std::erase_if(overrides_, [&](const auto& o) { return o.first == info.key; });
         if (number != plant_.*info.member) overrides_.emplace_back(std::string(info.key), number);
@@ -230,7 +228,6 @@ void ParameterTableModel::set_parameters(const PlantParameters& plant, const Ove
     follows_plant_ = overrides.empty();
     preview_plant_.reset();
     preview_model_.reset();
-    last_message_.clear();
     endResetModel();
 }
 

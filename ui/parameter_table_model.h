@@ -47,7 +47,6 @@ class ParameterTableModel : public QAbstractTableModel {
 
     bool is_derived_row(int row) const;
     int row_of(std::string_view key) const;  // -1 if unknown
-    const QString& last_message() const { return last_message_; }
 
   signals:
     void parameters_changed();              // an edit was accepted
@@ -65,7 +64,6 @@ class ParameterTableModel : public QAbstractTableModel {
     bool editable_ = true;
     std::optional<PlantParameters> preview_plant_;
     std::optional<PlantParameters> preview_model_;
-    QString last_message_;
 };
 
 }  // namespace hil::ui

@@ -27,6 +27,7 @@ void Screenshot::begin() {
     if (!window_.start_run()) {
         std::fprintf(stderr, "hilbench --screenshot: the run did not start: %s\n",
                      qPrintable(window_.banner()->text()));
+        started_ = false;
         QTimer::singleShot(300, this, &Screenshot::finish);  // the window shows why; render that
         return;
     }
@@ -44,7 +45,7 @@ void Screenshot::finish() {
         plot->replot(QCustomPlot::rpImmediateRefresh);
     const bool saved = window_.grab().save(path_, "PNG");
     if (!saved) std::fprintf(stderr, "hilbench --screenshot: cannot write %s\n", qPrintable(path_));
-    QApplication::exit(saved ? 0 : 1);
+    QApplication::exit(saved && started_ ? 0 : 1);  // a run that never started is no success
 }
 
 }  // namespace hil::ui

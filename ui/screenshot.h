@@ -9,7 +9,8 @@ class MainWindow;
 
 // `hilbench --screenshot FILE.png [--run-for S]`: starts the loaded config, lets it run for S
 // simulated seconds (the config's duration if not given), renders the whole window into the
-// PNG and quits the event loop with 0 (1 if the PNG could not be written).
+// PNG and quits the event loop with 0; 1 if the PNG could not be written or the run did not
+// start (the PNG then shows the window saying why).
 class Screenshot : public QObject {
     Q_OBJECT
   public:
@@ -23,6 +24,7 @@ class Screenshot : public QObject {
     QString path_;
     double run_for_s_;
     bool done_ = false;
+    bool started_ = true;
 };
 
 }  // namespace hil::ui

@@ -3,13 +3,13 @@
 #include <QLocale>
 #include <QString>
 #include <cmath>
-#include <numbers>
+
+#include "core/units.h"
 
 // Units at the window's edges (MODEL.md: SI inside, degrees/MPa/mm only where shown).
 namespace hil::ui {
 
-inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+// Degrees and radians: core/units.h (kDegPerRad, kRadPerDeg), seen from here as hil's.
 inline constexpr double kMpaPerPa = 1e-6;
 inline constexpr double kMmPerM = 1e3;
 inline constexpr double kMaPerA = 1e3;

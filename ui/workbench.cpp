@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/cli_args.h"
 #include "app/stop_signals.h"
 #include "ui/gui_bench.h"
 #include "ui/main_window.h"
@@ -36,55 +37,55 @@ void usage_error(const QString& line) {
         "[--config CONFIG.json]\n");
 }
 
-bool parse(const QStringList& args, Options& o) {
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        auto value = [&](QString* out) {
-            if (i + 1 >= args.size()) {
-                usage_error(arg + " needs a value");
-                return false;
-            }
-            *out = args[++i];
-            return true;
-        };
+bool parse(const QStringList& all_args, Options& o) {
+    o.bench = !all_args.isEmpty() && all_args[0] == "gui-bench";
+    const QStringList args = o.bench ? all_args.mid(1) : all_args;
+    const app::CliSpec spec =
+        o.bench ? app::CliSpec{{}, {"--config", "--seconds", "--tick-hz", "--headless-seconds"}}
+                : app::CliSpec{{"--start"}, {"--config", "--screenshot", "--run-for"}};
+    const app::CliArgs parsed = app::parse_cli(args, spec);
+    for (const app::CliItem& item : parsed.items) {
+        const QString& arg = item.name;
         auto number = [&](double* out, double min) {
-            QString text;
-            if (!value(&text)) return false;
             bool ok = false;
-            *out = text.toDouble(&ok);
+            *out = item.value.toDouble(&ok);
             if (!ok || !(*out >= min) || *out > 86400) {
                 usage_error(QString("%1 %2: expected a number of seconds in [%3, 86400]")
-                                .arg(arg, text)
+                                .arg(arg, item.value)
                                 .arg(min));
                 return false;
             }
             return true;
         };
-        if (arg == "gui-bench" && i == 0) {
-            o.bench = true;
+        if (item.is_positional()) {
+            usage_error("unknown option " + item.value);
+            return false;
         } else if (arg == "--config") {
-            if (!value(&o.config)) return false;
-        } else if (arg == "--screenshot" && !o.bench) {
-            if (!value(&o.screenshot)) return false;
-        } else if (arg == "--start" && !o.bench) {
+            o.config = item.value;
+        } else if (arg == "--screenshot") {
+            o.screenshot = item.value;
+        } else if (arg == "--start") {
             o.start = true;
-        } else if (arg == "--run-for" && !o.bench) {
+        } else if (arg == "--run-for") {
             if (!number(&o.run_for_s, 0.001)) return false;
-        } else if (arg == "--seconds" && o.bench) {
+        } else if (arg == "--seconds") {
             if (!number(&o.bench_options.seconds, 5)) return false;
-        } else if (arg == "--tick-hz" && o.bench) {
+        } else if (arg == "--tick-hz") {
             double hz = 0;
             if (!number(&hz, 30) || hz > 60) {
                 usage_error("--tick-hz: 30 to 60 (the window drains and replots at this rate)");
                 return false;
             }
             o.bench_options.tick_hz = static_cast<int>(hz);
-        } else if (arg == "--headless-seconds" && o.bench) {
+        } else {  // --headless-seconds
             if (!number(&o.bench_options.headless_seconds, 1)) return false;
-        } else {
-            usage_error("unknown option " + arg);
-            return false;
         }
+    }
+    if (parsed.error) {
+        usage_error(parsed.error->kind == app::CliError::MissingValue
+                        ? parsed.error->arg + " needs a value"
+                        : "unknown option " + parsed.error->arg);
+        return false;
     }
     if (o.run_for_s > 0 && o.screenshot.isEmpty()) {
         usage_error("--run-for goes with --screenshot");

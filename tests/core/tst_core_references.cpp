@@ -2,10 +2,12 @@
 #include <QtTest>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "core/live_reference.h"
 #include "core/metrics.h"
 #include "core/reference.h"
+#include "core/run_config.h"
 
 using namespace hil;
 
@@ -148,6 +150,22 @@ class TestReferences : public QObject {
         QVERIFY(error.find("at least 2") != std::string::npos);
         QVERIFY(!make_waveform(TableWave{{0.0, 1.0, 1.0}, {0, 0, 0}}, &error));
         QVERIFY(error.find("sample 3") != std::string::npos);
+    }
+
+    void a_table_reference_without_usable_samples_is_reported_not_flat() {
+        // make_setup used to fall back to θ_d = 0 silently; it says what is wrong instead.
+        RunConfig config;
+        config.reference.shape.kind = WaveKind::Table;
+        config.reference.table_file = "lost.csv";
+        QString what;
+        try {
+            make_setup(config);
+        } catch (const std::invalid_argument& e) {
+            what = e.what();
+        }
+        QVERIFY2(what.contains("lost.csv") && what.contains("at least 2"), qPrintable(what));
+        config.reference.table = TableWave{{0.0, 1.0}, {0.0, 0.1}};
+        QVERIFY(make_setup(config).reference_table);
     }
 
     void metrics_rms_max_steady_state() {

@@ -70,6 +70,29 @@ class TestUiLiveGain : public QObject {
                      hil::ControllerKind::Backstepping)[hil::BacksteppingGain::k_5],
                  90.0);
     }
+
+    void card_scaling_parameters_are_refused_live_with_a_card() {
+        // With the card model the channels are scaled from k_v, i_max and ω_v at the start: a
+        // live change of one is refused in words and the loop keeps the values it started with.
+        MainWindow w(false);
+        w.show();
+        w.load(preset("paper_backstepping_2_usb_daq"),
+               ":/presets/paper_backstepping_2_usb_daq.json");
+        w.run_panel()->set_mode({true, false});
+        type_into(w.run_panel()->duration(), "3");
+        QTest::mouseClick(w.run_panel()->start_button(), Qt::LeftButton);
+        QVERIFY(QTest::qWaitFor([&] { return w.run().last_time_s() > 0.2; }, 5000));
+        const double k_v = w.run().session()->config().plant.k_v;
+        QVERIFY(type_into_cell(w.parameters()->view(), row_of(w, "k_v"),
+                               hil::ui::ParameterTableModel::kPlant, "0.03"));
+        QVERIFY2(w.banner()->text().contains("Not sent to the running loop: k_v set the scaling"),
+                 qPrintable(w.banner()->text()));
+        QCOMPARE(w.run().session()->config().plant.k_v, k_v);
+        QTest::qWait(300);
+        QVERIFY(w.plots()->change_marks_s().isEmpty());  // nothing reached the loop
+        w.stop_run();
+        QVERIFY(wait_for_state(w, hil::ui::RunController::State::Ended));
+    }
 };
 
 QTEST_MAIN(TestUiLiveGain)

@@ -40,6 +40,21 @@ class TestUiScreenshot : public QObject {
         QVERIFY(colours.size() > 50);
     }
 
+    void a_run_that_did_not_start_is_no_success() {
+        // The window cannot run the split HIL (udp): it says why, the PNG shows that, and the
+        // exit status is not 0.
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        env.insert("XDG_CONFIG_HOME", dir_.filePath("config"));
+        const QString png = dir_.filePath("not_started.png");
+        QString err;
+        QCOMPARE(run({"--screenshot", png, "--config", ":/presets/paper_backstepping_2_udp.json"},
+                     env, &err),
+                 1);
+        QVERIFY2(err.contains("the run did not start"), qPrintable(err));
+        QVERIFY(!QImage(png).isNull());
+    }
+
     void bad_screenshot_arguments_are_refused() {
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert("QT_QPA_PLATFORM", "offscreen");
