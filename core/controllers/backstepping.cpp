@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/kinematics.h"
+#include "core/units.h"
 
 namespace hil {
 
@@ -84,10 +85,9 @@ constexpr GainInfo kGains[] = {
     {"k_5", "k_5", "1/s", kGainRange, G::k_5, kTable6Gains[G::k_5]},
 };
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr SignalInfo kSignals[] = {
-    {"e1_rad", "e_1", "deg", kDeg, false},  // θ − θ_d: the error plot already shows it
-    {"e2_rad_s", "e_2", "deg/s", kDeg, true}, {"e3_Pa", "e_3", "MPa", 1e-6, true},
+    {"e1_rad", "e_1", "deg", kDegPerRad, false},  // θ − θ_d: the error plot already shows it
+    {"e2_rad_s", "e_2", "deg/s", kDegPerRad, true}, {"e3_Pa", "e_3", "MPa", 1e-6, true},
     {"e4_m", "e_4", "mm", 1e3, true},         {"e5_m_s", "e_5", "mm/s", 1e3, true},
 };
 
