@@ -30,6 +30,7 @@ class LivePlot : public QCustomPlot {
 
     LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget* parent = nullptr);
 
+    int series_count() const { return static_cast<int>(graphs_.size()); }
     const Series& series(int index) const { return specs_[index]; }
     QCPGraph* series_graph(int index) const { return graphs_[index]; }
     void set_series_visible(int index, bool visible);

@@ -1,5 +1,7 @@
 // A gain typed while the run goes on reaches the loop through the mailbox: from the marked period
 // on the command differs from a run without the change, and not one period before.
+#include <QLabel>
+
 #include "core/controllers/backstepping.h"
 #include "ui/controller_panel.h"
 #include "ui/exact_spin_box.h"
