@@ -12,9 +12,9 @@ namespace hil {
 namespace {
 
 // Cross-checks of what a physical rig can be (the paper's Table 3 is well inside each):
-constexpr double kMaxRodRatio = 0.894;     // d/D: rod side keeps ≥ 20 % of the area (paper 0.5)
-constexpr double kMinEndStopSpan = kRadPerDeg; // θ_max − θ_min (paper 120°)
-constexpr double kMaxSpoolOpening = 2e-3;  // k_v·i_max, m (paper 0.33 mm)
+constexpr double kMaxRodRatio = 0.894;  // d/D: rod side keeps ≥ 20 % of the area (paper 0.5)
+constexpr double kMinEndStopSpan = kRadPerDeg;  // θ_max − θ_min (paper 120°)
+constexpr double kMaxSpoolOpening = 2e-3;       // k_v·i_max, m (paper 0.33 mm)
 
 // Ranges are physical plausibility bounds for a small servo-hydraulic joint; they keep
 // the model well posed (positive volumes, areas, masses) without hiding the paper's case.

@@ -9,8 +9,8 @@
 
 #include "app/config_json.h"
 #include "core/enum_names.h"
-#include "ui/config_diff.h"
 #include "core/units.h"
+#include "ui/config_diff.h"
 #include "ui/controller_panel.h"
 #include "ui/exact_spin_box.h"
 #include "ui/main_window.h"

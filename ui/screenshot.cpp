@@ -18,7 +18,17 @@ Screenshot::Screenshot(MainWindow& window, QString path, double run_for_s)
     : window_(window), path_(std::move(path)), run_for_s_(run_for_s) {}
 
 void Screenshot::begin() {
-    if (run_for_s_ > 0) window_.run_panel()->duration()->set_si(run_for_s_);
+    if (run_for_s_ > 0) {
+        window_.run_panel()->duration()->set_si(run_for_s_);
+        // As the Duration field does when typed: t_ss may not exceed the run; said, not hidden.
+        ExactSpinBox* t_ss = window_.run_panel()->t_ss();
+        if (t_ss->si() > run_for_s_) {
+            std::fprintf(stderr,
+                         "hilbench --screenshot: t_ss moved from %g s to %g s (--run-for)\n",
+                         t_ss->si(), run_for_s_);
+            t_ss->set_si(run_for_s_);
+        }
+    }
     window_.run_panel()->set_mode({true, false});  // real time, as the window starts by default
     connect(&window_.run(), &RunController::run_ended, this, [this] {
         QTimer::singleShot(300, this,

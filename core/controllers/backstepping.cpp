@@ -86,8 +86,10 @@ constexpr GainInfo kGains[] = {
 
 constexpr SignalInfo kSignals[] = {
     {"e1_rad", "e_1", "deg", kDegPerRad, false},  // θ − θ_d: the error plot already shows it
-    {"e2_rad_s", "e_2", "deg/s", kDegPerRad, true}, {"e3_Pa", "e_3", "MPa", 1e-6, true},
-    {"e4_m", "e_4", "mm", 1e3, true},         {"e5_m_s", "e_5", "mm/s", 1e3, true},
+    {"e2_rad_s", "e_2", "deg/s", kDegPerRad, true},
+    {"e3_Pa", "e_3", "MPa", 1e-6, true},
+    {"e4_m", "e_4", "mm", 1e3, true},
+    {"e5_m_s", "e_5", "mm/s", 1e3, true},
 };
 
 constexpr GainPreset kPresets[] = {
