@@ -118,11 +118,17 @@ double objective_value(Objective objective, const RunMetrics& m) {
     return m.ss_max_error_deg;
 }
 
-std::unique_ptr<Tuner> Tuner::create(const QString& config_path, const QStringList& set_lines,
-                                     const std::optional<SweepSpec>& robust,
-                                     const TuneOptions& options, QStringList* errors) {
-    auto config = load_config(config_path, set_lines, errors);
-    if (!config) return nullptr;
+std::unique_ptr<Tuner> Tuner::create(const RunConfig& config, const TuneOptions& options,
+                                     QStringList* errors) {
+    auto tuner = prepare(config, "the config", std::nullopt, options, errors);
+    if (tuner) tuner->points_.push_back(tuner->base_);
+    return tuner;
+}
+
+std::unique_ptr<Tuner> Tuner::prepare(const RunConfig& config_in, const QString& source,
+                                      const std::optional<SweepSpec>& robust,
+                                      const TuneOptions& options, QStringList* errors) {
+    const RunConfig* config = &config_in;
     std::unique_ptr<Tuner> tuner(new Tuner);
     tuner->base_ = *config;
     tuner->options_ = options;
@@ -130,7 +136,7 @@ std::unique_ptr<Tuner> Tuner::create(const QString& config_path, const QStringLi
     const ControllerInfo& info = *tuner->info_;
     const QString controller = qt_text(info.json_name);
     if (info.gains.empty()) {
-        errors->append(config_path + ": controller.type " + controller +
+        errors->append(source + ": controller.type " + controller +
                        " has no gains to tune (allowed: " + tunable_controllers().join(", ") + ")");
         return nullptr;
     }
@@ -164,6 +170,17 @@ std::unique_ptr<Tuner> Tuner::create(const QString& config_path, const QStringLi
         tuner->start_.push_back(v);
     }
     if (!errors->isEmpty()) return nullptr;
+    return tuner;
+}
+
+std::unique_ptr<Tuner> Tuner::create(const QString& config_path, const QStringList& set_lines,
+                                     const std::optional<SweepSpec>& robust,
+                                     const TuneOptions& options, QStringList* errors) {
+    const auto config = load_config(config_path, set_lines, errors);
+    if (!config) return nullptr;
+    auto tuner = prepare(*config, config_path, robust, options, errors);
+    if (!tuner) return nullptr;
+    const QString controller = qt_text(tuner->info_->json_name);
     if (!robust) {
         tuner->points_.push_back(tuner->base_);
         return tuner;

@@ -73,6 +73,9 @@ class Tuner {
     static std::unique_ptr<Tuner> create(const QString& config_path, const QStringList& set_lines,
                                          const std::optional<SweepSpec>& robust,
                                          const TuneOptions& options, QStringList* errors);
+    // The same on a config already built and checked (the window's), without --robust.
+    static std::unique_ptr<Tuner> create(const RunConfig& config, const TuneOptions& options,
+                                         QStringList* errors);
 
     // The tuned gains' `--set` key paths (controller.gains.k_1, ...).
     QStringList gain_keys() const;
@@ -88,6 +91,10 @@ class Tuner {
 
   private:
     Tuner() = default;
+    // The gains and their start values; `source` names the config in messages.
+    static std::unique_ptr<Tuner> prepare(const RunConfig& config, const QString& source,
+                                          const std::optional<SweepSpec>& robust,
+                                          const TuneOptions& options, QStringList* errors);
     // *why is set when a gain is outside its range (nothing is written then).
     bool write_gains(RunConfig& config, const std::vector<double>& gains, QString* why) const;
     Evaluation score_run(const RunConfig& config) const;

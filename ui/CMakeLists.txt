@@ -33,6 +33,7 @@ add_library(hil_ui STATIC
   gui_bench.cpp
   results_figures.cpp
   results_plot.cpp
+  tune_dialog.cpp
   workbench.cpp
 )
 add_library(hil::ui ALIAS hil_ui)

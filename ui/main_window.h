@@ -25,6 +25,7 @@ class RunHistory;
 class RunPanel;
 class RunsPanel;
 class StatusPanel;
+class TuneDialog;
 class WaveEditor;
 
 // The workbench: parameters, controller, reference and run setup in docks around the live plots,
@@ -96,6 +97,12 @@ class MainWindow : public QMainWindow {
     void on_ended(const app::RunSummary& summary);
     void refresh_setup_status();
     void open_dialog();
+
+  public:
+    // Run ▸ Tune…: a TuneDialog over the checked config (null with a banner if it is invalid).
+    TuneDialog* tune_dialog();
+
+  private:
     void save_dialog(bool ask);
     void export_dialog(const QString& what);
     void export_run_dialog(int history_index);

@@ -11,11 +11,34 @@
 #include <QStatusBar>
 
 #include "app/config_json.h"
+#include "core/controllers/controller_info.h"
+#include "ui/controller_panel.h"
+#include "ui/exact_spin_box.h"
 #include "ui/main_window.h"
 #include "ui/plot_panel.h"
 #include "ui/recent_files.h"
+#include "ui/tune_dialog.h"
 
 namespace hil::ui {
+
+TuneDialog* MainWindow::tune_dialog() {
+    QStringList errors;
+    const auto config = checked_config(&errors);
+    if (!config) {
+        show_banner("Tune: the config is not valid: " + errors.join("; "), Severity::Error);
+        return nullptr;
+    }
+    auto* dialog = new TuneDialog(*config, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    // Apply: the tuned gains into the controller panel (a running loop takes them as typed).
+    connect(dialog, &TuneDialog::applied, this, [this](ControllerKind kind, const GainValues& g) {
+        for (const GainInfo& gain : controller_info(kind).gains) {
+            if (ExactSpinBox* box = controller_->gain(kind, gain.key)) box->set_si(g[gain.member]);
+        }
+    });
+    dialog->show();
+    return dialog;
+}
 
 void MainWindow::build_menus() {
     QMenu* file = menuBar()->addMenu("&File");
@@ -57,6 +80,8 @@ void MainWindow::build_menus() {
     const char* names[] = {"start", "pause", "resume", "stop", "reset"};
     for (int i = 0; i < 5; ++i) run_actions_[i]->setObjectName(QString("action_") + names[i]);
     update_run_actions();
+    run->addSeparator();
+    run->addAction("T&une…", this, [this] { tune_dialog(); })->setObjectName("action_tune");
 
     QMenu* view = menuBar()->addMenu("&View");
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
