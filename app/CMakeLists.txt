@@ -9,12 +9,14 @@ add_library(hil_app STATIC
   config_overrides.cpp
   config_json.cpp
   config_save.cpp
+  config_rig.cpp
   trajectory_file.cpp
   csv_writer.cpp
   daq_setup.cpp
   stop_signals.cpp
   json_fields.cpp
   run_summary.cpp
+  rig_summary.cpp
   batch_run.cpp
   batch_command.cpp
   paper_command.cpp

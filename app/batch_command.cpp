@@ -97,6 +97,13 @@ int batch_command(const QStringList& args) {
         case RunOutcome::Failed:
             error_line(QString::fromStdString(summary.message));
             return kExitFailure;
+        case RunOutcome::SafetyStop:
+            error_line(
+                QString::fromStdString(summary.message) +
+                (csv_path.isEmpty()
+                     ? QString()
+                     : QString("; %1 keeps its %2 rows").arg(csv_path).arg(summary.csv_rows)));
+            return kExitSafetyStop;
     }
     return kExitFailure;
 }

@@ -44,6 +44,7 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
     options.external_stop = interrupt;
     rt::RunEngine engine(make_wired_setup(config), options);
     CsvWriter csv;
+    if (uses_real_rig(config)) csv.add_rig_columns(has_sensor_fault(config));
     if (options.record) {
         // Created before the run, so a bad path fails before any work; the status line says
         // whether the run was real-time (known once the RT thread exists).

@@ -5,7 +5,13 @@
 namespace hil::app {
 
 // Exit statuses of the command line (README "Exit status").
-enum ExitStatus { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitNonFinite = 3 };
+enum ExitStatus {
+    kExitOk = 0,
+    kExitFailure = 1,
+    kExitBadInput = 2,
+    kExitNonFinite = 3,
+    kExitSafetyStop = 4,  // the safety monitor's `stop` ended the run; the CSV is kept
+};
 
 int batch_command(const QStringList& args);  // hilbench --batch [CONFIG] [--csv OUT] [--set k=v]...
 int paper_command(const QStringList& args);  // hilbench paper

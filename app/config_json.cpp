@@ -6,9 +6,9 @@
 #include <QJsonDocument>
 #include <QSaveFile>
 #include <algorithm>
-#include <numbers>
 
 #include "config_overrides.h"
+#include "config_wave.h"
 #include "core/format.h"
 #include "core/step_stability.h"
 #include "core/units.h"
@@ -25,14 +25,6 @@
 namespace hil::app {
 
 namespace {
-
-// Units of a waveform's values: degrees for the reference (stored in rad), A for a stimulus.
-struct WaveUnits {
-    QString suffix;  // key suffix: "_deg" or "_A"
-    QString unit;
-    double scale;  // stored value = JSON value × scale
-    Range amplitude;
-};
 
 void read_parameters(ObjectReader& parent, const QString& key, PlantParameters& p) {
     const QJsonObject object = parent.object(key);
@@ -58,6 +50,35 @@ void read_overrides(ObjectReader& parent, const QString& key, RunConfig& config)
     }
     reader.finish("the controller model");
 }
+
+void read_daq(ObjectReader& parent, DaqConfig& d) {
+    const QJsonObject daq = parent.object("daq");
+    ObjectReader r(daq, "daq", parent.errors());
+    d.backend = r.choice("backend", "ideal", qt_names<daq::Backend>()).toStdString();
+    if (d.backend != "ideal") {
+        d.profile = r.string("profile", QString::fromStdString(d.profile)).toStdString();
+        try {
+            daq::parse_card_set(d.profile);
+        } catch (const std::invalid_argument& error) {
+            parent.errors().add(r.path_of("profile"),
+                                "\"" + QString::fromStdString(d.profile) + "\": " + error.what());
+        }
+        d.ai_noise_v = r.number("ai_noise_V", d.ai_noise_v, kNoiseRange, "V");
+        d.ao_noise_v = r.number("ao_noise_V", d.ao_noise_v, kNoiseRange, "V");
+        d.ai_delay_periods = r.integer("ai_delay_periods", d.ai_delay_periods, kDelayPeriodsRange);
+        d.ao_delay_periods = r.integer("ao_delay_periods", d.ao_delay_periods, kDelayPeriodsRange);
+        d.seed = static_cast<unsigned long long>(r.integer("seed", 1, {0, 2147483647.0}));
+    }
+    if (d.backend == "udp") {
+        d.address = r.string("address", QString::fromStdString(d.address)).toStdString();
+        d.plant_port = r.integer("plant_port", d.plant_port, kPortRange);
+        d.controller_port = r.integer("controller_port", d.controller_port, kPortRange);
+        d.watchdog_periods = r.integer("watchdog_periods", d.watchdog_periods, kWatchdogRange);
+    }
+    r.finish("the " + QString::fromStdString(d.backend) + " DAQ backend");
+}
+
+}  // namespace
 
 WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig& fallback,
                      const WaveUnits& units, const QString& base_dir) {
@@ -120,6 +141,8 @@ WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig&
     return out;
 }
 
+namespace {
+
 // The lowest and highest value a waveform takes (a table: its samples; the spline between them
 // is not searched), and the key that sets the extreme.
 struct WaveBounds {
@@ -163,33 +186,6 @@ void check_reference_reach(const RunConfig& c, ConfigErrors& errors) {
                    .arg(deg(c.plant.theta_max)));
 }
 
-void read_daq(ObjectReader& parent, DaqConfig& d) {
-    const QJsonObject daq = parent.object("daq");
-    ObjectReader r(daq, "daq", parent.errors());
-    d.backend = r.choice("backend", "ideal", qt_names<daq::Backend>()).toStdString();
-    if (d.backend != "ideal") {
-        d.profile = r.string("profile", QString::fromStdString(d.profile)).toStdString();
-        try {
-            daq::parse_card_set(d.profile);
-        } catch (const std::invalid_argument& error) {
-            parent.errors().add(r.path_of("profile"),
-                                "\"" + QString::fromStdString(d.profile) + "\": " + error.what());
-        }
-        d.ai_noise_v = r.number("ai_noise_V", d.ai_noise_v, kNoiseRange, "V");
-        d.ao_noise_v = r.number("ao_noise_V", d.ao_noise_v, kNoiseRange, "V");
-        d.ai_delay_periods = r.integer("ai_delay_periods", d.ai_delay_periods, kDelayPeriodsRange);
-        d.ao_delay_periods = r.integer("ao_delay_periods", d.ao_delay_periods, kDelayPeriodsRange);
-        d.seed = static_cast<unsigned long long>(r.integer("seed", 1, {0, 2147483647.0}));
-    }
-    if (d.backend == "udp") {
-        d.address = r.string("address", QString::fromStdString(d.address)).toStdString();
-        d.plant_port = r.integer("plant_port", d.plant_port, kPortRange);
-        d.controller_port = r.integer("controller_port", d.controller_port, kPortRange);
-        d.watchdog_periods = r.integer("watchdog_periods", d.watchdog_periods, kWatchdogRange);
-    }
-    r.finish("the " + QString::fromStdString(d.backend) + " DAQ backend");
-}
-
 }  // namespace
 
 std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& base_dir,
@@ -229,6 +225,7 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
     c.reference = read_wave(top, "reference", c.reference, {"_deg", "deg", kRadPerDeg, {0.0, 89.0}},
                             base_dir);
     read_daq(top, c.daq);
+    read_rig(top, c, base_dir);
     {
         const QJsonObject realtime = top.object("realtime");
         ObjectReader r(realtime, "realtime", errors);

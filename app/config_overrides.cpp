@@ -1,5 +1,6 @@
 #include "config_overrides.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QRegularExpression>
 #include <charconv>
@@ -40,20 +41,42 @@ QJsonValue parse_value(const QString& text, QString* error) {
     return QJsonValue(text);
 }
 
-QJsonObject with_value(QJsonObject object, const QStringList& keys, int index,
-                       const QJsonValue& value, QString* error) {
+// The config with `value` at keys[index..] under `node`. A list (e.g. `faults`) takes an
+// index as its key: faults.0.kind; the index one past the end appends an item.
+QJsonValue with_value(const QJsonValue& node, const QStringList& keys, int index,
+                      const QJsonValue& value, QString* error) {
+    if (index == keys.size()) return value;
     const QString& key = keys[index];
-    if (index == keys.size() - 1) {
-        object.insert(key, value);
-        return object;
+    const bool last = index == keys.size() - 1;
+    bool numeric_key = false;
+    key.toInt(&numeric_key);
+    if (node.isArray() || (node.isUndefined() && numeric_key)) {  // a new list starts at item 0
+        QJsonArray array = node.toArray();
+        bool numeric = false;
+        const int item = key.toInt(&numeric);
+        if (!numeric || item < 0 || item > array.size()) {
+            *error = keys.mid(0, index).join('.') + " is a list of " +
+                     QString::number(array.size()) + " items: \"" + key +
+                     "\" is not an index in [0, " + QString::number(array.size()) + "]";
+            return node;
+        }
+        const QJsonValue existing = item < array.size() ? array.at(item) : QJsonValue();
+        const QJsonValue changed = with_value(existing, keys, index + 1, value, error);
+        if (item < array.size()) {
+            array.replace(item, changed);
+        } else {
+            array.append(changed);
+        }
+        return array;
     }
+    QJsonObject object = node.toObject();
     const QJsonValue existing = object.value(key);
-    if (!existing.isUndefined() && !existing.isObject()) {
+    if (!last && !existing.isUndefined() && !existing.isObject() && !existing.isArray()) {
         *error = keys.mid(0, index + 1).join('.') +
                  " is not an object in the config, so it has no key " + keys[index + 1];
-        return object;
+        return node;
     }
-    object.insert(key, with_value(existing.toObject(), keys, index + 1, value, error));
+    object.insert(key, with_value(existing, keys, index + 1, value, error));
     return object;
 }
 
@@ -66,7 +89,9 @@ QString apply_override(QJsonObject& config, const QString& line, QString* error)
         *error = "expected key.path=value (for example controller.gains.k_1=250)";
         return {};
     }
-    const QString path = line.left(equals).trimmed();
+    // faults[0].kind is faults.0.kind.
+    static const QRegularExpression index_pattern("\\[(\\d+)\\]");
+    const QString path = line.left(equals).trimmed().replace(index_pattern, ".\\1");
     if (!path_pattern.match(path).hasMatch()) {
         *error = "\"" + path + "\" is not a key path: dot-separated names of letters, digits and _";
         return {};
@@ -78,7 +103,7 @@ QString apply_override(QJsonObject& config, const QString& line, QString* error)
     }
     const QJsonValue value = parse_value(text, error);
     if (!error->isEmpty()) return {};
-    config = with_value(config, path.split('.'), 0, value, error);
+    config = with_value(config, path.split('.'), 0, value, error).toObject();
     return error->isEmpty() ? path : QString();
 }
 

@@ -3,12 +3,33 @@
 #include <QSaveFile>
 
 #include "config_json.h"
+#include "config_wave.h"
 #include "core/units.h"
 #include "json_reader.h"
 
 namespace hil::app {
 
 namespace {
+
+QJsonObject daq_json(const DaqConfig& d) {
+    QJsonObject o{{"backend", QString::fromStdString(d.backend)}};
+    if (d.backend == "ideal") return o;
+    o["profile"] = QString::fromStdString(d.profile);
+    o["ai_noise_V"] = d.ai_noise_v;
+    o["ao_noise_V"] = d.ao_noise_v;
+    o["ai_delay_periods"] = d.ai_delay_periods;
+    o["ao_delay_periods"] = d.ao_delay_periods;
+    o["seed"] = static_cast<double>(d.seed);
+    if (d.backend == "udp") {
+        o["address"] = QString::fromStdString(d.address);
+        o["plant_port"] = d.plant_port;
+        o["controller_port"] = d.controller_port;
+        o["watchdog_periods"] = d.watchdog_periods;
+    }
+    return o;
+}
+
+}  // namespace
 
 QJsonObject wave_json(const WaveConfig& config, const QString& suffix, double scale) {
     const WaveShape& w = config.shape;
@@ -43,26 +64,6 @@ QJsonObject wave_json(const WaveConfig& config, const QString& suffix, double sc
     return o;
 }
 
-QJsonObject daq_json(const DaqConfig& d) {
-    QJsonObject o{{"backend", QString::fromStdString(d.backend)}};
-    if (d.backend == "ideal") return o;
-    o["profile"] = QString::fromStdString(d.profile);
-    o["ai_noise_V"] = d.ai_noise_v;
-    o["ao_noise_V"] = d.ao_noise_v;
-    o["ai_delay_periods"] = d.ai_delay_periods;
-    o["ao_delay_periods"] = d.ao_delay_periods;
-    o["seed"] = static_cast<double>(d.seed);
-    if (d.backend == "udp") {
-        o["address"] = QString::fromStdString(d.address);
-        o["plant_port"] = d.plant_port;
-        o["controller_port"] = d.controller_port;
-        o["watchdog_periods"] = d.watchdog_periods;
-    }
-    return o;
-}
-
-}  // namespace
-
 QJsonObject config_to_json(const RunConfig& c) {
     QJsonObject parameters;
     for (const ParameterInfo& info : parameter_table()) {
@@ -90,7 +91,7 @@ QJsonObject config_to_json(const RunConfig& c) {
                            {"duration_s", c.duration_s},
                            {"t_ss_s", c.t_ss_s}};
     if (!c.check_time_step) simulation.insert("check_time_step", false);  // only when off
-    return QJsonObject{
+    QJsonObject top{
         {"description", QString::fromStdString(c.description)},
         {"plant", QJsonObject{{"model", qt_name(c.plant_model)}, {"parameters", parameters}}},
         {"controller", controller},
@@ -99,6 +100,8 @@ QJsonObject config_to_json(const RunConfig& c) {
         {"realtime", QJsonObject{{"priority", c.realtime.priority}, {"cpu", c.realtime.cpu}}},
         {"simulation", simulation},
     };
+    write_rig(c, top);
+    return top;
 }
 
 bool save_config(const RunConfig& config, const QString& path, QString* error) {

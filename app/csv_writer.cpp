@@ -83,8 +83,10 @@ void CsvWriter::write_header(const ControllerInfo* active) {
         }
         internal_slots_.push_back(slot);
     }
-    line_.resize(33 * (internal_slots_.size() + 16));  // <= 33 chars a field, 13 fixed fields
-    const std::string text = header();
+    line_.resize(33 * (internal_slots_.size() + 21));  // <= 33 chars a field, 18 fixed fields
+    std::string text = header();
+    if (rig_columns_) text += ",tau_ext_Nm,p_s_plant_Pa,faults_active,safety";
+    if (measured_theta_) text += ",theta_measured_deg";
     append_line(text.data(), text.size(), false);
 }
 
@@ -109,6 +111,15 @@ void CsvWriter::write(const Sample& s) {
     *out++ = s.command_clipped ? '1' : '0';
     *out++ = ',';
     *out++ = s.endstop_hit ? '1' : '0';
+    if (rig_columns_) {
+        out = put(out, s.tau_ext_nm);
+        out = put(out, s.p_s_plant_pa);
+        *out++ = ',';
+        out = std::to_chars(out, out + 16, s.faults_active).ptr;
+        *out++ = ',';
+        *out++ = s.safety ? '1' : '0';
+    }
+    if (measured_theta_) out = put(out, s.theta_measured_rad * kDegPerRad);
     append_line(line, static_cast<std::size_t>(out - line), true);
 }
 

@@ -32,6 +32,14 @@ class CsvWriter {
     void comment(const std::string& line);  // "# ..." before the header
     // `active`: whose internal signals the rows carry (null: none, e.g. the plant node).
     void write_header(const ControllerInfo* active);
+    // The real rig's columns (MODEL.md section 6), appended after the others: tau_ext_Nm,
+    // p_s_plant_Pa, faults_active (bit i: faults[i]), safety (0/1), and with `measured_theta`
+    // theta_measured_deg. Only for a config that uses them, so other CSVs stay as they were.
+    // Call before write_header.
+    void add_rig_columns(bool measured_theta) {
+        rig_columns_ = true;
+        measured_theta_ = measured_theta;
+    }
     void write(const Sample& sample);
     // Flushes and closes; false (with *error: the path, the errno's text, the rows kept and
     // lost) if anything failed to reach the file.
@@ -65,6 +73,8 @@ class CsvWriter {
     std::vector<char> line_;  // one row's text, sized by write_header
     std::vector<int>
         internal_slots_;  // per internal-signal column: its Sample::internal index or -1
+    bool rig_columns_ = false;
+    bool measured_theta_ = false;
 };
 
 }  // namespace hil::app

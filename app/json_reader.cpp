@@ -2,6 +2,7 @@
 
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QRegularExpression>
 #include <cmath>
 
 #include "core/format.h"
@@ -10,9 +11,12 @@ namespace hil::app {
 
 void ConfigErrors::add(const QString& path, const QString& message) {
     QString source = source_;
+    // A list item reads faults[0].target here and faults.0.target on the command line.
+    static const QRegularExpression index("\\[(\\d+)\\]");
+    const QString dotted = QString(path).replace(index, ".\\1");
     for (const auto& [set_path, text] : overrides_) {
-        if (path == set_path || path.startsWith(set_path + ".") ||
-            set_path.startsWith(path + ".")) {
+        if (dotted == set_path || dotted.startsWith(set_path + ".") ||
+            set_path.startsWith(dotted + ".")) {
             source = "--set " + text;
         }
     }
@@ -120,6 +124,16 @@ QJsonObject ObjectReader::object(const QString& key) {
         return {};
     }
     return value.toObject();
+}
+
+QJsonArray ObjectReader::array(const QString& key) {
+    if (!present(key)) return {};
+    const QJsonValue value = object_.value(key);
+    if (!value.isArray()) {
+        errors_.add(path_of(key), "expected an array ([...]), got " + describe(value));
+        return {};
+    }
+    return value.toArray();
 }
 
 void ObjectReader::finish(const QString& what) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QSet>
 #include <QString>
@@ -64,6 +65,8 @@ class ObjectReader {
     bool boolean(const QString& key, bool fallback);
     // The sub-object at key (empty if absent); a non-object is reported.
     QJsonObject object(const QString& key);
+    // The array at key (empty if absent); a non-array is reported.
+    QJsonArray array(const QString& key);
     // Whether the key is there; either way it is an allowed key from now on.
     bool has(const QString& key) { return present(key); }
     // Every key of the object, for maps whose keys are data (e.g. parameter overrides).

@@ -1,6 +1,8 @@
 #include "run_summary.h"
 
+#include "core/format.h"
 #include "csv_writer.h"
+#include "rig_summary.h"
 
 namespace hil::app {
 
@@ -14,6 +16,8 @@ const char* status_name(RunOutcome outcome) {
             return "interrupted";
         case RunOutcome::Failed:
             return "failed";
+        case RunOutcome::SafetyStop:
+            return "safety_stop";
         case RunOutcome::CsvFailed:
             break;
     }
@@ -38,6 +42,12 @@ RunSummary summarize_run(const RunConfig& config, bool paced, rt::EngineResult e
     } else if (s.engine.state == rt::EngineState::Stopped) {
         s.outcome = RunOutcome::Interrupted;
         s.message = stopped_message;
+    } else if (s.engine.state == rt::EngineState::SafetyStopped) {
+        const SafetyReport& r = s.engine.safety;
+        const SafetyEvent& e = r.events[r.count ? r.count - 1 : 0];
+        s.outcome = RunOutcome::SafetyStop;
+        s.message = format("the safety monitor stopped the run at t = %s s (%s)",
+                           shortest(e.t_s).c_str(), std::string(name_of(e.rule)).c_str());
     }
     if (csv) settle_csv(s, *csv);
     return s;
@@ -84,6 +94,7 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
         .text("mode", s.paced ? "paced" : "free-running")
         .flag("realtime", realtime)
         .text("realtime_status", s.paced ? s.engine.rt.text() : "not real-time: free-running");
+    add_rig_fields(j, config, m, s.engine.faults, s.engine.safety);
     if (s.paced) j.fields(rt::to_json_fields(s.engine.timing));
     j.count("ring_overruns", s.engine.recorder.ring_overruns);
     if (s.csv) {

@@ -14,9 +14,10 @@ namespace hil::app {
 class CsvWriter;
 
 // Failed: the run could not start or go on for a reason outside the physics (no thread could
-// be created, ...); the message says which.
-enum class RunOutcome { Completed, NonFinite, CsvFailed, Interrupted, Failed };
-// The summary's status: ok, non_finite, csv_failed, interrupted, failed.
+// be created, ...); the message says which. SafetyStop: the safety monitor's `stop` ended
+// the run (status safety_stop, exit 4).
+enum class RunOutcome { Completed, NonFinite, CsvFailed, Interrupted, Failed, SafetyStop };
+// The summary's status: ok, non_finite, csv_failed, interrupted, failed, safety_stop.
 const char* status_name(RunOutcome outcome);
 
 // How a run went: built once by summarize_run (for --batch and the window alike) and written

@@ -18,6 +18,8 @@ add_library(hil_core STATIC
   simulation.cpp
   step_stability.cpp
   run_config.cpp
+  faults.cpp
+  safety_monitor.cpp
 )
 add_library(hil::core ALIAS hil_core)
 target_include_directories(hil_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})

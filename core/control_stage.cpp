@@ -6,11 +6,13 @@
 namespace hil {
 
 ControlStage::ControlStage(std::unique_ptr<Controller> controller, const WaveShape& reference,
-                           std::unique_ptr<Waveform> table, double i_max_a)
+                           std::unique_ptr<Waveform> table, double i_max_a,
+                           const SafetyLimits& safety, double theta_min_rad, double theta_max_rad)
     : controller_(std::move(controller)),
       reference_(reference),
       table_(std::move(table)),
-      i_max_a_(i_max_a) {}
+      i_max_a_(i_max_a),
+      safety_(safety, theta_min_rad, theta_max_rad) {}
 
 ControlOutput ControlStage::compute(const Measurement& seen, double t_s) {
     ControlOutput out;
@@ -25,6 +27,15 @@ ControlOutput ControlStage::compute(const Measurement& seen, double t_s) {
     out.finite = std::isfinite(u_raw);
     out.u_a = out.finite ? std::clamp(u_raw, -i_max_a_, i_max_a_) : 0.0;
     out.clipped = out.finite && out.u_a != u_raw;
+    if (safety_.enabled()) {
+        out.safety = safety_.check(seen, out.reference.theta_rad, t_s);
+        out.stop = safety_.stop_requested();
+        // Centred: the spool closes both chambers and the arm holds, whatever the controller says.
+        if (safety_.valve_centred() && out.finite) {
+            out.u_a = 0.0;
+            out.clipped = false;
+        }
+    }
     return out;
 }
 

@@ -6,6 +6,7 @@
 #include "controller.h"
 #include "live_reference.h"
 #include "reference.h"
+#include "safety_monitor.h"
 
 namespace hil {
 
@@ -16,21 +17,28 @@ struct ControlOutput {
     bool clipped = false;
     bool finite = true;  // false: the controller produced a non-finite command
     InternalSignals internal = no_internal_signals();  // the controller's, as it declares them
+    bool safety = false;  // a safety rule is violated this period
+    bool stop = false;    // the safety monitor ends the run at this period
 };
 
-// The controller half of the loop: the reference, the controller and the valve's current
-// limit. A split HIL's controller node runs only this half.
+// The controller half of the loop: the reference, the controller, the valve's current limit
+// and the safety monitor, which sees what the controller sees (MODEL.md section 6). A split
+// HIL's controller node runs only this half.
 class ControlStage {
   public:
     // `table` is the sampled reference when shape.kind is Table (null otherwise).
     ControlStage(std::unique_ptr<Controller> controller, const WaveShape& reference,
-                 std::unique_ptr<Waveform> table, double i_max_a);
+                 std::unique_ptr<Waveform> table, double i_max_a, const SafetyLimits& safety = {},
+                 double theta_min_rad = 0.0, double theta_max_rad = 0.0);
 
     ControlOutput compute(const Measurement& seen, double t_s);
     void reset() {
         controller_->reset();
         reference_.reset();
+        safety_.reset();
     }
+    SafetyMonitor& safety() { return safety_; }
+    const SafetyMonitor& safety() const { return safety_; }
     Controller& controller() { return *controller_; }
     // Live changes, whole and without allocation, from t_s on: continuous (LiveReference). A
     // Table shape keeps the loaded samples (or, with none loaded, holds θ_d = 0).
@@ -43,6 +51,7 @@ class ControlStage {
     LiveReference reference_;
     std::unique_ptr<Waveform> table_;
     double i_max_a_;
+    SafetyMonitor safety_;
 };
 
 }  // namespace hil

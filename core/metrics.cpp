@@ -10,7 +10,10 @@ namespace hil {
 void MetricsAccumulator::add(const Sample& sample) {
     // This arithmetic rather than * kDegPerRad: the summaries keep their last digit.
     const double error_deg = std::abs(sample.error_rad) * 180.0 / kPi;
+    const double measured_deg =
+        std::abs(sample.theta_measured_rad - sample.theta_ref_rad) * 180.0 / kPi;
     sum_squared_deg_ += error_deg * error_deg;
+    measured_sum_squared_deg_ += measured_deg * measured_deg;
     // Rectangle rule over the samples, one period each (as clipped_time_s).
     metrics_.ise_deg2_s += error_deg * error_deg * period_s_;
     metrics_.itae_deg_s2 += sample.t_s * error_deg * period_s_;
@@ -18,6 +21,8 @@ void MetricsAccumulator::add(const Sample& sample) {
     // Half a period of slack so t_ss = 2 s includes the sample at 2 s despite rounding.
     if (sample.t_s >= t_ss_s_ - 0.5 * period_s_) {
         metrics_.ss_max_error_deg = std::max(metrics_.ss_max_error_deg, error_deg);
+        metrics_.measured_ss_max_error_deg =
+            std::max(metrics_.measured_ss_max_error_deg, measured_deg);
     }
     if (sample.endstop_hit) ++metrics_.endstop_hits;
     if (sample.command_clipped) metrics_.clipped_time_s += period_s_;
@@ -27,6 +32,8 @@ void MetricsAccumulator::add(const Sample& sample) {
 RunMetrics MetricsAccumulator::result() const {
     RunMetrics out = metrics_;
     out.rms_error_deg = out.samples ? std::sqrt(sum_squared_deg_ / out.samples) : 0.0;
+    out.measured_rms_error_deg =
+        out.samples ? std::sqrt(measured_sum_squared_deg_ / out.samples) : 0.0;
     return out;
 }
 

@@ -15,6 +15,10 @@ struct RunMetrics {
     std::uint64_t endstop_hits = 0;
     double clipped_time_s = 0.0;
     std::uint64_t samples = 0;
+    // The same figures from the θ the controller measured (MODEL.md §6: reported beside the
+    // true ones when a sensor fault is on, never in their place).
+    double measured_rms_error_deg = 0.0;
+    double measured_ss_max_error_deg = 0.0;
 };
 
 // Accumulates MODEL.md section 5's figures one sample at a time (no allocation).
@@ -28,6 +32,7 @@ class MetricsAccumulator {
     double period_s_;
     double t_ss_s_;
     double sum_squared_deg_ = 0.0;
+    double measured_sum_squared_deg_ = 0.0;
     RunMetrics metrics_;
 };
 

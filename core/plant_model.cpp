@@ -15,9 +15,11 @@ PlantModel::PlantModel(const PlantParameters& parameters)
 
 double PlantModel::joint_acceleration(double theta, double theta_dot, double h,
                                       double piston_force_n) const {
-    return (h * piston_force_n - gravity_torque(parameters_, theta) -
-            friction_torque(parameters_, theta_dot)) /
-           derived_.J;
+    double torque = h * piston_force_n - gravity_torque(parameters_, theta) -
+                    friction_torque(parameters_, theta_dot);
+    // Added only when present, so runs without it compute exactly what they did before.
+    if (inputs_.tau_ext_nm != 0.0) torque += inputs_.tau_ext_nm;
+    return torque / derived_.J;
 }
 
 bool PlantModel::enforce_end_stops(PlantState& x) const {
@@ -54,13 +56,14 @@ void TwoChamberPlant::derivatives(const double* x, double u_a, double* dxdt) con
     const double V1 = p.V_h1 + derived_.A_1 * x_p;
     const double V2 = p.V_h2 - derived_.A_2 * x_p;
 
+    const double k_q = derived_.k_q * inputs_.k_q_scale, p_s = supply_pa();
     double q1, q2;
     if (x_v > 0.0) {
-        q1 = derived_.k_q * x_v * signed_root(p.p_s - p1);
-        q2 = derived_.k_q * x_v * signed_root(p2 - p.p_t);
+        q1 = k_q * x_v * signed_root(p_s - p1);
+        q2 = k_q * x_v * signed_root(p2 - p.p_t);
     } else {
-        q1 = derived_.k_q * x_v * signed_root(p1 - p.p_t);
-        q2 = derived_.k_q * x_v * signed_root(p.p_s - p2);
+        q1 = k_q * x_v * signed_root(p1 - p.p_t);
+        q2 = k_q * x_v * signed_root(p_s - p2);
     }
     const double leak = p.c_li * (p1 - p2);
 
@@ -68,8 +71,8 @@ void TwoChamberPlant::derivatives(const double* x, double u_a, double* dxdt) con
     dxdt[1] = joint_acceleration(theta, theta_dot, h, derived_.A_1 * p1 - derived_.A_2 * p2);
     dxdt[2] = p.beta_e / V1 * (q1 - derived_.A_1 * x_p_dot - leak);
     dxdt[3] = p.beta_e / V2 * (-q2 + derived_.A_2 * x_p_dot + leak);
-    dxdt[4] = x[5];
-    dxdt[5] = valve_acceleration(p, x_v, x[5], u_a);
+    dxdt[4] = inputs_.spool_stuck ? 0.0 : x[5];
+    dxdt[5] = inputs_.spool_stuck ? 0.0 : valve_acceleration(p, x_v, x[5], u_a);
 }
 
 PlantState TwoChamberPlant::initial_state() const {
@@ -99,13 +102,15 @@ void ReducedPlant::derivatives(const double* x, double u_a, double* dxdt) const 
     const double h = moment_arm(p, theta);
     // The signed root (instead of a plain √) keeps the model defined if p_L ever leaves
     // (−α p_s, p_s); inside that physical range it equals g_3 and g_3' exactly.
-    const double g = x_v > 0.0 ? signed_root((p.p_s - p_L) / (1.0 + a3))
-                               : signed_root((a * p.p_s + p_L) / (1.0 + a3));
+    const double p_s = supply_pa();
+    const double g = x_v > 0.0 ? signed_root((p_s - p_L) / (1.0 + a3))
+                               : signed_root((a * p_s + p_L) / (1.0 + a3));
     dxdt[0] = theta_dot;
     dxdt[1] = joint_acceleration(theta, theta_dot, h, derived_.A_1 * p_L);
-    dxdt[2] = -derived_.phi_3 * h * theta_dot + derived_.psi_3 * g * x_v;
-    dxdt[3] = x[4];
-    dxdt[4] = valve_acceleration(p, x_v, x[4], u_a);
+    // ψ_3 carries k_q: a blockage scales it alike.
+    dxdt[2] = -derived_.phi_3 * h * theta_dot + derived_.psi_3 * inputs_.k_q_scale * g * x_v;
+    dxdt[3] = inputs_.spool_stuck ? 0.0 : x[4];
+    dxdt[4] = inputs_.spool_stuck ? 0.0 : valve_acceleration(p, x_v, x[4], u_a);
 }
 
 PlantState ReducedPlant::initial_state() const {

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -22,6 +24,14 @@ constexpr EnumNames<PlantKind> enum_names(PlantKind) { return kPlantKindNames; }
 // A plant state vector. Both models keep θ at index 0 and θ̇ at index 1; the reduced
 // model uses five entries and leaves the sixth at zero.
 using PlantState = Eigen::Matrix<double, 6, 1>;
+
+// What acts on the plant from outside its parameters (MODEL.md section 6), held over a period.
+struct PlantInputs {
+    double tau_ext_nm = 0.0;  // external joint torque, positive raises θ
+    double supply_pa = std::numeric_limits<double>::quiet_NaN();  // p_s,plant; NaN: the p_s
+    double k_q_scale = 1.0;                                       // partial blockage f
+    bool spool_stuck = false;                                     // x_v held, ẋ_v = 0
+};
 
 // The joint as a system of first-order ODEs, x' = f(x, u), with the end stops applied
 // between steps. Construction computes the derived parameters once.
@@ -51,14 +61,20 @@ class PlantModel {
     }
     const PlantParameters& parameters() const { return parameters_; }
     const DerivedParameters& derived() const { return derived_; }
+    void set_inputs(const PlantInputs& inputs) { inputs_ = inputs; }
+    const PlantInputs& inputs() const { return inputs_; }
 
   protected:
-    // J θ̈ = h F − τ_g − τ_f with F the piston force and h the moment arm; both models use it.
+    // J θ̈ = h F − τ_g − τ_f + τ_ext with F the piston force and h the moment arm.
     double joint_acceleration(double theta, double theta_dot, double h,
                               double piston_force_n) const;
+    double supply_pa() const {
+        return std::isnan(inputs_.supply_pa) ? parameters_.p_s : inputs_.supply_pa;
+    }
 
     PlantParameters parameters_;
     DerivedParameters derived_;
+    PlantInputs inputs_;
 };
 
 // Six states [θ, θ̇, p_1, p_2, x_v, ẋ_v], eqs. 2–5: the default HIL plant.

@@ -5,15 +5,40 @@
 namespace hil {
 
 PlantStage::PlantStage(PlantKind kind, const PlantParameters& parameters,
-                       const IntegratorSettings& integrator)
+                       const IntegratorSettings& integrator, RigSetup rig, double period_s)
     : plant_(make_plant(kind, parameters)),
       integrator_(make_integrator(integrator, plant_->dimension())),
-      state_(plant_->initial_state()) {}
+      state_(plant_->initial_state()),
+      disturbance_(std::move(rig.torque_nm), std::move(rig.supply_pa)),
+      faults_(rig.faults, rig.faults_seed, period_s, plant_->derived().alpha,
+              kind == PlantKind::TwoChamber),
+      rig_on_(!disturbance_.empty() || !faults_.empty()) {}
 
 void PlantStage::reset() {
     state_ = plant_->initial_state();
     in_contact_ = false;
     failed_variable_ = nullptr;
+    faults_.reset();
+    plant_->set_inputs({});
+}
+
+void PlantStage::begin_period(double t_s) {
+    if (!rig_on_) return;
+    const PlantParameters& p = plant_->parameters();
+    faults_.begin_period(t_s, measure());
+    // A stuck spool stops where it is: ẋ_v (the last state of both models) becomes 0.
+    if (faults_.spool_stuck_began()) state_[plant_->dimension() - 1] = 0.0;
+    PlantInputs inputs;
+    inputs.tau_ext_nm = disturbance_.torque_nm(t_s);
+    inputs.supply_pa = faults_.supply_pa(disturbance_.supply_pa(t_s, p.p_s), p.p_t, t_s);
+    inputs.k_q_scale = faults_.k_q_scale();
+    inputs.spool_stuck = faults_.spool_stuck();
+    plant_->set_inputs(inputs);
+}
+
+double PlantStage::supply_pa() const {
+    const double p_s = plant_->inputs().supply_pa;
+    return std::isnan(p_s) ? plant_->parameters().p_s : p_s;
 }
 
 StepStatus PlantStage::advance(double u_a, double period_s, bool& endstop_hit) {

@@ -3,36 +3,67 @@
 #include <cstdint>
 #include <memory>
 
+#include "disturbance.h"
+#include "faults.h"
 #include "integrator.h"
 #include "measurement.h"
 #include "plant_model.h"
 
 namespace hil {
 
-enum class StepStatus { Ok, NonFiniteCommand, NonFiniteState, IntegratorFailed };
+enum class StepStatus { Ok, NonFiniteCommand, NonFiniteState, IntegratorFailed, SafetyStop };
 
-// The plant half of the loop: the model, its integrator and state, the end-stop contact
-// and the non-finite check. A split HIL's plant node runs only this half.
+// What the real rig adds around the ideal plant (MODEL.md section 6). Empty: the ideal rig.
+struct RigSetup {
+    std::unique_ptr<Waveform> torque_nm;  // τ_ext(t); null: none
+    std::unique_ptr<Waveform> supply_pa;  // p_s,plant(t) before faults; null: the parameter p_s
+    FaultList faults;
+    std::uint64_t faults_seed = 1;
+    bool empty() const { return !torque_nm && !supply_pa && faults.count == 0; }
+};
+
+// The plant half of the loop: the model, its integrator and state, the end-stop contact,
+// the non-finite check, and the rig's disturbances and faults (sensor faults act on the true
+// outputs before the DAQ). A split HIL's plant node runs only this half.
 class PlantStage {
   public:
     PlantStage(PlantKind kind, const PlantParameters& parameters,
-               const IntegratorSettings& integrator);
+               const IntegratorSettings& integrator, RigSetup rig = {}, double period_s = 1e-3);
 
+    // At t_k, before measuring: faults take effect or clear, τ_ext and p_s,plant are evaluated
+    // and held over the period. Does nothing on an ideal rig. No allocation.
+    void begin_period(double t_s);
     Measurement measure() const { return plant_->measure(state_); }
+    // What the sensors send to the DAQ: `truth` through the sensor faults.
+    Measurement sense(const Measurement& truth, double t_s) {
+        return faults_.empty() ? truth : faults_.sense(truth, t_s);
+    }
     // Advances one period with u held; `endstop_hit` tells whether a contact began.
     StepStatus advance(double u_a, double period_s, bool& endstop_hit);
     void reset();
     void set_parameters(const PlantParameters& parameters) { plant_->set_parameters(parameters); }
+    // Adds a fault while running (no allocation); false when the list is full.
+    bool inject(const FaultSpec& spec) {
+        rig_on_ = true;
+        return faults_.inject(spec);
+    }
 
     const PlantState& state() const { return state_; }
     const PlantModel& plant() const { return *plant_; }
     // After a failed advance: the state that turned non-finite ("integrator" for GSL).
     const char* failed_variable() const { return failed_variable_; }
+    double tau_ext_nm() const { return plant_->inputs().tau_ext_nm; }
+    double supply_pa() const;  // p_s,plant this period
+    std::uint32_t faults_active() const { return faults_.active_bits(); }
+    FaultReport fault_report() const { return faults_.report(); }
 
   private:
     std::unique_ptr<PlantModel> plant_;
     std::unique_ptr<Integrator> integrator_;
     PlantState state_;
+    Disturbance disturbance_;
+    FaultInjector faults_;
+    bool rig_on_;
     bool in_contact_ = false;
     const char* failed_variable_ = nullptr;
 };

@@ -13,6 +13,17 @@ PlantParameters controller_model(const RunConfig& config) {
     return model;
 }
 
+bool uses_real_rig(const RunConfig& c) {
+    return c.disturbance.torque_on || c.disturbance.supply_on || c.faults.count > 0 ||
+           c.safety.enabled;
+}
+
+bool has_sensor_fault(const RunConfig& c) {
+    for (std::size_t i = 0; i < c.faults.count; ++i)
+        if (is_sensor(c.faults.items[i].target)) return true;
+    return false;
+}
+
 unsigned long long period_count(const RunConfig& config) {
     return static_cast<unsigned long long>(
         std::llround(config.duration_s / config.control_period_s));
@@ -51,6 +62,13 @@ SimulationSetup make_setup(const RunConfig& config) {
     setup.reference = config.reference.shape;
     if (config.reference.shape.kind == WaveKind::Table)
         setup.reference_table = make_waveform(config.reference);
+    if (config.disturbance.torque_on)
+        setup.rig.torque_nm = make_waveform(config.disturbance.torque);
+    if (config.disturbance.supply_on)
+        setup.rig.supply_pa = make_waveform(config.disturbance.supply);
+    setup.rig.faults = config.faults;
+    setup.rig.faults_seed = config.faults_seed;
+    setup.safety = config.safety;
     return setup;
 }
 

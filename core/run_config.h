@@ -46,6 +46,14 @@ struct DaqConfig {
     int watchdog_periods = 50;          // udp: periods without a command before u := 0
 };
 
+// MODEL.md section 6: what the world does to the rig. Off: no τ_ext, the parameter p_s.
+struct DisturbanceConfig {
+    bool torque_on = false;
+    WaveConfig torque;  // N·m
+    bool supply_on = false;
+    WaveConfig supply;  // Pa (step or csv)
+};
+
 // How a paced run is scheduled (the RT worker's settings).
 struct RealtimeConfig {
     int priority = 80;  // SCHED_FIFO priority
@@ -64,6 +72,10 @@ struct RunConfig {
     WaveConfig stimulus;                       // open loop only, in A
     WaveConfig reference = paper_reference();  // in rad
     DaqConfig daq;
+    DisturbanceConfig disturbance;
+    FaultList faults;
+    unsigned long long faults_seed = 1;  // the noise faults' generator (GSL mt19937)
+    SafetyLimits safety;
     RealtimeConfig realtime;
     IntegratorSettings integrator;
     double control_period_s = 1e-3;
@@ -88,6 +100,11 @@ inline constexpr Range kNoiseRange{0.0, 10.0};  // V
 
 // The plant's parameters with the controller's overrides applied (keys already validated).
 PlantParameters controller_model(const RunConfig& config);
+
+// Whether the run uses any of MODEL.md section 6 (disturbance, faults, safety): its CSV and
+// summary then carry their columns and fields; otherwise they stay as they were.
+bool uses_real_rig(const RunConfig& config);
+bool has_sensor_fault(const RunConfig& config);
 
 // Number of control periods the run lasts (duration rounded to whole periods).
 unsigned long long period_count(const RunConfig& config);

@@ -21,12 +21,15 @@ void fill_sample(Sample& out, std::uint64_t sequence, double t_s, const Measurem
     out.internal = control.internal;
     out.command_clipped = control.clipped;
     out.endstop_hit = false;
+    out.safety = control.safety;
 }
 
 Simulation::Simulation(SimulationSetup setup)
-    : plant_(setup.plant_kind, setup.plant_parameters, setup.integrator),
+    : plant_(setup.plant_kind, setup.plant_parameters, setup.integrator, std::move(setup.rig),
+             setup.period_s),
       control_(std::move(setup.controller), setup.reference, std::move(setup.reference_table),
-               setup.plant_parameters.i_max),
+               setup.plant_parameters.i_max, setup.safety, setup.plant_parameters.theta_min,
+               setup.plant_parameters.theta_max),
       signal_path_(setup.signal_path ? std::move(setup.signal_path)
                                      : std::make_unique<IdealSignalPath>()),
       period_s_(setup.period_s) {}
@@ -49,8 +52,10 @@ void Simulation::apply(const LiveSettings& settings) {
 
 StepStatus Simulation::step(Sample& out) {
     const double t = time_s();
+    plant_.begin_period(t);
     const Measurement truth = plant_.measure();
-    const ControlOutput control = control_.compute(signal_path_->sense(truth), t);
+    const Measurement seen = signal_path_->sense(plant_.sense(truth, t));
+    const ControlOutput control = control_.compute(seen, t);
     if (!control.finite) {
         failed_variable_ = "u";
         failed_time_s_ = t;
@@ -58,6 +63,14 @@ StepStatus Simulation::step(Sample& out) {
     }
     fill_sample(out, period_index_, t, truth, control);
     out.settings_generation = settings_generation_;
+    out.tau_ext_nm = plant_.tau_ext_nm();
+    out.p_s_plant_pa = plant_.supply_pa();
+    out.theta_measured_rad = seen.theta_rad;
+    out.faults_active = plant_.faults_active();
+    if (control.stop) {  // the safety monitor ends the run: this row is its last
+        ++period_index_;
+        return StepStatus::SafetyStop;
+    }
     const StepStatus status =
         plant_.advance(signal_path_->actuate(control.u_a), period_s_, out.endstop_hit);
     ++period_index_;
@@ -81,6 +94,7 @@ std::string Simulation::failure_message() const {
         case StepStatus::NonFiniteState:
             return format("state %s became non-finite at t = %s s", failed_variable_,
                           shortest(failed_time_s_).c_str());
+        case StepStatus::SafetyStop:
         case StepStatus::Ok:
             break;
     }

@@ -21,6 +21,8 @@ struct SimulationSetup {
     WaveShape reference;                        // θ_d in rad
     std::unique_ptr<Waveform> reference_table;  // when reference.kind is Table
     std::unique_ptr<SignalPath> signal_path;    // null: ideal wires
+    RigSetup rig;                               // disturbances and faults (MODEL.md §6)
+    SafetyLimits safety;                        // the safety monitor, off by default
 };
 
 // Everything that may change while a run goes on, crossing into the loop whole.
@@ -60,6 +62,9 @@ class Simulation {
     const PlantState& state() const { return plant_.state(); }
     const PlantModel& plant() const { return plant_.plant(); }
     ControlStage& control() { return control_; }
+    const ControlStage& control() const { return control_; }
+    PlantStage& plant_stage() { return plant_; }
+    const PlantStage& plant_stage() const { return plant_; }
     Controller& controller() { return control_.controller(); }
     SignalPath& signal_path() { return *signal_path_; }
     // A readable description of the last failure, for the caller to print (allocates).

@@ -80,6 +80,10 @@ bool RunEngine::step() {
         if (live_ring_) live_ring_->push(sample_);
     }
     periods_done_.store(simulation_.period_index(), std::memory_order_relaxed);
+    if (status == StepStatus::SafetyStop) {
+        safety_stopped_.store(true, std::memory_order_release);
+        return false;
+    }
     if (status != StepStatus::Ok) {
         failed_.store(true, std::memory_order_release);
         return false;
@@ -93,6 +97,7 @@ bool RunEngine::step() {
 
 EngineState RunEngine::state() const {
     if (failed_.load(std::memory_order_acquire)) return EngineState::Failed;
+    if (safety_stopped_.load(std::memory_order_acquire)) return EngineState::SafetyStopped;
     if (finished_.load(std::memory_order_acquire)) return EngineState::Finished;
     if (thread_.running())
         return paused_.load(std::memory_order_acquire) ? EngineState::Paused : EngineState::Running;
@@ -115,6 +120,8 @@ EngineResult RunEngine::wait() {
     result.rt = thread_.status();
     result.timing = thread_.summary();
     result.live_overruns = live_ring_ ? live_ring_->overruns() : 0;
+    result.faults = simulation_.plant_stage().fault_report();
+    result.safety = simulation_.control().safety().report();
     return result;
 }
 

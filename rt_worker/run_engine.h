@@ -30,7 +30,8 @@ struct EngineOptions {
     std::function<void()> on_rt_thread_start;
 };
 
-enum class EngineState { Idle, Running, Paused, Finished, Failed, Stopped };
+// SafetyStopped: the safety monitor's `stop` reaction ended the run (MODEL.md section 6).
+enum class EngineState { Idle, Running, Paused, Finished, Failed, Stopped, SafetyStopped };
 
 // What a run did, once it has ended.
 struct EngineResult {
@@ -43,6 +44,8 @@ struct EngineResult {
     TimingSummary timing;
     RecorderReport recorder;  // only if a recorder was attached
     std::uint64_t live_overruns = 0;
+    FaultReport faults;   // each configured fault, when it took effect and cleared
+    SafetyReport safety;  // the monitor's events
 };
 
 // Runs the one loop (hil::Simulation::step) on a PeriodicThread. Each period, on the RT thread:
@@ -104,6 +107,7 @@ class RunEngine {
     std::atomic<bool> stop_requested_{false};
     std::atomic<bool> failed_{false};
     std::atomic<bool> finished_{false};
+    std::atomic<bool> safety_stopped_{false};
     std::atomic<std::uint64_t> periods_done_{0};
     Sample sample_;
     LiveSettings incoming_{};

@@ -23,7 +23,7 @@ endfunction()
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 
 # core's suites link core alone: the physics is tested without the config layer or I/O.
-foreach(suite kinematics plant integrators controllers references)
+foreach(suite kinematics plant integrators controllers references faults)
   hil_add_test(core_${suite} hil::core core/tst_core_${suite}.cpp)
 endforeach()
 
@@ -48,6 +48,7 @@ hil_add_cli_test(app_cli_unlucky app/tst_app_cli_unlucky.cpp)
 hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)
 hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)
 hil_add_test(app_cli_args hil::app app/tst_app_cli_args.cpp)
+hil_add_cli_test(app_cli_faults app/tst_app_cli_faults.cpp)
 
 # The DAQ layer's own suites (daq_*).
 add_subdirectory(daq)

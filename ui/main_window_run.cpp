@@ -205,7 +205,8 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
     status_->show_result(run_);
     const QString rows = QString("%1 rows").arg(summary.csv_rows);
     const char* ended[] = {"Finished", "Failed", "CSV incomplete", "Stopped",
-                           "Failed"};  // RunOutcome's order
+                           "Failed",
+                           "Safety stop"};  // RunOutcome's order
     run_panel_->state_label()->setText(ended[static_cast<int>(summary.outcome)]);
     switch (summary.outcome) {
         case app::RunOutcome::Completed:
@@ -227,6 +228,11 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
             break;
         case app::RunOutcome::Failed:
             show_banner("The run failed: " + QString::fromStdString(summary.message),
+                        Severity::Error);
+            break;
+        case app::RunOutcome::SafetyStop:
+            show_banner(QString::fromStdString(summary.message) + ". The CSV keeps the " + rows +
+                            " (File ▸ Export CSV).",
                         Severity::Error);
             break;
     }

@@ -171,6 +171,9 @@ void StatusPanel::show_result(const RunController& run) {
         case app::RunOutcome::Failed:
             state = "FAILED: " + QString::fromStdString(s->message);
             break;
+        case app::RunOutcome::SafetyStop:
+            state = "SAFETY STOP: " + QString::fromStdString(s->message);
+            break;
     }
     const bool bad =
         s->outcome != app::RunOutcome::Completed && s->outcome != app::RunOutcome::Interrupted;

@@ -1,0 +1,217 @@
+// The real rig's keys (MODEL.md section 6): `disturbance`, `faults`, `faults_seed`, `safety`.
+// Absent keys leave the ideal rig, and a config without them writes none of them back.
+#include <QJsonArray>
+#include <cmath>
+#include <limits>
+
+#include "config_wave.h"
+#include "core/units.h"
+
+namespace hil::app {
+
+namespace {
+
+constexpr Range kTorqueRange{-1e4, 1e4};         // N·m
+constexpr Range kSupplyRange{0.0, 1e8};          // Pa (the plant's sensors span 25 MPa)
+constexpr Range kFaultTimeRange{0.0, 86400.0};   // s
+constexpr Range kSensorValueRange{-1e9, 1e9};    // offset, drift: SI unit (per s)
+constexpr Range kGainErrorRange{-1.0, 10.0};     // relative
+constexpr Range kNoiseSigmaRange{0.0, 1e9};      // SI unit
+constexpr Range kBlockageRange{0.0, 1.0};        // f
+constexpr Range kLossRampRange{0.0, 86400.0};    // s
+constexpr Range kAngleLimitRange{0.0, 180.0};    // deg
+constexpr Range kSpeedLimitRange{0.0, 1e4};      // rad/s
+constexpr Range kPressureLimitRange{-1e9, 1e9};  // Pa
+const QStringList kSupplyKinds{"step", "csv"};
+
+// What `value` means for each kind, its range and unit; stuck, dropout, stuck_spool take none.
+struct ValueRule {
+    bool needed;
+    Range range;
+    QString unit;
+};
+
+ValueRule value_rule(FaultKind kind) {
+    switch (kind) {
+        case FaultKind::Offset:
+            return {true, kSensorValueRange, "(the channel's SI unit)"};
+        case FaultKind::Gain:
+            return {true, kGainErrorRange, "(relative: 0.1 = +10%)"};
+        case FaultKind::Drift:
+            return {true, kSensorValueRange, "(the channel's SI unit per s)"};
+        case FaultKind::Noise:
+            return {true, kNoiseSigmaRange, "(σ, the channel's SI unit)"};
+        case FaultKind::Blockage:
+            return {true, kBlockageRange, "(f: the valve's flow gain k_q × f)"};
+        case FaultKind::Loss:
+            return {true, kLossRampRange, "s (the ramp from p_s to p_t)"};
+        default:
+            return {false, {0, 0}, {}};
+    }
+}
+
+QStringList kinds_for(FaultTarget target) {
+    QStringList out;
+    for (const EnumName<FaultKind>& kind : kFaultKindNames)
+        if (fits(target, kind.value)) out.append(qt_name(kind.value));
+    return out;
+}
+
+void read_fault(const QJsonValue& item, const QString& path, ConfigErrors& errors,
+                const RunConfig& c, FaultList& out) {
+    if (!item.isObject()) {
+        errors.add(path, "expected an object {\"at_s\", \"target\", \"kind\", ...}, got " +
+                             describe(item));
+        return;
+    }
+    ObjectReader r(item.toObject(), path, errors);
+    FaultSpec f;
+    const int errors_before = errors.lines().size();
+    if (!r.has("target"))
+        errors.add(r.path_of("target"), "missing: one of " + qt_names<FaultTarget>().join(", "));
+    const bool has_kind = r.has("kind");
+    f.at_s = r.number("at_s", 0.0, kFaultTimeRange, "s");
+    const QString target = r.choice("target", {}, qt_names<FaultTarget>());
+    if (!target.isEmpty()) f.target = *value_of<FaultTarget>(target.toStdString());
+    const QStringList allowed = kinds_for(f.target);
+    if (!has_kind && !target.isEmpty())
+        errors.add(r.path_of("kind"), "missing: for " + target + " one of " + allowed.join(", "));
+    const QString kind = target.isEmpty() ? QString() : r.choice("kind", {}, allowed);
+    if (!kind.isEmpty()) f.kind = *value_of<FaultKind>(kind.toStdString());
+    const bool reduced = c.plant_model == PlantKind::Reduced;
+    if ((reduced && (f.target == FaultTarget::P1 || f.target == FaultTarget::P2)) ||
+        (!reduced && f.target == FaultTarget::PL)) {
+        errors.add(r.path_of("target"),
+                   "\"" + target + "\" is not a sensor of the " + qt_name(c.plant_model) +
+                       " plant (its pressure sensors: " +
+                       (reduced ? "sensor.p_L" : "sensor.p1, sensor.p2") + ")");
+    }
+    if (!kind.isEmpty()) {
+        const ValueRule rule = value_rule(f.kind);
+        if (rule.needed) {
+            if (!r.has("value"))
+                errors.add(r.path_of("value"), "missing: a " + kind + " fault needs a value in [" +
+                                                   number_text(rule.range.min) + ", " +
+                                                   number_text(rule.range.max) + "] " + rule.unit);
+            f.value = r.number("value", 0.0, rule.range, rule.unit);
+        }
+    }
+    if (r.has("until_s")) {
+        f.until_s = r.number("until_s", f.until_s, kFaultTimeRange, "s");
+        if (std::isfinite(f.until_s) && !(f.until_s > f.at_s))
+            errors.add(r.path_of("until_s"), "value " + number_text(f.until_s) +
+                                                 " s must be after at_s = " + number_text(f.at_s) +
+                                                 " s");
+    }
+    r.finish(kind.isEmpty() ? QString("a fault") : "a " + kind + " fault");
+    if (errors.lines().size() == errors_before) out.add(f);
+}
+
+void read_safety(ObjectReader& top, SafetyLimits& s) {
+    const QJsonObject object = top.object("safety");
+    if (!top.has("safety")) return;
+    ObjectReader r(object, "safety", top.errors());
+    s.enabled = true;
+    auto limit = [&](const QString& key, Range range, const QString& unit, double scale) {
+        if (!r.has(key)) return std::numeric_limits<double>::quiet_NaN();
+        return r.number(key, std::numeric_limits<double>::quiet_NaN(), range, unit) * scale;
+    };
+    s.theta_margin_rad = limit("theta_margin_deg", kAngleLimitRange, "deg", kRadPerDeg);
+    s.max_speed_rad_s = limit("max_speed_rad_s", kSpeedLimitRange, "rad/s", 1.0);
+    s.max_error_rad = limit("max_error_deg", kAngleLimitRange, "deg", kRadPerDeg);
+    s.arm_after_s = r.number("arm_after_s", 0.0, kFaultTimeRange, "s");
+    s.pressure_min_pa = limit("pressure_min_Pa", kPressureLimitRange, "Pa", 1.0);
+    s.pressure_max_pa = limit("pressure_max_Pa", kPressureLimitRange, "Pa", 1.0);
+    s.reaction = r.choice("reaction", SafetyReaction::Report);
+    r.finish("the safety monitor");
+}
+
+}  // namespace
+
+void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
+    if (top.has("disturbance")) {
+        const QJsonObject object = top.object("disturbance");
+        ObjectReader r(object, "disturbance", top.errors());
+        if (r.has("torque")) {
+            c.disturbance.torque_on = true;
+            c.disturbance.torque.shape.amplitude = 0.0;
+            c.disturbance.torque = read_wave(r, "torque", c.disturbance.torque,
+                                             {"_Nm", "N·m", 1.0, kTorqueRange}, base_dir);
+        }
+        if (r.has("supply_pressure")) {
+            c.disturbance.supply_on = true;
+            WaveConfig& w = c.disturbance.supply;
+            w.shape.kind = WaveKind::Step;
+            w.shape.initial = c.plant.p_s;  // a step from the parameter p_s unless told
+            const int errors_before = top.errors().lines().size();
+            w = read_wave(r, "supply_pressure", w,
+                          {"_Pa", "Pa", 1.0, {-kSupplyRange.max, kSupplyRange.max}}, base_dir);
+            const bool read_ok = top.errors().lines().size() == errors_before;
+            if (read_ok && w.shape.kind != WaveKind::Step && w.shape.kind != WaveKind::Table) {
+                top.errors().add(
+                    "disturbance.supply_pressure.type",
+                    "\"" + qt_name(w.shape.kind) + "\" is not one of: " + kSupplyKinds.join(", "));
+            } else if (read_ok && w.shape.kind == WaveKind::Step) {
+                for (double p : {w.shape.initial, w.shape.initial + w.shape.amplitude}) {
+                    if (!kSupplyRange.contains(p))
+                        top.errors().add(
+                            "disturbance.supply_pressure",
+                            "the supply would be " + number_text(p) +
+                                " Pa, outside [0, 1e+08] Pa (initial_Pa + amplitude_Pa)");
+                }
+            }
+        }
+        r.finish("the disturbances (allowed: torque, supply_pressure)");
+    }
+    if (top.has("faults")) {
+        const QJsonArray list = top.array("faults");
+        if (list.size() > static_cast<int>(kMaxFaults)) {
+            top.errors().add(
+                "faults",
+                QString("%1 faults; at most %2 are allowed").arg(list.size()).arg(kMaxFaults));
+        } else {
+            for (int i = 0; i < list.size(); ++i)
+                read_fault(list[i], QString("faults[%1]").arg(i), top.errors(), c, c.faults);
+        }
+    }
+    c.faults_seed = static_cast<unsigned long long>(
+        top.integer("faults_seed", static_cast<int>(c.faults_seed), {0, 2147483647.0}));
+    read_safety(top, c.safety);
+}
+
+void write_rig(const RunConfig& c, QJsonObject& top) {
+    QJsonObject disturbance;
+    if (c.disturbance.torque_on)
+        disturbance["torque"] = wave_json(c.disturbance.torque, "_Nm", 1.0);
+    if (c.disturbance.supply_on)
+        disturbance["supply_pressure"] = wave_json(c.disturbance.supply, "_Pa", 1.0);
+    if (!disturbance.isEmpty()) top["disturbance"] = disturbance;
+    if (c.faults.count) {
+        QJsonArray list;
+        for (std::size_t i = 0; i < c.faults.count; ++i) {
+            const FaultSpec& f = c.faults.items[i];
+            QJsonObject o{
+                {"at_s", f.at_s}, {"target", qt_name(f.target)}, {"kind", qt_name(f.kind)}};
+            if (value_rule(f.kind).needed) o["value"] = f.value;
+            if (std::isfinite(f.until_s)) o["until_s"] = f.until_s;
+            list.append(o);
+        }
+        top["faults"] = list;
+        top["faults_seed"] = static_cast<double>(c.faults_seed);
+    }
+    if (c.safety.enabled) {
+        const SafetyLimits& s = c.safety;
+        QJsonObject o{{"reaction", qt_name(s.reaction)}, {"arm_after_s", s.arm_after_s}};
+        auto put = [&o](const char* key, double value, double scale) {
+            if (!std::isnan(value)) o[key] = value * scale;
+        };
+        put("theta_margin_deg", s.theta_margin_rad, 1.0 / kRadPerDeg);
+        put("max_speed_rad_s", s.max_speed_rad_s, 1.0);
+        put("max_error_deg", s.max_error_rad, 1.0 / kRadPerDeg);
+        put("pressure_min_Pa", s.pressure_min_pa, 1.0);
+        put("pressure_max_Pa", s.pressure_max_pa, 1.0);
+        top["safety"] = o;
+    }
+}
+
+}  // namespace hil::app

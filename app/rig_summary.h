@@ -1,0 +1,19 @@
+#pragma once
+
+#include "core/faults.h"
+#include "core/metrics.h"
+#include "core/run_config.h"
+#include "core/safety_monitor.h"
+#include "json_fields.h"
+
+namespace hil::app {
+
+// The run summary's fields of MODEL.md section 6, for a config that uses them (none
+// otherwise): with a sensor fault `measured_rms_error_deg` and `measured_ss_max_error_deg`
+// beside the true ones; `faults` (each with effective_s and cleared_s, null when it never
+// did); `safety_events` ({t_s, rule, value, limit, reaction}; θ rules in degrees, the first
+// kMaxSafetyEvents) with `safety_events_total` and `safety_violated_periods`.
+void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics& metrics,
+                    const FaultReport& faults, const SafetyReport& safety);
+
+}  // namespace hil::app
