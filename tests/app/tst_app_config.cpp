@@ -5,6 +5,7 @@
 #include "app/batch_run.h"
 #include "app/config_json.h"
 #include "app/json_reader.h"
+#include "app/run_summary.h"
 #include "core/controllers/backstepping.h"
 #include "core/controllers/pid.h"
 #include "daq/backend.h"
@@ -128,6 +129,49 @@ class TestConfig : public QObject {
             {"plant.parameters.m=-1", "plant.parameters.g=99", "simulation.substeps=0.5"},
             &errors));
         QCOMPARE(errors.size(), 3);
+    }
+
+    // MODEL.md section 6's keys: saved and read back, the same run to the last digit.
+    void rig_keys_save_and_load_give_the_same_run() {
+        QStringList errors;
+        auto config = load_config(
+            preset_path("paper_backstepping_2"),
+            {"simulation.duration_s=1", "simulation.t_ss_s=0.5",
+             R"(disturbance={"torque":{"type":"sine","amplitude_Nm":3,"frequency_hz":2},)"
+             R"("supply_pressure":{"type":"step","step_time_s":0.5,"amplitude_Pa":-2e6}})",
+             R"(faults=[{"at_s":0.2,"target":"sensor.theta","kind":"noise","value":1e-5},)"
+             R"({"at_s":0.3,"until_s":0.6,"target":"valve","kind":"blockage","value":0.7}])",
+             "faults_seed=42",
+             R"(safety={"max_error_deg":0.01,"arm_after_s":0.1,"reaction":"report"})"},
+            &errors);
+        QVERIFY2(config, qPrintable(errors.join('\n')));
+        QCOMPARE(config->disturbance.supply.shape.initial, 21e6);  // from p_s unless told
+        QCOMPARE(config->faults.count, std::size_t(2));
+        const QString path = dir_.filePath("rig.json");
+        QString error;
+        QVERIFY2(save_config(*config, path, &error), qPrintable(error));
+        const auto again = load_config(path, {}, &errors);
+        QVERIFY2(again, qPrintable(errors.join('\n')));
+        QCOMPARE(again->faults.items[1].until_s, 0.6);
+        QCOMPARE(again->faults_seed, 42ull);
+        QCOMPARE(again->safety.reaction, SafetyReaction::Report);
+        QVERIFY(std::isnan(again->safety.max_speed_rad_s));
+        const RunSummary a = run_batch(*config, {}), b = run_batch(*again, {});
+        QCOMPARE(b.metrics().rms_error_deg, a.metrics().rms_error_deg);
+        QCOMPARE(b.metrics().measured_rms_error_deg, a.metrics().measured_rms_error_deg);
+        QCOMPARE(b.engine.safety.total, a.engine.safety.total);
+        QVERIFY(a.engine.safety.total > 0);
+        // The rig's fields (faults and events), as written, are the same too.
+        auto rig_part = [](const std::string& json) {
+            const auto from = json.find("\"faults\":[");
+            return json.substr(from, json.find(",\"safety_events_total\"") - from);
+        };
+        QCOMPARE(rig_part(summary_json(*again, b)), rig_part(summary_json(*config, a)));
+        // A config without them writes none of them.
+        const QJsonObject plain =
+            config_to_json(*load_config(preset_path("paper_pid"), {}, &errors));
+        for (const char* key : {"disturbance", "faults", "faults_seed", "safety"})
+            QVERIFY2(!plain.contains(key), key);
     }
 };
 
