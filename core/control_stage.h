@@ -17,8 +17,9 @@ struct ControlOutput {
     bool clipped = false;
     bool finite = true;  // false: the controller produced a non-finite command
     InternalSignals internal = no_internal_signals();  // the controller's, as it declares them
-    bool safety = false;  // a safety rule is violated this period
-    bool stop = false;    // the safety monitor ends the run at this period
+    // The safety monitor: a rule is violated this period; it ends the run at this period.
+    bool safety = false;
+    bool stop = false;
 };
 
 // The controller half of the loop: the reference, the controller, the valve's current limit

@@ -204,9 +204,8 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
     plots_->refresh();
     status_->show_result(run_);
     const QString rows = QString("%1 rows").arg(summary.csv_rows);
-    const char* ended[] = {"Finished", "Failed", "CSV incomplete", "Stopped",
-                           "Failed",
-                           "Safety stop"};  // RunOutcome's order
+    const char* ended[] = {"Finished", "Failed", "CSV incomplete",
+                           "Stopped",  "Failed", "Safety stop"};  // RunOutcome's order
     run_panel_->state_label()->setText(ended[static_cast<int>(summary.outcome)]);
     switch (summary.outcome) {
         case app::RunOutcome::Completed:
