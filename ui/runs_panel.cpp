@@ -30,6 +30,8 @@ QString outcome_text(const RunRecord& r) {
             return "CSV incomplete";
         case app::RunOutcome::Failed:
             return "could not run";
+        case app::RunOutcome::SafetyStop:
+            return "safety stop";
     }
     return {};
 }
