@@ -1,10 +1,13 @@
 // MODEL.md section 6 through the real command line: the four presets, the summary's fields,
-// the CSV's columns, exit 4 on a safety stop, seeds, and bad fault specs refused with exit 2.
+// the CSV's columns, exit 4 on a safety stop, seeds, bad fault specs refused with exit 2, and
+// `hilbench sweep` over fault and disturbance keys.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
+#include <numbers>
 
 #include "cli_runner.h"
 
@@ -26,6 +29,25 @@ class TestCliFaults : public QObject {
     // A row's field by its header name (the columns' positions are not this suite's business).
     static QString field(const QStringList& rows, int row, const QString& name) {
         return rows[row].split(',').value(rows[0].split(',').indexOf(name));
+    }
+    // A RESULTS.csv row's fields ("..." quoted with "" inside, as the sweep writes them).
+    static QStringList csv_fields(const QString& row) {
+        QStringList fields{QString()};
+        bool quoted = false;
+        for (qsizetype i = 0; i < row.size(); ++i) {
+            const QChar c = row[i];
+            if (quoted && c == '"' && i + 1 < row.size() && row[i + 1] == '"') {
+                fields.last() += '"';
+                ++i;
+            } else if (c == '"') {
+                quoted = !quoted;
+            } else if (c == ',' && !quoted) {
+                fields.append(QString());
+            } else {
+                fields.last() += c;
+            }
+        }
+        return fields;
     }
     void expect_bad(const QStringList& sets, const QStringList& needles) {
         QStringList args{"--batch", ":/presets/paper_backstepping_2.json"};
@@ -172,6 +194,72 @@ class TestCliFaults : public QObject {
         expect_bad({"disturbance.torque.amplitude_Nm=1e6"}, {"disturbance.torque.amplitude_Nm"});
         expect_bad({"faults.0.kind=stuck"}, {"faults[0].target", "missing"});
         expect_bad({"faults_seed=-3"}, {"faults_seed"});
+    }
+
+    // `hilbench sweep` takes the rig's keys like any other: a list item's field and a
+    // disturbance's amplitude as grid axes; a row is what --batch says for the same sets.
+    void a_sweep_varies_a_fault_value_and_the_push() {
+        const QString spec = dir_.filePath("rig_sweep.json");
+        QFile file(spec);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"base": "wearer_push",
+            "set": {"simulation.duration_s": 3, "simulation.t_ss_s": 2,
+                    "faults": [{"at_s": 0, "target": "sensor.theta", "kind": "offset",
+                                "value": 0}]},
+            "grid": {"disturbance.torque.amplitude_Nm": [0, 10], "faults[0].value": [0, 0.01]}})");
+        file.close();
+        const QString out = dir_.filePath("rig_sweep.csv");
+        const CliResult r = run_hilbench({"sweep", spec, "--jobs", "2", "--out", out});
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QStringList rows;
+        for (const QString& line : lines(out))
+            if (!line.startsWith('#')) rows.append(line);
+        QCOMPARE(rows.size(), 5);
+        const QStringList header = rows[0].split(',');
+        QCOMPARE(header.mid(0, 4), (QStringList{"index", "disturbance.torque.amplitude_Nm",
+                                                "faults[0].value", "status"}));
+        auto cell = [&](int row, const QString& name) {
+            return csv_fields(rows[row + 1]).value(header.indexOf(name));
+        };
+        for (int i = 0; i < 4; ++i) QCOMPARE(cell(i, "status"), QString("ok"));
+        // Point 1: an offset b = 0.01 rad on θ. The true error sits at -b (0.573°), the measured
+        // one at the ideal figure of point 0.
+        const double b_deg = 0.01 * 180.0 / std::numbers::pi;
+        QCOMPARE(cell(1, "faults[0].value"), QString("0.01"));
+        QVERIFY(std::abs(cell(1, "ss_max_error_deg").toDouble() - b_deg) < 0.01);
+        QVERIFY(std::abs(cell(1, "measured_ss_max_error_deg").toDouble() -
+                         cell(0, "ss_max_error_deg").toDouble()) < 1e-3);
+        QVERIFY(cell(1, "faults").contains("\"value\":0.01"));
+        // Point 2: the 10 N·m push at 2.5 s moves the steady-state error above point 0's.
+        QCOMPARE(cell(2, "disturbance.torque.amplitude_Nm"), QString("10"));
+        QVERIFY(cell(2, "ss_max_error_deg").toDouble() > cell(0, "ss_max_error_deg").toDouble());
+        const CliResult batch = run_hilbench(
+            {"--batch", ":/presets/wearer_push.json", "--set", "simulation.duration_s=3", "--set",
+             "simulation.t_ss_s=2", "--set",
+             R"(faults=[{"at_s":0,"target":"sensor.theta","kind":"offset","value":0}])", "--set",
+             "disturbance.torque.amplitude_Nm=10", "--set", "faults[0].value=0.01"});
+        QCOMPARE(batch.exit_code, 0);
+        const QJsonObject s = summary(batch);
+        for (const char* metric : {"rms_error_deg", "ss_max_error_deg", "measured_rms_error_deg",
+                                   "measured_ss_max_error_deg"})
+            QCOMPARE(cell(3, metric).toDouble(), s[metric].toDouble());
+    }
+
+    void a_sweep_refuses_a_bad_fault_value_before_any_run() {
+        const QString spec = dir_.filePath("rig_bad.json");
+        QFile file(spec);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"base": "wearer_push",
+            "set": {"faults": [{"at_s": 0, "target": "valve", "kind": "blockage", "value": 0}]},
+            "grid": {"faults[0].value": [0.5, 1.5]}})");
+        file.close();
+        const QString out = dir_.filePath("rig_bad.csv");
+        const CliResult r = run_hilbench({"sweep", spec, "--out", out});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains("point 1") && r.err.contains("faults[0].value") &&
+                     r.err.contains("1.5") && r.err.contains("[0, 1]"),
+                 qPrintable(r.err));
+        QVERIFY(!QFile::exists(out));
     }
 };
 
