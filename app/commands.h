@@ -5,12 +5,15 @@
 namespace hil::app {
 
 // Exit statuses of the command line (README "Exit status").
+// kExitLinkLost: a split HIL node whose peer went away (peer_lost) or whose watchdog tripped and
+// stayed tripped (watchdog_tripped).
 enum ExitStatus {
     kExitOk = 0,
     kExitFailure = 1,
     kExitBadInput = 2,
     kExitNonFinite = 3,
     kExitSafetyStop = 4,  // the safety monitor's `stop` ended the run; the CSV is kept
+    kExitLinkLost = 5,    // split HIL: watchdog_tripped or peer_lost
 };
 
 int batch_command(const QStringList& args);  // hilbench --batch [CONFIG] [--csv OUT] [--set k=v]...

@@ -1,5 +1,7 @@
 #include "config_json.h"
 
+#include <arpa/inet.h>
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -51,6 +53,34 @@ void read_overrides(ObjectReader& parent, const QString& key, RunConfig& config)
     reader.finish("the controller model");
 }
 
+// daq.bind_address and daq.peer_address, each an IPv4 address; daq.address sets both (the
+// loopback presets).
+void read_addresses(ObjectReader& r, DaqConfig& d) {
+    const bool shorthand = r.has("address");
+    if (shorthand && (r.has("bind_address") || r.has("peer_address"))) {
+        r.errors().add(r.path_of("address"),
+                       "sets both daq.bind_address and daq.peer_address; give either daq.address "
+                       "or those two");
+        return;
+    }
+    auto address = [&](const QString& key, const std::string& fallback) {
+        const QString text = r.string(key, QString::fromStdString(fallback));
+        in_addr parsed{};
+        if (::inet_pton(AF_INET, text.toUtf8().constData(), &parsed) != 1) {
+            r.errors().add(r.path_of(key), "\"" + text +
+                                               "\" is not an IPv4 address in dotted form; "
+                                               "allowed: e.g. 127.0.0.1, 10.77.0.2");
+        }
+        return text.toStdString();
+    };
+    if (shorthand) {
+        d.bind_address = d.peer_address = address("address", d.bind_address);
+        return;
+    }
+    d.bind_address = address("bind_address", d.bind_address);
+    d.peer_address = address("peer_address", d.peer_address);
+}
+
 void read_daq(ObjectReader& parent, DaqConfig& d) {
     const QJsonObject daq = parent.object("daq");
     ObjectReader r(daq, "daq", parent.errors());
@@ -70,10 +100,20 @@ void read_daq(ObjectReader& parent, DaqConfig& d) {
         d.seed = static_cast<unsigned long long>(r.integer("seed", 1, {0, 2147483647.0}));
     }
     if (d.backend == "udp") {
-        d.address = r.string("address", QString::fromStdString(d.address)).toStdString();
+        read_addresses(r, d);
+        d.key_file = r.string("key_file", QString::fromStdString(d.key_file)).toStdString();
         d.plant_port = r.integer("plant_port", d.plant_port, kPortRange);
         d.controller_port = r.integer("controller_port", d.controller_port, kPortRange);
         d.watchdog_periods = r.integer("watchdog_periods", d.watchdog_periods, kWatchdogRange);
+        d.hold_periods = r.integer("hold_periods", d.hold_periods, {1, 100000});
+        d.decay_s = r.number("decay_s", d.decay_s, {1e-4, 10.0}, "s");
+        if (d.hold_periods > d.watchdog_periods) {
+            parent.errors().add(r.path_of("hold_periods"),
+                                QString("%1 is more than daq.watchdog_periods (%2); allowed: "
+                                        "[1, daq.watchdog_periods]")
+                                    .arg(d.hold_periods)
+                                    .arg(d.watchdog_periods));
+        }
     }
     r.finish("the " + QString::fromStdString(d.backend) + " DAQ backend");
 }

@@ -21,10 +21,14 @@ QJsonObject daq_json(const DaqConfig& d) {
     o["ao_delay_periods"] = d.ao_delay_periods;
     o["seed"] = static_cast<double>(d.seed);
     if (d.backend == "udp") {
-        o["address"] = QString::fromStdString(d.address);
+        o["bind_address"] = QString::fromStdString(d.bind_address);
+        o["peer_address"] = QString::fromStdString(d.peer_address);
+        if (!d.key_file.empty()) o["key_file"] = QString::fromStdString(d.key_file);
         o["plant_port"] = d.plant_port;
         o["controller_port"] = d.controller_port;
         o["watchdog_periods"] = d.watchdog_periods;
+        o["hold_periods"] = d.hold_periods;
+        o["decay_s"] = d.decay_s;
     }
     return o;
 }

@@ -14,6 +14,7 @@
 #include "core/format.h"
 #include "csv_writer.h"
 #include "daq/card_profile.h"
+#include "daq/link_key.h"
 #include "daq_setup.h"
 #include "node_summary.h"
 #include "rt_worker/controller_node.h"
@@ -80,8 +81,15 @@ std::optional<NodeArgs> parse_args(const QStringList& args, const char* command,
     return out;
 }
 
-// The validated config of a node, or nullopt after saying why (bad input).
-std::optional<RunConfig> node_config(const NodeArgs& args, const char* command) {
+// A validated node config and the link's key.
+struct NodeConfig {
+    RunConfig run;
+    daq::LinkKey key{};
+};
+
+// The validated config of a node and the key its daq.key_file holds, or nullopt after saying
+// why (bad input).
+std::optional<NodeConfig> node_config(const NodeArgs& args, const char* command) {
     QStringList errors;
     auto config = load_config(args.config_path, args.sets, &errors);
     if (!config) {
@@ -95,7 +103,24 @@ std::optional<RunConfig> node_config(const NodeArgs& args, const char* command) 
                 "\"; the split HIL nodes need daq.backend \"udp\" (e.g. --set daq.backend=udp)");
         return std::nullopt;
     }
-    return config;
+    std::string key_error;
+    const auto key = daq::load_link_key(config->daq.key_file, &key_error);
+    if (!key) {
+        error_line(command, args.config_path + ": " + QString::fromStdString(key_error) +
+                                " (both nodes need the same key file: --set daq.key_file=FILE)");
+        return std::nullopt;
+    }
+    return NodeConfig{*config, *key};
+}
+
+// The node's end of the link from the config: `own_port` is where it listens.
+rt::NodeAddress node_address(const NodeConfig& c, int own_port, int peer_port) {
+    return {c.run.daq.bind_address, static_cast<std::uint16_t>(own_port), c.run.daq.peer_address,
+            static_cast<std::uint16_t>(peer_port), c.key};
+}
+
+QString endpoint(const std::string& address, int port) {
+    return QString::fromStdString(address) + ":" + QString::number(port);
 }
 
 void say_started(const char* command, const rt::RtStatus& status, const QString& what) {
@@ -107,17 +132,18 @@ void print_line(const std::string& json) {
     std::fflush(stdout);
 }
 
-int run_plant(const RunConfig& config, const QString& csv_path) {
+int run_plant(const NodeConfig& node_config, const QString& csv_path) {
     const char* command = "plant-node";
+    const RunConfig& config = node_config.run;
     rt::PlantNodeSetup setup;
     setup.simulation = make_setup(config);
     setup.cards = daq::parse_card_set(config.daq.profile);
     setup.card_options = card_options(config);
-    setup.address = config.daq.address;
-    setup.command_port = static_cast<std::uint16_t>(config.daq.plant_port);
-    setup.sensor_port = static_cast<std::uint16_t>(config.daq.controller_port);
+    setup.link = node_address(node_config, config.daq.plant_port, config.daq.controller_port);
     setup.periods = period_count(config);
     setup.watchdog_periods = static_cast<std::uint64_t>(config.daq.watchdog_periods);
+    setup.hold_periods = static_cast<std::uint64_t>(config.daq.hold_periods);
+    setup.decay_time_s = config.daq.decay_s;
     setup.t_ss_s = config.t_ss_s;
     setup.record = !csv_path.isEmpty();
     setup.ring_capacity = 1 << 16;
@@ -131,10 +157,12 @@ int run_plant(const RunConfig& config, const QString& csv_path) {
     rt::PlantNode node(std::move(setup));
     node.start(engine_options(config, true).rt, &stop_signal_received());
     say_started(command, node.rt_status(),
-                QString("listening for u on %1:%2, sending the sensors to port %3")
-                    .arg(QString::fromStdString(config.daq.address))
-                    .arg(config.daq.plant_port)
-                    .arg(config.daq.controller_port));
+                QString("session %1; listening for u on %2 from %3 only, sending the sensors "
+                        "there; holding the initial state until the controller answers")
+                    .arg(QString::asprintf("%016llx",
+                                           static_cast<unsigned long long>(node.report_session())))
+                    .arg(endpoint(config.daq.bind_address, config.daq.plant_port))
+                    .arg(endpoint(config.daq.peer_address, config.daq.controller_port)));
     std::unique_ptr<rt::Recorder> recorder;
     if (csv.is_open()) {
         csv.comment("# plant node of a split HIL run; " + node.rt_status().text());
@@ -164,10 +192,16 @@ int run_plant(const RunConfig& config, const QString& csv_path) {
         plant_node_json(config, report, recorded ? &*recorded : nullptr, csv.rows(), message));
     if (report.watchdog_trips > 0) {
         error_line(command, QString("the watchdog tripped %1 time(s) (first at t = %2 s): no "
-                                    "command for %3 periods, u held at 0")
+                                    "command for %3 periods, u held at 0%4")
                                 .arg(report.watchdog_trips)
                                 .arg(report.first_trip_t_s)
-                                .arg(report.watchdog_periods));
+                                .arg(report.watchdog_periods)
+                                .arg(report.tripped_at_end ? ", still tripped at the end" : ""));
+    }
+    if (report.started_after_s < 0) {
+        error_line(command,
+                   "the controller node never answered: the plant held its initial "
+                   "state (no CSV row)");
     }
     if (!csv_ok) {  // a CSV failure wins over a non-finite state, as in --batch
         error_line(command, QString::fromStdString(message));
@@ -177,18 +211,18 @@ int run_plant(const RunConfig& config, const QString& csv_path) {
         error_line(command, QString::fromStdString(report.failure));
         return kExitNonFinite;
     }
+    if (report.tripped_at_end) return kExitLinkLost;
     return kExitOk;
 }
 
-int run_controller(const RunConfig& config) {
+int run_controller(const NodeConfig& node_config) {
     const char* command = "controller-node";
+    const RunConfig& config = node_config.run;
     rt::ControllerNodeSetup setup;
     setup.simulation = make_setup(config);
     setup.cards = daq::parse_card_set(config.daq.profile);
     setup.wiring = card_options(config).wiring;
-    setup.address = config.daq.address;
-    setup.sensor_port = static_cast<std::uint16_t>(config.daq.controller_port);
-    setup.command_port = static_cast<std::uint16_t>(config.daq.plant_port);
+    setup.link = node_address(node_config, config.daq.controller_port, config.daq.plant_port);
     setup.periods = period_count(config);
     // The plant node is taken for gone after kPlantSilenceS without a frame (or the watchdog's
     // periods, if longer): long enough that a stalled plant (a VM preempted for 100 ms, say)
@@ -199,10 +233,10 @@ int run_controller(const RunConfig& config) {
     setup.t_ss_s = config.t_ss_s;
 
     rt::ControllerNode node(std::move(setup));
-    error_line(command, QString("waiting for the plant node's sensors on %1:%2; u goes to port %3")
-                            .arg(QString::fromStdString(config.daq.address))
-                            .arg(config.daq.controller_port)
-                            .arg(config.daq.plant_port));
+    error_line(command,
+               QString("waiting for the plant node's sensors on %1 from %2 only; u goes there")
+                   .arg(endpoint(config.daq.bind_address, config.daq.controller_port))
+                   .arg(endpoint(config.daq.peer_address, config.daq.plant_port)));
     if (node.start(engine_options(config, true).rt, &stop_signal_received())) {
         error_line(command,
                    "the plant node is there; " + QString::fromStdString(node.rt_status().text()));
@@ -220,7 +254,7 @@ int run_controller(const RunConfig& config) {
     }
     if (report.end == rt::NodeEnd::peer_silent) {
         error_line(command, QString::fromStdString(message));
-        return kExitFailure;
+        return kExitLinkLost;
     }
     return kExitOk;
 }

@@ -9,13 +9,34 @@ namespace {
 
 using ull = unsigned long long;
 
-std::string link_json(const char* name, const daq::UdpLinkCounters& c) {
+// One direction of a node's link: what it sent, or what reached it and what became of it.
+std::string sent_json(const char* name, const daq::UdpLinkCounters& c) {
+    return format("\"%s\":{\"sent\":%llu,\"send_failed\":%llu}", name, ull(c.sent),
+                  ull(c.send_failed));
+}
+
+std::string received_json(const char* name, const daq::UdpLinkCounters& c) {
     return format(
-        "\"%s\":{\"sent\":%llu,\"send_failed\":%llu,\"received\":%llu,\"accepted\":%llu,"
-        "\"lost\":%llu,\"late\":%llu,\"duplicated\":%llu,\"malformed\":%llu,\"receive_errors\":%"
-        "llu}",
-        name, ull(c.sent), ull(c.send_failed), ull(c.received), ull(c.accepted), ull(c.lost),
-        ull(c.late), ull(c.duplicated), ull(c.malformed), ull(c.receive_errors));
+        "\"%s\":{\"received\":%llu,\"accepted\":%llu,\"lost\":%llu,\"late\":%llu,"
+        "\"duplicated\":%llu,\"malformed\":%llu,\"bad_mac\":%llu,\"wrong_session\":%llu,"
+        "\"out_of_window\":%llu,\"implausible\":%llu,\"foreign\":%llu,\"unreachable\":%llu,"
+        "\"receive_errors\":%llu}",
+        name, ull(c.received), ull(c.accepted), ull(c.lost), ull(c.late), ull(c.duplicated),
+        ull(c.malformed), ull(c.bad_mac), ull(c.wrong_session), ull(c.out_of_window),
+        ull(c.implausible), ull(c.foreign), ull(c.unreachable), ull(c.receive_errors));
+}
+
+std::string addresses_json(const RunConfig& config, std::uint64_t session) {
+    return format("\"bind_address\":\"%s\",\"peer_address\":\"%s\",\"session\":\"%016llx\",",
+                  config.daq.bind_address.c_str(), config.daq.peer_address.c_str(), ull(session));
+}
+
+// How the plant's commands lined up with its frames: in time (the answer to each frame within
+// its own period), one period late (the answers of the previous period, a phase the two nodes
+// can settle into), or none (no command came).
+const char* phase_mode(const std::array<std::uint64_t, 4>& age) {
+    if (age[0] + age[1] + age[2] + age[3] == 0) return "none";
+    return age[1] > age[0] ? "one_period_late" : "in_time";
 }
 
 std::string time_or_null(double t_s) { return t_s < 0 ? std::string("null") : shortest(t_s); }
@@ -68,29 +89,33 @@ std::string plant_node_json(const RunConfig& config, const rt::PlantNodeReport& 
         s.csv_rows = csv_rows;
         if (!recorder->continuous) s.outcome = RunOutcome::CsvFailed;  // wins, as in --batch
     }
+    const bool link_lost =
+        s.outcome == RunOutcome::Completed || s.outcome == RunOutcome::Interrupted;
+    if (r.tripped_at_end && link_lost) s.status = "watchdog_tripped";
     const auto& age = r.command_age_periods;
-    std::string fields = format(
-        "\"role\":\"plant\",\"ended\":\"%s\",\"address\":\"%s\",\"command_port\":%d,"
-        "\"sensor_port\":%d,",
-        rt::to_string(r.end), config.daq.address.c_str(), config.daq.plant_port,
-        config.daq.controller_port);
-    fields +=
-        link_json("sensor_link", r.sensor_link) + "," + link_json("command_link", r.command_link);
+    std::string fields = format("\"role\":\"plant\",\"ended\":\"%s\",", rt::to_string(r.end));
+    fields += addresses_json(config, r.session);
     fields += format(
-        ",\"watchdog\":{\"periods\":%llu,\"trips\":%llu,\"resumes\":%llu,\"tripped_periods\":%llu,"
+        "\"command_port\":%d,\"sensor_port\":%d,\"held_periods\":%llu,\"started_after_s\":%s,"
+        "\"phase_mode\":\"%s\",",
+        config.daq.plant_port, config.daq.controller_port, ull(r.held_periods),
+        time_or_null(r.started_after_s).c_str(), phase_mode(r.command_age_periods));
+    fields += sent_json("sensor_link", r.link) + "," + received_json("command_link", r.link);
+    fields += format(
+        ",\"watchdog\":{\"periods\":%llu,\"hold_periods\":%llu,\"decayed_periods\":%llu,\"trips\":%"
+        "llu,\"resumes\":%llu,\"tripped_periods\":%llu,"
         "\"waiting_periods\":%llu,\"longest_silence_periods\":%llu,\"tripped_at_end\":%s,"
         "\"first_command_t_s\":%s,\"first_trip_t_s\":%s,\"last_trip_t_s\":%s,"
         "\"last_resume_t_s\":%s}",
-        ull(r.watchdog_periods), ull(r.watchdog_trips), ull(r.watchdog_resumes),
-        ull(r.tripped_periods), ull(r.waiting_periods), ull(r.longest_silence_periods),
-        r.tripped_at_end ? "true" : "false", time_or_null(r.first_command_t_s).c_str(),
-        time_or_null(r.first_trip_t_s).c_str(), time_or_null(r.last_trip_t_s).c_str(),
-        time_or_null(r.last_resume_t_s).c_str());
+        ull(r.watchdog_periods), ull(r.hold_periods), ull(r.decayed_periods), ull(r.watchdog_trips),
+        ull(r.watchdog_resumes), ull(r.tripped_periods), ull(r.waiting_periods),
+        ull(r.longest_silence_periods), r.tripped_at_end ? "true" : "false",
+        time_or_null(r.first_command_t_s).c_str(), time_or_null(r.first_trip_t_s).c_str(),
+        time_or_null(r.last_trip_t_s).c_str(), time_or_null(r.last_resume_t_s).c_str());
     fields += format(
         ",\"command_age_periods\":{\"0\":%llu,\"1\":%llu,\"2\":%llu,\"3+\":%llu},"
-        "\"implausible_commands\":%llu,\"ai_clipped\":%llu,\"ao_clipped\":%llu",
-        ull(age[0]), ull(age[1]), ull(age[2]), ull(age[3]), ull(r.implausible_commands),
-        ull(r.ai_clipped), ull(r.ao_clipped));
+        "\"ai_clipped\":%llu,\"ao_clipped\":%llu",
+        ull(age[0]), ull(age[1]), ull(age[2]), ull(age[3]), ull(r.ai_clipped), ull(r.ao_clipped));
     const rt::ChannelSummary& rtt = r.round_trip;
     fields += format(
         ",\"round_trip_ns\":{\"count\":%llu,\"min\":%lld,\"mean\":%.1f,\"p99\":%lld,\"p99_9\":%lld,"
@@ -103,21 +128,23 @@ std::string plant_node_json(const RunConfig& config, const rt::PlantNodeReport& 
 
 std::string controller_node_json(const RunConfig& config, const rt::ControllerNodeReport& r,
                                  const std::string& message) {
-    const RunSummary s =
+    RunSummary s =
         base_summary(config, r.end, r.metrics, r.answered, r.wall_time_s, r.rt, r.timing, message);
-    std::string fields = format(
-        "\"role\":\"controller\",\"ended\":\"%s\",\"address\":\"%s\",\"sensor_port\":%d,"
-        "\"command_port\":%d,\"own_periods\":%llu,\"answered\":%llu,\"caught_up\":%llu,\"frames_"
+    if (r.end == rt::NodeEnd::peer_silent) s.status = "peer_lost";
+    std::string fields = format("\"role\":\"controller\",\"ended\":\"%s\",", rt::to_string(r.end));
+    fields += addresses_json(config, r.session);
+    fields += format(
+        "\"sensor_port\":%d,"
+        "\"command_port\":%d,\"own_periods\":%llu,\"resent\":%llu,\"answered\":%llu,\"caught_up\":%"
+        "llu,\"frames_"
         "skipped\":%llu,"
         "\"idle_periods\":%llu,\"first_sequence\":%lld,\"last_sequence\":%lld,\"phase_ns\":%lld,"
         "\"start_attempts\":%d,",
-        rt::to_string(r.end), config.daq.address.c_str(), config.daq.controller_port,
-        config.daq.plant_port, ull(r.periods), ull(r.answered), ull(r.caught_up),
-        ull(r.frames_skipped), ull(r.idle_periods), static_cast<long long>(r.first_sequence),
-        static_cast<long long>(r.last_sequence), static_cast<long long>(r.phase_ns),
-        r.start_attempts);
-    fields +=
-        link_json("sensor_link", r.sensor_link) + "," + link_json("command_link", r.command_link);
+        config.daq.controller_port, config.daq.plant_port, ull(r.periods), ull(r.resent),
+        ull(r.answered), ull(r.caught_up), ull(r.frames_skipped), ull(r.idle_periods),
+        static_cast<long long>(r.first_sequence), static_cast<long long>(r.last_sequence),
+        static_cast<long long>(r.phase_ns), r.start_attempts);
+    fields += received_json("sensor_link", r.link) + "," + sent_json("command_link", r.link);
     return with_fields(config, s, fields);
 }
 

@@ -75,7 +75,7 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
     const RunMetrics& m = s.metrics();
     const bool realtime = s.paced && s.engine.rt.realtime;
     JsonFields j;
-    j.text("status", status_name(s.outcome))
+    j.text("status", s.status ? s.status : status_name(s.outcome))
         .text("message", s.message)
         .text("controller", name_of(config.controller))
         .text("plant_model", name_of(config.plant_model))

@@ -26,6 +26,9 @@ const char* status_name(RunOutcome outcome);
 struct RunSummary {
     RunOutcome outcome = RunOutcome::Completed;
     std::string message;  // why the run stopped early, if it did
+    // The "status" word instead of the outcome's (the split HIL nodes' watchdog_tripped,
+    // peer_lost).
+    const char* status = nullptr;
     rt::EngineResult engine;
     bool paced = false;
     bool csv = false;            // a CSV was asked for

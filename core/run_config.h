@@ -40,10 +40,14 @@ struct DaqConfig {
     int ai_delay_periods = 0;
     int ao_delay_periods = 0;
     unsigned long long seed = 1;
-    std::string address = "127.0.0.1";  // udp: where both nodes bind and send
-    int plant_port = 47810;             // udp: the plant node listens here for u
-    int controller_port = 47811;        // udp: the controller node listens here for sensors
-    int watchdog_periods = 50;          // udp: periods without a command before u := 0
+    std::string bind_address = "127.0.0.1";  // udp: this node's address
+    std::string peer_address = "127.0.0.1";  // udp: the other node's, the only sender heard
+    std::string key_file;                    // udp: the nodes' shared key (link_key.h)
+    int plant_port = 47810;                  // udp: the plant node listens here for u
+    int controller_port = 47811;             // udp: the controller node listens here for sensors
+    int watchdog_periods = 50;               // udp: periods without a command before u := 0
+    int hold_periods = 3;                    // udp: ... before the held command decays to 0
+    double decay_s = 0.010;                  // udp: that decay's time constant
 };
 
 // MODEL.md section 6: what the world does to the rig. Off: no τ_ext, the parameter p_s.

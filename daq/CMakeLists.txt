@@ -1,11 +1,13 @@
 # hil_daq: DAQ channels, card profiles, the sensor/command wiring, the simulated DAQ backend and
-# the UDP link of the split HIL setup. C++ standard library and POSIX sockets only (no Qt).
+# the UDP link of the split HIL setup. C++ standard library, POSIX sockets and libsodium (the
+# link's HMAC) only (no Qt).
 add_library(hil_daq STATIC
   card_front_end.cpp
   card_profile.cpp
   channel.cpp
   channel_map.cpp
   gaussian_noise.cpp
+  link_key.cpp
   sensor_frame.cpp
   signal_path_factory.cpp
   sim_signal_path.cpp
@@ -21,3 +23,7 @@ target_include_directories(hil_daq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 if(TARGET hil::core)
   target_link_libraries(hil_daq PUBLIC hil::core)
 endif()
+# The split HIL link's authentication (crypto_auth) and session ids (randombytes).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+target_link_libraries(hil_daq PRIVATE PkgConfig::SODIUM)

@@ -16,10 +16,13 @@ namespace hil::rt {
 
 namespace {
 
-daq::UdpLinkConfig sensor_link_config(const std::string& address, std::uint16_t port,
-                                      std::size_t channels) {
-    daq::UdpLinkConfig c = node_link(address, port, 0, channels);
-    c.max_datagrams_per_poll = 1;  // step() polls frame by frame
+daq::UdpLinkConfig sensor_link(const ControllerNodeSetup& s, const daq::ChannelMap& map,
+                               std::size_t command_values) {
+    daq::UdpLinkConfig c = node_link(s.link, command_values, map.ai_count());
+    c.max_datagrams_per_poll = 1;           // step() polls frame by frame
+    c.sequence_window = s.silence_periods;  // a longer gap ends the run anyway
+    for (std::size_t i = 0; i < map.ai_count(); ++i)
+        c.receive_ranges.push_back(volt_range(map.ai(i)));
     return c;
 }
 
@@ -52,8 +55,7 @@ ControllerNode::ControllerNode(ControllerNodeSetup setup)
                std::move(setup.simulation.reference_table),
                setup.simulation.plant_parameters.i_max),
       map_(setup.cards, setup.wiring),
-      sensor_link_(sensor_link_config(setup.address, setup.sensor_port, map_.ai_count())),
-      command_link_(node_link(setup.address, 0, setup.command_port, kCommandValues)),
+      link_(sensor_link(setup, map_, kCommandValues)),
       metrics_(setup.simulation.period_s, setup.t_ss_s),
       period_s_(setup.simulation.period_s),
       periods_(setup.periods),
@@ -71,12 +73,14 @@ bool ControllerNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
             report_.end = NodeEnd::stopped;
             return false;
         }
-        if (!sensor_link_.wait_readable(kWaitSlice)) continue;
-        const std::int64_t arrival_ns = monotonic_now_ns();
-        if (sensor_link_.poll() > 0) arrivals.add(arrival_ns);
+        if (!link_.wait_readable(kWaitSlice)) continue;
+        const std::uint64_t received = link_.counters().received;
+        link_
+            .poll();  // every authentic frame times the plant, the held frame of t = 0 repeated too
+        if (link_.counters().received > received) arrivals.add(link_.last_arrival_ns());
     }
     answer_pending_ = true;  // the newest of those frames; the older ones go unanswered
-    report_.first_sequence = static_cast<std::int64_t>(sensor_link_.newest_sequence());
+    report_.first_sequence = static_cast<std::int64_t>(link_.newest_sequence());
     const PhasedStartResult started = start_in_phase(
         thread_, rt, [this](std::uint64_t) { return step(); }, arrivals.earliest_ns(),
         rt.period_ns * kPhasePercent / 100, rt.period_ns / 8);
@@ -87,8 +91,9 @@ bool ControllerNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
 }
 
 std::uint64_t ControllerNode::datagrams_read() const noexcept {
-    const daq::UdpLinkCounters c = sensor_link_.counters();
-    return c.received + c.malformed + c.receive_errors;
+    const daq::UdpLinkCounters c = link_.counters();
+    return c.received + c.malformed + c.bad_mac + c.wrong_session + c.unreachable +
+           c.receive_errors;
 }
 
 bool ControllerNode::answer(std::uint64_t sequence) noexcept {
@@ -96,14 +101,14 @@ bool ControllerNode::answer(std::uint64_t sequence) noexcept {
     heard_ = true;
     last_sequence_ = sequence;
     const double t = static_cast<double>(sequence) * period_s_;  // the plant's time of the sample
-    const Measurement seen = daq::decode_sensor_frame(map_, sensor_link_.newest());
+    const Measurement seen = daq::decode_sensor_frame(map_, link_.newest());
     const ControlOutput out = control_.compute(seen, t);
     if (!out.finite) {
         report_.end = NodeEnd::failed;
         return false;
     }
-    const double volts = daq::command_to_volts(map_, out.u_a);
-    command_link_.send(sequence, std::span<const double>(&volts, 1));
+    last_volts_ = daq::command_to_volts(map_, out.u_a);
+    link_.send(sequence, std::span<const double>(&last_volts_, 1));
     ++report_.answered;
     fill_sample(sample_, sequence, t, seen, out);
     metrics_.add(sample_);
@@ -121,17 +126,29 @@ bool ControllerNode::step() noexcept {
     std::uint64_t answered = 0;
     if (answer_pending_) {  // the frame start() waited for
         answer_pending_ = false;
-        if (!answer(sensor_link_.newest_sequence())) return false;
+        if (!answer(link_.newest_sequence())) return false;
         ++answered;
     }
+    std::uint64_t resent = 0;
     for (std::size_t i = 0; i < kMaxDatagramsPerPeriod; ++i) {
         const std::uint64_t read_before = datagrams_read();
-        if (sensor_link_.poll() > 0) {
-            if (!answer(sensor_link_.newest_sequence())) return false;
+        const std::uint64_t duplicated_before = link_.counters().duplicated;
+        if (link_.poll() > 0) {
+            if (!answer(link_.newest_sequence())) return false;
             ++answered;
+        } else if (heard_ && link_.counters().duplicated > duplicated_before) {
+            // The newest frame again: the plant still holds (its answer was lost or is on its
+            // way) or the network duplicated it. The same answer again (once a period), not a
+            // new computation.
+            if (resent++ == 0) link_.send(last_sequence_, std::span<const double>(&last_volts_, 1));
         } else if (datagrams_read() == read_before) {
             break;  // nothing more waiting
         }
+    }
+    if (resent > 0) ++report_.resent;
+    if (answered == 0 && resent > 0) {
+        silent_ = 0;  // the plant is there, holding
+        return true;
     }
     if (answered == 0) {
         if (!heard_) return true;  // waiting for the plant node
@@ -164,8 +181,8 @@ ControllerNodeReport ControllerNode::wait() {
     r.last_sequence = heard_ ? static_cast<std::int64_t>(last_sequence_) : -1;
     r.rt = status_;
     r.timing = thread_.summary();
-    r.sensor_link = sensor_link_.counters();
-    r.command_link = command_link_.counters();
+    r.link = link_.counters();
+    r.session = link_.session();
     return r;
 }
 

@@ -23,9 +23,9 @@ struct ControllerNodeSetup {
     SimulationSetup simulation;
     std::vector<daq::CardProfile> cards;  // the same card set as the plant node's (the wiring)
     daq::WiringParams wiring;
-    std::string address = "127.0.0.1";
-    std::uint16_t sensor_port = 47811;   // this node listens here for the sensors
-    std::uint16_t command_port = 47810;  // the plant node listens here for u
+    // own_port: this node listens here for the sensors (daq.controller_port); peer_port: the
+    // plant node listens there for u (daq.plant_port).
+    NodeAddress link{"127.0.0.1", 47811, "127.0.0.1", 47810, {}};
     std::uint64_t periods = 0;           // the plant's run length: stop after answering the
                                          // sensors of period periods − 1; 0 = until stopped
     std::uint64_t silence_periods = 50;  // plant silent this long (after it was heard): stop
@@ -42,6 +42,7 @@ struct ControllerNodeReport {
     std::uint64_t caught_up = 0;       // of those, computed in a period after the first frame of it
     std::uint64_t frames_skipped = 0;  // sequences never answered between the first and the last
     std::uint64_t idle_periods = 0;    // own periods without a new sensor frame (after the first)
+    std::uint64_t resent = 0;  // periods an answer was sent again for a repeated frame (held)
     std::int64_t first_sequence = -1;
     std::int64_t last_sequence = -1;
     double wall_time_s = 0.0;
@@ -51,8 +52,8 @@ struct ControllerNodeReport {
     int start_attempts = 0;  // thread starts it took to hit the phase
     RtStatus rt;
     TimingSummary timing;
-    daq::UdpLinkCounters sensor_link;   // what arrived
-    daq::UdpLinkCounters command_link;  // sent / send_failed
+    std::uint64_t session = 0;  // the plant's, taken from its first authentic frame
+    daq::UdpLinkCounters link;  // received ...: the sensors; sent: the commands
 };
 
 // The controller half of the split HIL (the paper's Figure 6), on its own PeriodicThread. Each
@@ -63,10 +64,13 @@ struct ControllerNodeReport {
 // controller's backward differences see one sample per T even when frames bunch up, and send u
 // in volts with the sequence it answers (the plant uses the newest; every sequence is sent, so
 // the plant's `lost` counts only what the network lost). No new frame: nothing is computed or
-// sent. The plant waits for the answer to each frame within its own period (PlantNode), so the
-// split runs the one-process loop's timing: u over [t_k, t_k + T) answers the frame of t_k.
-// step() allocates nothing, takes no lock, does no I/O but the non-blocking UDP calls, never
-// throws.
+// sent; the newest frame again (the plant holding its initial state, or a duplicate): its answer
+// is sent again, not recomputed. Only the plant's datagrams count (the link: connected,
+// authenticated, the session of the first authentic frame, sequence jumps within
+// silence_periods, volts inside the AI cards' ranges). The plant waits for the answer to each frame
+// within its own period (PlantNode), so the split runs the one-process loop's timing: u over [t_k,
+// t_k + T) answers the frame of t_k. step() allocates nothing, takes no lock, does no I/O but the
+// non-blocking UDP calls, never throws.
 class ControllerNode {
   public:
     // Throws std::invalid_argument for bad cards/wiring, std::system_error when a socket
@@ -105,8 +109,7 @@ class ControllerNode {
 
     ControlStage control_;
     daq::ChannelMap map_;
-    daq::UdpLink sensor_link_;   // receives the AI volts
-    daq::UdpLink command_link_;  // sends u in volts
+    daq::UdpLink link_;  // receives the AI volts, sends u in volts
     MetricsAccumulator metrics_;
     PeriodicThread thread_;
     double period_s_;
@@ -118,6 +121,7 @@ class ControllerNode {
     bool heard_ = false;
     std::uint64_t last_sequence_ = 0;
     bool answer_pending_ = false;
+    double last_volts_ = 0.0;  // the newest answer, sent again for a repeated frame
     RtStatus status_;
     Sample sample_;
     ControllerNodeReport report_;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "daq/channel.h"
 #include "daq/udp_link.h"
 
 namespace hil::rt {
@@ -35,17 +36,34 @@ inline const char* to_string(NodeEnd end) noexcept {
     return "unknown";
 }
 
-// One end of a node's link: bound to address:local_port (0 = any free port), sending to
-// address:remote_port (0 = receive only), channel_count values per datagram.
-inline daq::UdpLinkConfig node_link(const std::string& address, std::uint16_t local_port,
-                                    std::uint16_t remote_port, std::size_t channel_count) {
+// Where a node is and who its peer is, and what they share (from the config).
+struct NodeAddress {
+    std::string bind_address = "127.0.0.1";  // this node's socket
+    std::uint16_t own_port = 0;              // 0 = any free port
+    std::string peer_address = "127.0.0.1";  // the other node: the only sender heard
+    std::uint16_t peer_port = 0;
+    daq::LinkKey key{};  // daq.key_file's bytes
+};
+
+// A node's one socket: bound to bind_address:own_port, connected to peer_address:peer_port.
+inline daq::UdpLinkConfig node_link(const NodeAddress& a, std::size_t send_count,
+                                    std::size_t receive_count) {
     daq::UdpLinkConfig c;
-    c.local_address = address;
-    c.local_port = local_port;
-    c.remote_address = address;
-    c.remote_port = remote_port;
-    c.channel_count = channel_count;
+    c.local_address = a.bind_address;
+    c.local_port = a.own_port;
+    c.remote_address = a.peer_address;
+    c.remote_port = a.peer_port;
+    c.send_count = send_count;
+    c.receive_count = receive_count;
+    c.key = a.key;
     return c;
+}
+
+// A card channel's volt range as the plausible range of what arrives for it: volts outside
+// what the converter can produce are not the peer's.
+inline daq::ValueRange volt_range(const daq::AnalogChannel& channel) {
+    const double margin = 1e-9 * (channel.config().v_max - channel.config().v_min);
+    return {channel.config().v_min - margin, channel.config().v_max + margin};
 }
 
 }  // namespace hil::rt

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/format.h"
+#include "daq/link_key.h"
 #include "daq/sensor_frame.h"
 #include "rt_worker/monotonic_clock.h"
 
@@ -25,6 +26,14 @@ double seconds(std::int64_t period, double period_s) {
     return period < 0 ? -1.0 : static_cast<double>(period) * period_s;
 }
 
+daq::UdpLinkConfig command_link(const PlantNodeSetup& s, const daq::ChannelMap& channels,
+                                std::size_t command_values) {
+    daq::UdpLinkConfig c = node_link(s.link, channels.ai_count(), command_values);
+    c.session = s.session != 0 ? s.session : daq::random_session_id();
+    c.receive_ranges.assign(command_values, volt_range(channels.ao()));
+    return c;
+}
+
 }  // namespace
 
 PlantNode::PlantNode(PlantNodeSetup setup)
@@ -32,9 +41,9 @@ PlantNode::PlantNode(PlantNodeSetup setup)
              setup.simulation.integrator),
       reference_(reference_of(setup.simulation)),
       cards_(setup.cards, setup.card_options),
-      sensor_link_(node_link(setup.address, 0, setup.sensor_port, cards_.channels().ai_count())),
-      command_link_(node_link(setup.address, setup.command_port, 0, kCommandValues)),
-      watchdog_(setup.watchdog_periods),
+      link_(command_link(setup, cards_.channels(), kCommandValues)),
+      watchdog_(setup.watchdog_periods, setup.hold_periods,
+                std::exp(-setup.simulation.period_s / setup.decay_time_s)),
       metrics_(setup.simulation.period_s, setup.t_ss_s),
       ring_(setup.ring_capacity),
       period_s_(setup.simulation.period_s),
@@ -43,6 +52,8 @@ PlantNode::PlantNode(PlantNodeSetup setup)
       command_wait_ns_(static_cast<std::int64_t>(setup.command_wait_fraction * period_s_ * 1e9)),
       round_trip_(kRoundTripCapUs) {
     report_.watchdog_periods = watchdog_.timeout_periods();
+    report_.hold_periods = watchdog_.hold_periods();
+    report_.session = link_.session();
 }
 
 void PlantNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
@@ -56,14 +67,10 @@ void PlantNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
 }
 
 bool PlantNode::receive_command(std::uint64_t period) noexcept {
-    if (command_link_.poll() == 0) return false;
-    const std::uint64_t sequence = command_link_.newest_sequence();
-    if (sequence > period) {  // answers sensors not sent yet: not from our controller
-        ++report_.implausible_commands;
-        return false;
-    }
-    held_volts_ = command_link_.newest()[0];
-    newest_command_ = sequence;
+    link_.set_sequence_limit(period);  // an answer to a frame not sent yet is not our controller's
+    if (link_.poll() == 0) return false;
+    held_volts_ = link_.newest()[0];
+    newest_command_ = link_.newest_sequence();
     return true;
 }
 
@@ -72,7 +79,7 @@ bool PlantNode::wait_for_command(std::uint64_t period, std::int64_t tick_ns) noe
     bool arrived = false;
     for (std::int64_t now_ns = monotonic_now_ns(); now_ns < deadline_ns;
          now_ns = monotonic_now_ns()) {
-        if (!command_link_.wait_readable(std::chrono::nanoseconds(deadline_ns - now_ns))) continue;
+        if (!link_.wait_readable(std::chrono::nanoseconds(deadline_ns - now_ns))) continue;
         if (receive_command(period)) {
             arrived = true;
             if (newest_command_ == period) {
@@ -94,26 +101,40 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
     const std::uint64_t k = period_;
     const double t = static_cast<double>(k) * period_s_;
 
-    // Sense: the true outputs through the AI converters, out to the controller node.
+    // Sense: the true outputs through the AI converters, out to the controller node. Until the
+    // controller's first answer the plant holds its initial state: the frame of t = 0, sent
+    // again each period (digitized once, so noise and delays start with the run).
     const Measurement truth = plant_.measure();
-    const daq::SensorFrame frame = cards_.digitize_sensors(truth);
-    sensor_link_.send(k, frame.values());
-
-    // Command in: the answer to this very frame, as in the one-process loop. While commands
-    // flow, wait for it (up to command_wait after the tick); late or lost, the newest one
-    // received so far is held.
-    bool arrived = receive_command(k);
-    if (watchdog_.state() == CommandWatchdog::State::live && newest_command_ != k) {
-        arrived = wait_for_command(k, tick_ns) || arrived;
-    }
-    if (watchdog_.state() != CommandWatchdog::State::waiting || arrived) {
+    if (!started_) {
+        if (!held_frame_ready_) held_frame_ = cards_.digitize_sensors(truth);
+        held_frame_ready_ = true;
+        link_.send(0, held_frame_.values());
+        if (!receive_command(0) && !wait_for_command(0, tick_ns)) {
+            ++report_.held_periods;
+            return true;
+        }
+        started_ = true;  // this period is period 0, with the answer to the frame of t = 0
+        report_.started_after_s = static_cast<double>(monotonic_now_ns() - start_ns_) * 1e-9;
+        watchdog_.update(0, true);
+        ++report_.command_age_periods[0];
+    } else {
+        const daq::SensorFrame frame = cards_.digitize_sensors(truth);
+        link_.send(k, frame.values());
+        // Command in: the answer to this very frame, as in the one-process loop. While commands
+        // flow, wait for it (up to command_wait after the tick); late or lost, the newest one
+        // received so far is held (decaying after a short silence).
+        bool arrived = receive_command(k);
+        if (watchdog_.state() == CommandWatchdog::State::live && newest_command_ != k) {
+            arrived = wait_for_command(k, tick_ns) || arrived;
+        }
         const std::uint64_t age = k - newest_command_;
         ++report_.command_age_periods[age < 3 ? age : 3];
+        gain_ = watchdog_.update(k, arrived);
     }
-    const bool live = watchdog_.update(k, arrived);
     const double valve_volts = cards_.convert_command(held_volts_);  // every period: keeps delays
     const daq::AnalogChannel& ao = cards_.channels().ao();
-    const double u_a = live ? daq::command_from_volts(cards_.channels(), valve_volts) : 0.0;
+    const bool live = gain_ > 0.0;
+    const double u_a = live ? gain_ * daq::command_from_volts(cards_.channels(), valve_volts) : 0.0;
 
     // The row for t_k: the true state, θ_d(t_k), the u the valve gets over [t_k, t_k + T).
     const WaveSample wave = reference_->at(t);
@@ -154,8 +175,8 @@ PlantNodeReport PlantNode::wait() {
     r.periods = period_;
     r.rt = thread_.status();
     r.timing = thread_.summary();
-    r.sensor_link = sensor_link_.counters();
-    r.command_link = command_link_.counters();
+    r.link = link_.counters();
+    r.decayed_periods = watchdog_.decayed_periods();
     r.watchdog_trips = watchdog_.trips();
     r.watchdog_resumes = watchdog_.resumes();
     r.tripped_periods = watchdog_.tripped_periods();

@@ -10,6 +10,7 @@
 #include "core/metrics.h"
 #include "core/simulation.h"
 #include "daq/card_front_end.h"
+#include "daq/sensor_frame.h"
 #include "daq/udp_link.h"
 #include "rt_worker/command_watchdog.h"
 #include "rt_worker/latency_histogram.h"
@@ -26,11 +27,14 @@ struct PlantNodeSetup {
     SimulationSetup simulation;
     std::vector<daq::CardProfile> cards;  // the card set the sensors and the valve are wired to
     daq::SimOptions card_options;         // wiring scales, noise, delays, seed
-    std::string address = "127.0.0.1";    // bind and send
-    std::uint16_t command_port = 47810;   // this node listens here for u
-    std::uint16_t sensor_port = 47811;    // the controller node listens here for the sensors
+    // own_port: this node listens here for u (daq.plant_port); peer_port: the controller node
+    // listens there for the sensors (daq.controller_port).
+    NodeAddress link{"127.0.0.1", 47810, "127.0.0.1", 47811, {}};
+    std::uint64_t session = 0;            // 0 = a fresh random one (daq::random_session_id)
     std::uint64_t periods = 0;            // run length; 0 = until stopped
     std::uint64_t watchdog_periods = 50;  // periods without a new command before u := 0
+    std::uint64_t hold_periods = 3;       // periods without one before it decays to centre
+    double decay_time_s = 0.010;          // the decay's time constant
     // How long (in periods, from the tick) to wait for the answer to a frame; see PlantNode.
     double command_wait_fraction = 0.8;
     double t_ss_s = 2.0;  // start of the steady state for the metrics
@@ -47,9 +51,15 @@ struct PlantNodeReport {
     double wall_time_s = 0.0;
     RtStatus rt;
     TimingSummary timing;
-    daq::UdpLinkCounters sensor_link;   // sent / send_failed matter
-    daq::UdpLinkCounters command_link;  // what arrived
+    std::uint64_t session = 0;
+    daq::UdpLinkCounters link;  // sent: the sensors; received ...: the commands
+    // Periods the plant held its initial state, sending it, before the controller's first
+    // answer started its clock and reference (t = 0); -1 wall time: never started.
+    std::uint64_t held_periods = 0;
+    double started_after_s = -1.0;
     std::uint64_t watchdog_periods = 0;
+    std::uint64_t hold_periods = 0;
+    std::uint64_t decayed_periods = 0;  // periods the held command was decaying
     std::uint64_t watchdog_trips = 0;
     std::uint64_t watchdog_resumes = 0;
     std::uint64_t tripped_periods = 0;  // periods held at u = 0 by a trip
@@ -65,7 +75,6 @@ struct PlantNodeReport {
     // one-process loop's timing); [1], [2]: that many periods old (late or lost: the newest
     // one held); [3]: three or more.
     std::array<std::uint64_t, 4> command_age_periods{};
-    std::uint64_t implausible_commands = 0;  // answering sensors not sent yet: ignored
     // From the plant's tick to the arrival of the answer to that tick's frame, for the
     // answers that came in time: the split's round trip (UDP both ways and the controller).
     ChannelSummary round_trip;
@@ -87,8 +96,15 @@ struct PlantNodeReport {
 // that answer, up to command_wait_fraction·T after its tick: the simulated plant loses nothing
 // by waiting inside its period. An answer later than that (or lost) is a miss: the newest
 // command received is held, one period old or more (command_age_periods).
-// Until the first command arrives and while the watchdog is tripped, u = 0 at the valve
-// (bypassing the converter, whose 0 V is not a level), without waiting.
+// Start: until the controller's first answer arrives the plant holds its initial state and
+// sends it as the frame of t = 0 (sequence 0) every period, waiting for the answer as above;
+// the period the answer arrives in becomes period 0, so the clock, the reference and the CSV
+// start with the controller, whichever node was started first.
+// After watchdog hold_periods without a new command the held command decays to centre
+// (time constant decay_time_s); from the trip on u = 0 at the valve (bypassing the converter,
+// whose 0 V is not a level), without waiting, until commands arrive again.
+// Only the controller's datagrams count (the link: connected, authenticated, this run's
+// session, a sequence no newer than the frames sent, volts inside the AO card's range).
 // step() allocates nothing, takes no lock, does no I/O but the non-blocking UDP calls and the
 // bounded wait for the command, and never throws.
 class PlantNode {
@@ -104,6 +120,7 @@ class PlantNode {
     void start(const RtConfig& rt, const std::atomic<bool>* stop);
     const RtStatus& rt_status() const { return thread_.status(); }
     SampleRing& ring() { return ring_; }
+    std::uint64_t report_session() const { return report_.session; }  // this run's session id
     // Waits for the loop to end and reports.
     PlantNodeReport wait();
 
@@ -114,7 +131,7 @@ class PlantNode {
     std::uint64_t periods_done() const { return periods_done_.load(std::memory_order_relaxed); }
 
   private:
-    // One poll: takes the newest command if it is plausible (answers a frame already sent).
+    // One poll: takes the newest command (the link refuses any answer to a frame not sent yet).
     bool receive_command(std::uint64_t period) noexcept;
     // Waits on the socket (ppoll) until the command answering frame `period` is here or the
     // budget from the tick is spent. True if any new command arrived.
@@ -126,8 +143,7 @@ class PlantNode {
     PlantStage plant_;
     std::unique_ptr<Waveform> reference_;
     daq::CardFrontEnd cards_;
-    daq::UdpLink sensor_link_;   // sends the AI volts
-    daq::UdpLink command_link_;  // receives u in volts
+    daq::UdpLink link_;  // sends the AI volts, receives u in volts
     CommandWatchdog watchdog_;
     MetricsAccumulator metrics_;
     SampleRing ring_;
@@ -142,6 +158,10 @@ class PlantNode {
     std::uint64_t period_ = 0;
     std::atomic<std::uint64_t> periods_done_{0};
     double held_volts_ = 0.0;
+    double gain_ = 1.0;            // the watchdog's share of the held command
+    bool started_ = false;         // the controller's first answer has arrived
+    daq::SensorFrame held_frame_;  // the frame of t = 0, sent until then
+    bool held_frame_ready_ = false;
     Sample sample_;
     PlantNodeReport report_;
     std::int64_t start_ns_ = 0;

@@ -1,9 +1,12 @@
-// The split HIL's faults, each through the real binary: the controller node dies (the plant's
-// watchdog centres the valve and the joint holds), garbage reaches the plant's port (counted,
-// harmless), SIGTERM (both stop cleanly with a summary), and input the nodes refuse.
+// The split HIL's faults, each through the real binary: the controller node dies (the held
+// command decays, the plant's watchdog centres the valve, the joint holds, status
+// watchdog_tripped), the plant node dies (peer_lost), garbage reaches the plant's port (counted,
+// harmless), SIGTERM (both stop cleanly with a summary), and input the nodes refuse (a bad key
+// file above all).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <QtTest>
@@ -12,6 +15,7 @@
 #include <vector>
 
 #include "node_process.h"
+#include "spoofed_sender.h"
 
 namespace {
 
@@ -106,13 +110,17 @@ class TestNodeSplitFaults : public QObject {
         controller.kill();  // SIGKILL: no goodbye datagram, nothing
         controller.finish(5000);
         const CliResult r = plant.finish(20000);
-        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QVERIFY2(r.exit_code == 4, qPrintable(r.err));  // the link was lost and stayed lost
         const QJsonObject p = summary_of(r);
+        QCOMPARE(p["status"].toString(), QString("watchdog_tripped"));
+        QCOMPARE(p["ended"].toString(), QString("duration"));
         const QJsonObject w = p["watchdog"].toObject();
         QCOMPARE(w["trips"].toInteger(), 1);
         QCOMPARE(w["tripped_at_end"].toBool(), true);
         QCOMPARE(w["periods"].toInteger(), 50);
+        QCOMPARE(w["hold_periods"].toInteger(), 3);
         QVERIFY(r.err.contains("watchdog tripped"));
+        QVERIFY(r.err.contains("still tripped at the end"));
         const double trip_s = w["first_trip_t_s"].toDouble();
         QVERIFY2(trip_s > 1.5 && trip_s < 3.5, qPrintable(QString::number(trip_s)));
 
@@ -120,18 +128,27 @@ class TestNodeSplitFaults : public QObject {
         QCOMPARE(rows.size(), std::size_t{4500});
         std::size_t trip = 0;
         while (trip < rows.size() && std::abs(rows[trip].t_s - trip_s) > 1e-9) ++trip;
-        QVERIFY(trip < rows.size());
-        // Tripped within watchdog_periods: the last command was held at most 50 periods.
-        std::size_t held = 1;
-        while (held < trip && rows[trip - 1 - held].u_a == rows[trip - 1].u_a) ++held;
-        QVERIFY2(held <= 50, qPrintable(QString::number(held)));
-        QVERIFY(rows[trip - 1].u_a != 0.0);
+        QVERIFY(trip >= 50 && trip < rows.size());
+        // The silence: the last command held for hold_periods, then decaying towards centre
+        // (never growing, never changing sign) down to the trip, 50 periods after the last one.
+        const std::size_t last = trip - 50;  // the period the last command arrived in
+        QVERIFY(rows[last].u_a != 0.0);
+        for (std::size_t i = last; i < last + 3; ++i) QCOMPARE(rows[i].u_a, rows[last].u_a);
+        for (std::size_t i = last + 3; i < trip; ++i) {
+            QVERIFY2(std::abs(rows[i].u_a) < std::abs(rows[i - 1].u_a) &&
+                         rows[i].u_a * rows[last].u_a > 0,
+                     qPrintable(QString("t %1: u %2 after %3")
+                                    .arg(rows[i].t_s)
+                                    .arg(rows[i].u_a)
+                                    .arg(rows[i - 1].u_a)));
+        }
+        QVERIFY(std::abs(rows[trip - 1].u_a) < 0.02 * std::abs(rows[last].u_a));
         // From the trip on the valve gets u = 0 (spool centred) ...
         for (std::size_t i = trip; i < rows.size(); ++i) QCOMPARE(rows[i].u_a, 0.0);
-        // ... and the joint holds: the arm, moving when the valve closed, rings down on the oil's
-        // stiffness (about 12 Hz, a few degrees) near where it was instead of falling under
-        // gravity towards an end stop, then stands still.
-        const double at_trip = rows[trip].theta_deg;
+        // ... and the joint holds near where the commands stopped: it does not run on with the
+        // stale command (the 50 periods of it moved it 2-4 deg), rings down on the oil's
+        // stiffness (about 12 Hz) by less than a degree, and does not sag under gravity.
+        const double at_silence = rows[last].theta_deg, at_trip = rows[trip].theta_deg;
         double lo = at_trip, hi = at_trip, settled_lo = 1e9, settled_hi = -1e9;
         for (std::size_t i = trip; i < rows.size(); ++i) {
             lo = std::min(lo, rows[i].theta_deg);
@@ -142,10 +159,14 @@ class TestNodeSplitFaults : public QObject {
             }
         }
         qInfo(
-            "trip at %.3f s, theta %.3f deg; after: [%.3f, %.3f] deg, at the end %.3f deg, "
-            "still within %.5f deg over the last second",
-            trip_s, at_trip, lo, hi, rows.back().theta_deg, settled_hi - settled_lo);
-        QVERIFY2(hi - at_trip < 5.0 && at_trip - lo < 5.0,
+            "silence at %.3f s, theta %.3f deg; trip at %.3f s, theta %.3f deg (moved %.3f deg "
+            "in the silence); after: [%.3f, %.3f] deg, at the end %.3f deg, still within %.5f deg "
+            "over the last second",
+            rows[last].t_s, at_silence, trip_s, at_trip, at_trip - at_silence, lo, hi,
+            rows.back().theta_deg, settled_hi - settled_lo);
+        QVERIFY2(std::abs(at_trip - at_silence) < 1.5,
+                 qPrintable(QString("%1 -> %2").arg(at_silence).arg(at_trip)));
+        QVERIFY2(hi - at_trip < 1.2 && at_trip - lo < 1.2,
                  qPrintable(QString("%1 %2").arg(lo).arg(hi)));
         QCOMPARE(p["endstop_hits"].toInteger(), 0);
         QVERIFY(settled_hi >= settled_lo);
@@ -153,7 +174,24 @@ class TestNodeSplitFaults : public QObject {
                  qPrintable(QString::number(settled_hi - settled_lo)));
     }
 
-    void garbage_is_counted_as_malformed_and_harmless() {
+    void plant_lost_is_peer_lost_at_the_controller() {
+        const NodePorts ports;
+        NodeProcess controller, plant;
+        QVERIFY(controller.start(node_args("controller-node", ports)));
+        QThread::msleep(200);
+        QVERIFY(plant.start(node_args("plant-node", ports)));
+        QThread::msleep(1500);
+        plant.kill();
+        plant.finish(5000);
+        const CliResult c = controller.finish(10000);
+        QVERIFY2(c.exit_code == 4, qPrintable(c.err));
+        const QJsonObject s = summary_of(c);
+        QCOMPARE(s["status"].toString(), QString("peer_lost"));
+        QCOMPARE(s["ended"].toString(), QString("plant_silent"));
+        QVERIFY2(c.err.contains("the plant node went silent"), qPrintable(c.err));
+    }
+
+    void garbage_is_counted_and_harmless() {
         const NodePorts ports;
         NodeProcess controller, plant;
         const QStringList run{"--duration", "3", "--set", "simulation.t_ss_s=1.5"};  // both nodes
@@ -163,8 +201,15 @@ class TestNodeSplitFaults : public QObject {
         QThread::msleep(800);
         const auto kinds = garbage();
         constexpr int kRounds = 40;
+        const SpoofedSender spoofed;  // root: also as if from the controller's own port
         for (int round = 0; round < kRounds; ++round) {
-            for (const auto& bytes : kinds) send_raw(ports.plant, bytes);
+            for (const auto& bytes : kinds) {
+                send_raw(ports.plant, bytes);
+                if (spoofed.ok()) {
+                    spoofed.send(static_cast<std::uint16_t>(ports.controller),
+                                 static_cast<std::uint16_t>(ports.plant), bytes);
+                }
+            }
             QThread::msleep(10);
         }
         const CliResult r = plant.finish(20000);
@@ -173,9 +218,14 @@ class TestNodeSplitFaults : public QObject {
         QVERIFY2(c.exit_code == 0, qPrintable(c.err));
         const QJsonObject p = summary_of(r);
         const QJsonObject commands = p["command_link"].toObject();
-        QCOMPARE(commands["malformed"].toInteger(), qint64(kRounds * kinds.size()));
+        // From another port the kernel keeps them from the node's socket (counted as foreign);
+        // from the controller's own port each fails the framing checks (old version 1 too).
+        QCOMPARE(commands["foreign"].toInteger(), qint64(kRounds * kinds.size()));
+        QCOMPARE(commands["malformed"].toInteger(),
+                 spoofed.ok() ? qint64(kRounds * kinds.size()) : 0);
         QCOMPARE(commands["late"].toInteger(), 0);
-        QCOMPARE(p["implausible_commands"].toInteger(), 0);
+        QCOMPARE(commands["out_of_window"].toInteger(), 0);
+        QCOMPARE(commands["implausible"].toInteger(), 0);
         QVERIFY2(
             p["watchdog"].toObject()["trips"].toInteger() == 0,
             qPrintable(QString("a trip: wake-up latency max plant %1 us, controller %2 us")
@@ -229,6 +279,80 @@ class TestNodeSplitFaults : public QObject {
             {"plant-node", ":/presets/paper_backstepping_2_usb_daq.json", "--csv", csv});
         QCOMPARE(r.exit_code, 2);
         QVERIFY(!QFile::exists(csv));
+    }
+
+    void a_bad_key_file_is_refused_naming_it() {
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("never.csv");
+        auto write = [&](const QString& name, const QByteArray& bytes, int mode) {
+            const QString path = dir.filePath(name);
+            QFile f(path);
+            f.open(QIODevice::WriteOnly);
+            f.write(bytes);
+            f.close();
+            ::chmod(path.toLocal8Bit().constData(), static_cast<mode_t>(mode));
+            return path;
+        };
+        const QByteArray good(32, 'k');
+        struct Case {
+            QString file;
+            const char* says;
+        };
+        const std::vector<Case> cases = {
+            {dir.filePath("missing.key"), "cannot open"},
+            {write("group.key", good, 0640), "mode 0640"},
+            {write("world.key", good, 0604), "mode 0604"},
+            {write("short.key", QByteArray(31, 'k'), 0600), "31 bytes"},
+            {write("long.key", QByteArray(33, 'k'), 0600), "33 bytes"},
+            {write("zero.key", QByteArray(32, '\0'), 0600), "all zero"},
+            {dir.path(), "not a regular file"},
+        };
+        for (const Case& c : cases) {
+            for (const char* command : {"plant-node", "controller-node"}) {
+                QStringList args{command, ":/presets/paper_backstepping_2_udp.json", "--set",
+                                 "daq.key_file=" + c.file};
+                if (QString(command) == "plant-node") args << "--csv" << csv;
+                const CliResult r = run_hilbench(args);
+                QCOMPARE(r.exit_code, 2);
+                QVERIFY2(
+                    r.err.contains("daq.key_file \"" + c.file + "\"") && r.err.contains(c.says),
+                    qPrintable(r.err));
+                QVERIFY(r.out.isEmpty());
+            }
+        }
+        QVERIFY(!QFile::exists(csv));
+        // The preset names no key: the nodes say how to make one.
+        const CliResult r = run_hilbench({"plant-node", ":/presets/paper_backstepping_2_udp.json"});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains("daq.key_file") && r.err.contains("head -c 32 /dev/urandom"),
+                 qPrintable(r.err));
+        // 64 hex digits and a newline are a key as well.
+        const QString hex = write("hex.key", QByteArray(32, '\x3c').toHex() + "\n", 0600);
+        const CliResult h =
+            run_hilbench({"plant-node", ":/presets/paper_backstepping_2_udp.json", "--set",
+                          "daq.key_file=" + hex, "--set", "daq.bind_address=1.2.3"});
+        QCOMPARE(h.exit_code, 2);
+        QVERIFY2(!h.err.contains("key_file") && h.err.contains("daq.bind_address"),
+                 qPrintable(h.err));
+    }
+
+    void addresses_are_checked() {
+        const QString preset = ":/presets/paper_backstepping_2_udp.json";
+        CliResult r =
+            run_hilbench({"controller-node", preset, "--set", "daq.peer_address=localhost", "--set",
+                          "daq.key_file=" + test_key_file()});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains("daq.peer_address") && r.err.contains("\"localhost\""),
+                 qPrintable(r.err));
+        // daq.address is a shorthand for both; with bind_address besides it is one too many.
+        r = run_hilbench({"controller-node", preset, "--set", "daq.address=127.0.0.1", "--set",
+                          "daq.key_file=" + test_key_file()});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains("daq.address"), qPrintable(r.err));
+        r = run_hilbench({"controller-node", preset, "--set", "daq.hold_periods=60"});
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains("daq.hold_periods") && r.err.contains("daq.watchdog_periods"),
+                 qPrintable(r.err));
     }
 
     void bad_arguments_are_refused() {

@@ -84,7 +84,9 @@ class TestNodeSplitRun : public QObject {
         // The datagrams: every sensor frame reached the controller, every command the plant.
         const QJsonObject sensors = r.c["sensor_link"].toObject();
         const QJsonObject commands = r.p["command_link"].toObject();
-        QCOMPARE(r.p["sensor_link"].toObject()["sent"].toInteger(), 5000);
+        // Every period's frame, and the frame of t = 0 while the plant held its initial state.
+        QCOMPARE(r.p["sensor_link"].toObject()["sent"].toInteger(),
+                 5000 + r.p["held_periods"].toInteger());
         QCOMPARE(r.p["sensor_link"].toObject()["send_failed"].toInteger(), 0);
         QVERIFY2(sensors["lost"].toInteger() <= 5,
                  qPrintable(QString::number(sensors["lost"].toInteger())));

@@ -77,6 +77,21 @@ class TestNodeUnits : public QObject {
         QCOMPARE(w.trips(), std::uint64_t{1});
     }
 
+    void watchdog_decays_a_stale_command_after_its_hold_periods() {
+        CommandWatchdog w(10, 3, 0.5);
+        QCOMPARE(w.update(0, true), 1.0);
+        QCOMPARE(w.update(1, false), 1.0);  // a late or lost answer: held as it is
+        QCOMPARE(w.update(2, false), 1.0);
+        QCOMPARE(w.update(3, false), 0.5);  // hold_periods of silence: decaying to centre
+        QCOMPARE(w.update(4, false), 0.25);
+        QCOMPARE(w.decayed_periods(), std::uint64_t{2});
+        QCOMPARE(w.update(5, true), 1.0);  // a new command: whole again
+        for (std::uint64_t k = 6; k < 15; ++k) QVERIFY(w.update(k, false) > 0.0);
+        QCOMPARE(w.update(15, false), 0.0);  // the trip: centred exactly
+        QVERIFY(w.state() == CommandWatchdog::State::tripped);
+        QCOMPARE(w.update(16, false), 0.0);
+    }
+
     void phase_arithmetic_wraps_around_the_period() {
         using namespace hil::rt;
         QCOMPARE(phase_in_period(1'250, 1'000, 1'000), std::int64_t{250});
@@ -144,8 +159,9 @@ class TestNodeUnits : public QObject {
         ps.simulation = hil::make_setup(config);
         ps.cards = hil::daq::parse_card_set(config.daq.profile);
         ps.card_options = hil::app::card_options(config);
-        ps.command_port = static_cast<std::uint16_t>(ports.plant);
-        ps.sensor_port = static_cast<std::uint16_t>(ports.controller);
+        ps.link.own_port = static_cast<std::uint16_t>(ports.plant);
+        ps.link.peer_port = static_cast<std::uint16_t>(ports.controller);
+        ps.link.key.fill(0x42);
         ps.record = true;
         ps.ring_capacity = 4096;
         ps.t_ss_s = 0.5;
@@ -154,32 +170,44 @@ class TestNodeUnits : public QObject {
         cs.simulation = hil::make_setup(config);
         cs.cards = ps.cards;
         cs.wiring = ps.card_options.wiring;
-        cs.sensor_port = static_cast<std::uint16_t>(ports.controller);
-        cs.command_port = static_cast<std::uint16_t>(ports.plant);
+        cs.link.own_port = static_cast<std::uint16_t>(ports.controller);
+        cs.link.peer_port = static_cast<std::uint16_t>(ports.plant);
+        cs.link.key.fill(0x42);
         hil::rt::PlantNode plant(std::move(ps));
         hil::rt::ControllerNode controller(std::move(cs));
+        // The plant holds its initial state until the controller's first answer: one step.
+        QVERIFY(plant.step());
+        QCOMPARE(plant.periods_done(), std::uint64_t{0});
         for (int k = 0; k < 50; ++k) {  // warm up: first calls, page faults, socket buffers
-            QVERIFY(plant.step());
             QVERIFY(controller.step());
+            QVERIFY(plant.step());
         }
         std::uint64_t allocations = 0;
         {
             hil::test::AllocationCounter counter;
             for (int k = 0; k < 1000; ++k) {
-                plant.step();
                 controller.step();
+                plant.step();
             }
             allocations = counter.count();
         }
         QCOMPARE(allocations, std::uint64_t{0});
         const hil::rt::PlantNodeReport p = plant.wait();
         const hil::rt::ControllerNodeReport c = controller.wait();
+        QCOMPARE(p.held_periods, std::uint64_t{1});
         QCOMPARE(p.periods, std::uint64_t{1050});
-        QCOMPARE(c.answered, std::uint64_t{1050});
-        QCOMPARE(p.command_link.accepted, std::uint64_t{1049});  // each answer, one period later
-        QCOMPARE(p.command_age_periods[1], std::uint64_t{1049});
+        // Frame 0 (sent twice: answered, then answered again), then frames 1..1048, each
+        // answered after the plant step that sent it (the last one's answer is never asked for).
+        QCOMPARE(c.answered, std::uint64_t{1049});
+        QCOMPARE(c.resent, std::uint64_t{1});
+        QCOMPARE(p.link.accepted, std::uint64_t{1049});
+        QCOMPARE(p.command_age_periods[0], std::uint64_t{1});     // the start: frame 0's answer
+        QCOMPARE(p.command_age_periods[1], std::uint64_t{1049});  // each answer, a period later
         QCOMPARE(p.watchdog_trips, std::uint64_t{0});
-        QCOMPARE(p.sensor_link.lost + c.sensor_link.lost + p.command_link.lost, std::uint64_t{0});
+        QCOMPARE(p.decayed_periods, std::uint64_t{0});
+        QCOMPARE(p.link.lost + c.link.lost, std::uint64_t{0});
+        QCOMPARE(p.session, c.session);
+        QVERIFY(p.session != 0);
         // One period of delay and no disturbance: tracks as the sim backend with ao delay 1.
         QVERIFY2(p.metrics.ss_max_error_deg < 0.05,
                  qPrintable(QString::number(p.metrics.ss_max_error_deg)));
