@@ -109,10 +109,16 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
         if (!held_frame_ready_) held_frame_ = cards_.digitize_sensors(truth);
         held_frame_ready_ = true;
         link_.send(0, held_frame_.values());
-        if (!receive_command(0) && !wait_for_command(0, tick_ns)) {
+        // An answer found at once answers an earlier resend: its round trip is timed from the
+        // last resend's tick (an upper bound), so every on-time command has one.
+        const bool answered_before = receive_command(0);
+        if (!answered_before && !wait_for_command(0, tick_ns)) {
             ++report_.held_periods;
+            held_tick_ns_ = tick_ns;
             return true;
         }
+        if (answered_before)
+            round_trip_.record(monotonic_now_ns() - (held_tick_ns_ != 0 ? held_tick_ns_ : tick_ns));
         started_ = true;  // this period is period 0, with the answer to the frame of t = 0
         report_.started_after_s = static_cast<double>(monotonic_now_ns() - start_ns_) * 1e-9;
         watchdog_.update(0, true);
@@ -124,6 +130,9 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
         // flow, wait for it (up to command_wait after the tick); late or lost, the newest one
         // received so far is held (decaying after a short silence).
         bool arrived = receive_command(k);
+        if (arrived && newest_command_ == k) {  // already there (this thread was preempted)
+            round_trip_.record(monotonic_now_ns() - tick_ns);
+        }
         if (watchdog_.state() == CommandWatchdog::State::live && newest_command_ != k) {
             arrived = wait_for_command(k, tick_ns) || arrived;
         }

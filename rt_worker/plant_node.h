@@ -158,9 +158,10 @@ class PlantNode {
     std::uint64_t period_ = 0;
     std::atomic<std::uint64_t> periods_done_{0};
     double held_volts_ = 0.0;
-    double gain_ = 1.0;            // the watchdog's share of the held command
-    bool started_ = false;         // the controller's first answer has arrived
-    daq::SensorFrame held_frame_;  // the frame of t = 0, sent until then
+    double gain_ = 1.0;              // the watchdog's share of the held command
+    bool started_ = false;           // the controller's first answer has arrived
+    std::int64_t held_tick_ns_ = 0;  // the tick of the last resend of frame 0 (0: none yet)
+    daq::SensorFrame held_frame_;    // the frame of t = 0, sent until then
     bool held_frame_ready_ = false;
     Sample sample_;
     PlantNodeReport report_;
