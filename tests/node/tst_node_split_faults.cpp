@@ -110,7 +110,7 @@ class TestNodeSplitFaults : public QObject {
         controller.kill();  // SIGKILL: no goodbye datagram, nothing
         controller.finish(5000);
         const CliResult r = plant.finish(20000);
-        QVERIFY2(r.exit_code == 4, qPrintable(r.err));  // the link was lost and stayed lost
+        QVERIFY2(r.exit_code == 5, qPrintable(r.err));  // the link was lost and stayed lost
         const QJsonObject p = summary_of(r);
         QCOMPARE(p["status"].toString(), QString("watchdog_tripped"));
         QCOMPARE(p["ended"].toString(), QString("duration"));
@@ -202,7 +202,7 @@ class TestNodeSplitFaults : public QObject {
         plant.kill();
         plant.finish(5000);
         const CliResult c = controller.finish(10000);
-        QVERIFY2(c.exit_code == 4, qPrintable(c.err));
+        QVERIFY2(c.exit_code == 5, qPrintable(c.err));
         const QJsonObject s = summary_of(c);
         QCOMPARE(s["status"].toString(), QString("peer_lost"));
         QCOMPARE(s["ended"].toString(), QString("plant_silent"));
