@@ -4,16 +4,14 @@
 #include <QtTest>
 
 #include "cli_runner.h"
+#include "test_files.h"
 
 class TestCliErrors : public QObject {
     Q_OBJECT
     QTemporaryDir dir_;
 
     QString write(const QString& name, const QByteArray& text) {
-        QFile file(dir_.filePath(name));
-        file.open(QIODevice::WriteOnly);
-        file.write(text);
-        return file.fileName();
+        return write_file(dir_.filePath(name), text);
     }
 
     // Runs with --csv and checks status 2, every expected fragment on stderr, and no CSV.

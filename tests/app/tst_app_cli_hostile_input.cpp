@@ -11,16 +11,14 @@
 
 #include "cli_runner.h"
 #include "rt_worker/usable_cpus.h"
+#include "test_files.h"
 
 class TestCliHostileInput : public QObject {
     Q_OBJECT
     QTemporaryDir dir_;
 
     QString write(const QString& name, const QByteArray& text) {
-        QFile file(dir_.filePath(name));
-        file.open(QIODevice::WriteOnly);
-        file.write(text);
-        return file.fileName();
+        return write_file(dir_.filePath(name), text);
     }
     QString fifo(const QString& name) {
         const QString path = dir_.filePath(name);
