@@ -4,8 +4,8 @@
 #include <functional>
 #include <string>
 
+#include "app/run_config.h"
 #include "core/metrics.h"
-#include "core/run_config.h"
 #include "rt_worker/run_engine.h"
 #include "run_summary.h"
 

@@ -5,7 +5,7 @@
 #include <QStringList>
 #include <optional>
 
-#include "core/run_config.h"
+#include "app/run_config.h"
 
 namespace hil::app {
 

@@ -3,7 +3,7 @@
 #include <QJsonObject>
 #include <QString>
 
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "json_reader.h"
 
 namespace hil::app {

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "core/signal_path.h"
 #include "daq/card_front_end.h"
 

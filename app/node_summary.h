@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "rt_worker/controller_node.h"
 #include "rt_worker/plant_node.h"
 #include "rt_worker/recorder.h"

@@ -1,8 +1,8 @@
 #pragma once
 
+#include "app/run_config.h"
 #include "core/faults.h"
 #include "core/metrics.h"
-#include "core/run_config.h"
 #include "core/safety_monitor.h"
 #include "json_fields.h"
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "app/run_config.h"
 #include "core/metrics.h"
-#include "core/run_config.h"
 #include "json_fields.h"
 #include "rt_worker/run_engine.h"
 

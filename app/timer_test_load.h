@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
+#include "app/run_config.h"
 #include "core/metrics.h"
-#include "core/run_config.h"
 #include "core/simulation.h"
 #include "rt_worker/recorder.h"
 #include "rt_worker/sample_ring.h"

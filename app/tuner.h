@@ -8,9 +8,9 @@
 #include <optional>
 #include <vector>
 
+#include "app/run_config.h"
 #include "core/controllers/controller_info.h"
 #include "core/metrics.h"
-#include "core/run_config.h"
 #include "sweep_spec.h"
 
 namespace hil::app {

@@ -5,7 +5,7 @@
 
 namespace hil {
 
-PlantParameters controller_model(const RunConfig& config) {
+PlantParameters controller_model(const SimConfig& config) {
     PlantParameters model = config.plant;
     for (const auto& [key, value] : config.controller_model_overrides) {
         if (const ParameterInfo* info = find_parameter(key)) model.*info->member = value;
@@ -13,18 +13,18 @@ PlantParameters controller_model(const RunConfig& config) {
     return model;
 }
 
-bool uses_real_rig(const RunConfig& c) {
+bool uses_real_rig(const SimConfig& c) {
     return c.disturbance.torque_on || c.disturbance.supply_on || c.faults.count > 0 ||
            c.safety.enabled;
 }
 
-bool has_sensor_fault(const RunConfig& c) {
+bool has_sensor_fault(const SimConfig& c) {
     for (std::size_t i = 0; i < c.faults.count; ++i)
         if (is_sensor(c.faults.items[i].target)) return true;
     return false;
 }
 
-unsigned long long period_count(const RunConfig& config) {
+unsigned long long period_count(const SimConfig& config) {
     return static_cast<unsigned long long>(
         std::llround(config.duration_s / config.control_period_s));
 }
@@ -42,7 +42,7 @@ std::unique_ptr<Waveform> make_waveform(const WaveConfig& w) {
     return table;
 }
 
-std::unique_ptr<Controller> make_controller(const RunConfig& config) {
+std::unique_ptr<Controller> make_controller(const SimConfig& config) {
     const ControllerInfo& info = controller_info(config.controller);
     ControllerSetup setup;
     setup.gains = config.gains.get(config.controller);
@@ -52,7 +52,7 @@ std::unique_ptr<Controller> make_controller(const RunConfig& config) {
     return info.make(std::move(setup));
 }
 
-SimulationSetup make_setup(const RunConfig& config) {
+SimulationSetup make_setup(const SimConfig& config) {
     SimulationSetup setup;
     setup.plant_kind = config.plant_model;
     setup.plant_parameters = config.plant;
@@ -72,7 +72,7 @@ SimulationSetup make_setup(const RunConfig& config) {
     return setup;
 }
 
-LiveSettings live_settings(const RunConfig& config) {
+LiveSettings live_settings(const SimConfig& config) {
     return {{config.gains.get(config.controller), controller_model(config)},
             config.reference.shape,
             config.plant};

@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/run_config.h"
+#include "app/run_config.h"
 
 class QComboBox;
 class QFormLayout;

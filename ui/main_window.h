@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "ui/run_controller.h"
 
 class QAction;

@@ -2,7 +2,7 @@
 
 #include <QWidget>
 
-#include "core/run_config.h"
+#include "app/run_config.h"
 
 class QCheckBox;
 class QLabel;

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "app/batch_run.h"
-#include "core/run_config.h"
+#include "app/run_config.h"
 
 namespace hil::ui {
 

@@ -2,7 +2,7 @@
 
 #include <QWidget>
 
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "ui/run_controller.h"
 #include "ui/run_session.h"
 

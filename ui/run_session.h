@@ -10,7 +10,7 @@
 
 #include "app/batch_run.h"
 #include "app/csv_writer.h"
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "rt_worker/run_engine.h"
 
 namespace hil::ui {

@@ -4,7 +4,7 @@
 #include <QWidget>
 
 #include "app/batch_run.h"
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "ui/run_session.h"
 
 class QLabel;

@@ -6,8 +6,8 @@
 #include <optional>
 #include <thread>
 
+#include "app/run_config.h"
 #include "app/tuner.h"
-#include "core/run_config.h"
 
 class QComboBox;
 class QLabel;

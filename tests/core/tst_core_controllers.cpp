@@ -15,7 +15,7 @@ using namespace hil;
 
 namespace {
 
-RunMetrics run(RunConfig config) {
+RunMetrics run(SimConfig config) {
     Simulation simulation(make_setup(config));
     MetricsAccumulator metrics(config.control_period_s, config.t_ss_s);
     Sample sample;
@@ -85,11 +85,11 @@ class TestControllers : public QObject {
     }
 
     void paper_table6_holds_0_2_deg_and_ordering() {
-        RunConfig pid;
+        SimConfig pid;
         pid.controller = ControllerKind::Pid;
-        RunConfig table5;
+        SimConfig table5;
         table5.gains.set(ControllerKind::Backstepping, kTable5Gains);
-        RunConfig table6;
+        SimConfig table6;
         const RunMetrics m_pid = run(pid), m5 = run(table5), m6 = run(table6);
         QCOMPARE(m6.samples, 5000ull);
         QVERIFY2(m6.ss_max_error_deg <= 0.2, qPrintable(QString::number(m6.ss_max_error_deg)));
@@ -102,7 +102,7 @@ class TestControllers : public QObject {
     }
 
     void live_change_takes_effect_at_the_next_period_whole() {
-        RunConfig config;
+        SimConfig config;
         Simulation steady(make_setup(config)), changed(make_setup(config));
         Sample a, b;
         for (int k = 0; k < 1000; ++k) {
@@ -136,8 +136,8 @@ class TestControllers : public QObject {
     }
 
     void controller_model_mismatch_changes_the_result() {
-        RunConfig exact;
-        RunConfig mismatched;
+        SimConfig exact;
+        SimConfig mismatched;
         mismatched.controller_model_overrides = {{"m", 8.0}, {"beta_e", 5e8}};
         QVERIFY(controller_model(mismatched).m == 8.0);
         QVERIFY(mismatched.plant.m == 6.4);  // the plant is untouched

@@ -23,7 +23,7 @@ struct Run {
     FaultReport faults;
 };
 
-Run run(const RunConfig& config) {
+Run run(const SimConfig& config) {
     Simulation simulation(make_setup(config));
     Run out;
     Sample sample;
@@ -37,8 +37,8 @@ Run run(const RunConfig& config) {
     return out;
 }
 
-RunConfig open_loop_at_rest(double duration_s) {
-    RunConfig c;
+SimConfig open_loop_at_rest(double duration_s) {
+    SimConfig c;
     c.controller = ControllerKind::OpenLoop;
     c.stimulus.shape.amplitude = 0.0;  // u = 0: the spool stays centred, both chambers closed
     c.duration_s = duration_s;
@@ -72,7 +72,7 @@ class TestFaults : public QObject {
     // Open loop, valve centred: the arm rests at θ = 0 until τ_ext steps; then it settles where
     // the trapped oil's pressures, gravity and τ_ext balance (friction vanishes at rest).
     void torque_step_moves_the_equilibrium_as_statics_predicts() {
-        RunConfig c = open_loop_at_rest(8.0);
+        SimConfig c = open_loop_at_rest(8.0);
         const double tau = 50.0;
         c.disturbance.torque_on = true;
         c.disturbance.torque.shape = {WaveKind::Step};
@@ -102,8 +102,8 @@ class TestFaults : public QObject {
     // The controller tracks what it measures: an offset b on θ moves the joint by −b, so the
     // true error sits at ≈ −b while the measured one stays at the ideal run's figure.
     void theta_offset_shows_in_the_true_error_only() {
-        RunConfig ideal;  // Table 6, the paper's sine
-        RunConfig faulty = ideal;
+        SimConfig ideal;  // Table 6, the paper's sine
+        SimConfig faulty = ideal;
         const double b = 0.5 * kDeg;
         faulty.faults.add(fault(0.0, FaultTarget::Theta, FaultKind::Offset, b));
         const Run a = run(ideal), f = run(faulty);
@@ -123,7 +123,7 @@ class TestFaults : public QObject {
     }
 
     void stuck_spool_freezes_x_v() {
-        RunConfig c;
+        SimConfig c;
         c.faults.add(fault(3.0, FaultTarget::Valve, FaultKind::StuckSpool));
         const Run r = run(c);
         QVERIFY(r.rows[2999].x_v_dot_m_s != 0.0);
@@ -138,10 +138,10 @@ class TestFaults : public QObject {
     }
 
     void blockage_scales_the_flow_and_clears() {
-        RunConfig c = open_loop_at_rest(2.0);
+        SimConfig c = open_loop_at_rest(2.0);
         c.stimulus.shape.offset = 1e-5;  // a constant opening: the joint moves at a flow rate
         c.stimulus.shape.kind = WaveKind::Sine;
-        RunConfig blocked = c;
+        SimConfig blocked = c;
         FaultSpec f = fault(0.0, FaultTarget::Valve, FaultKind::Blockage, 0.5);
         f.until_s = 1.0;
         blocked.faults.add(f);
@@ -155,7 +155,7 @@ class TestFaults : public QObject {
     }
 
     void supply_loss_ramps_p_s_to_p_t() {
-        RunConfig c;
+        SimConfig c;
         c.faults.add(fault(3.0, FaultTarget::Supply, FaultKind::Loss, 0.5));
         const Run r = run(c);
         const double p_s = c.plant.p_s;
@@ -168,13 +168,13 @@ class TestFaults : public QObject {
     }
 
     void supply_waveform_feeds_the_orifices() {
-        RunConfig c;
+        SimConfig c;
         c.disturbance.supply_on = true;
         c.disturbance.supply.shape = {WaveKind::Step};
         c.disturbance.supply.shape.initial = c.plant.p_s;
         c.disturbance.supply.shape.amplitude = -10e6;
         c.disturbance.supply.shape.step_time_s = 1.0;
-        const Run r = run(c), ideal = run(RunConfig{});
+        const Run r = run(c), ideal = run(SimConfig{});
         QCOMPARE(r.rows[999].p_s_plant_pa, 21e6);
         QCOMPARE(r.rows[1000].p_s_plant_pa, 11e6);
         QCOMPARE(r.rows[1000].theta_rad, ideal.rows[1000].theta_rad);  // same until it acts
@@ -213,7 +213,7 @@ class TestFaults : public QObject {
              [](SafetyLimits& s) { s.pressure_max_pa = 25e6; }},
         };
         for (const Case& test : cases) {
-            RunConfig c;
+            SimConfig c;
             c.duration_s = 1.5;
             c.faults.add(test.fault);
             c.safety.enabled = true;
@@ -228,9 +228,9 @@ class TestFaults : public QObject {
     }
 
     void report_changes_nothing_centre_valve_holds_stop_ends() {
-        RunConfig base;
+        SimConfig base;
         base.faults.add(fault(2.0, FaultTarget::Theta, FaultKind::Offset, 2 * kDeg));
-        RunConfig watched = base;
+        SimConfig watched = base;
         watched.safety.enabled = true;
         watched.safety.max_error_rad = 1 * kDeg;
         const Run plain = run(base), reported = run(watched);
@@ -262,7 +262,7 @@ class TestFaults : public QObject {
     }
 
     void noise_repeats_with_its_seed() {
-        RunConfig c;
+        SimConfig c;
         c.duration_s = 0.5;
         c.faults.add(fault(0.1, FaultTarget::Theta, FaultKind::Noise, 0.01 * kDeg));
         const Run a = run(c), b = run(c);
@@ -278,9 +278,8 @@ class TestFaults : public QObject {
     }
 
     void stuck_and_dropout_sensors_and_rebuilt_p_L() {
-        RunConfig c;
+        SimConfig c;
         c.duration_s = 1.0;
-        c.daq = {};
         c.faults.add(fault(0.25, FaultTarget::ThetaDot, FaultKind::Stuck));
         c.faults.add(fault(0.5, FaultTarget::P1, FaultKind::Dropout));
         Simulation simulation(make_setup(c));

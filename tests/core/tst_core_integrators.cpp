@@ -14,7 +14,7 @@ namespace {
 // with u = 0.1 mA · sin(2π t) (the open_loop_sine preset).
 std::vector<double> theta_trace(IntegratorSettings integrator, PlantKind kind, double seconds,
                                 ControllerKind controller = ControllerKind::Backstepping) {
-    RunConfig config;
+    SimConfig config;
     config.plant_model = kind;
     config.controller = controller;
     config.stimulus.shape.amplitude = 1e-4;

@@ -154,7 +154,7 @@ class TestReferences : public QObject {
 
     void a_table_reference_without_usable_samples_is_reported_not_flat() {
         // make_setup used to fall back to θ_d = 0 silently; it says what is wrong instead.
-        RunConfig config;
+        SimConfig config;
         config.reference.shape.kind = WaveKind::Table;
         config.reference.table_file = "lost.csv";
         QString what;

@@ -6,7 +6,7 @@
 
 #include "alloc_counter.h"
 #include "app/daq_setup.h"
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "daq/card_profile.h"
 #include "daq/sensor_frame.h"
 #include "daq/sim_signal_path.h"

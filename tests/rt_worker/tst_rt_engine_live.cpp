@@ -36,7 +36,7 @@ class TestEngineLive : public QObject {
 
   private slots:
     void latencyIsReadableWhileRunning() {
-        RunEngine engine(hil::make_setup(hil::RunConfig{}), options(true));
+        RunEngine engine(hil::make_setup(hil::SimConfig{}), options(true));
         engine.start();
         QVERIFY(QTest::qWaitFor([&] { return engine.live_latency().count() >= 50; }, 5000));
         QVERIFY(engine.running());
@@ -53,7 +53,7 @@ class TestEngineLive : public QObject {
 
     // Without a sleep a paused free-running loop spins at 100 % of a core.
     void pausedFreeRunningLoopSleeps() {
-        RunEngine engine(hil::make_setup(hil::RunConfig{}), options(false));
+        RunEngine engine(hil::make_setup(hil::SimConfig{}), options(false));
         engine.pause();
         engine.start();
         QTest::qWait(50);

@@ -10,7 +10,7 @@
 
 #include "alloc_counter.h"
 #include "app/daq_setup.h"
-#include "core/run_config.h"
+#include "app/run_config.h"
 #include "rt_test_config.h"
 #include "rt_worker/run_engine.h"
 
