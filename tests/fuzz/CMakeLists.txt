@@ -5,3 +5,7 @@ foreach(target config set trajectory datagram)
   target_link_libraries(fuzz_${target} PRIVATE hil::app)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address)
 endforeach()
+# The datagram target computes true tags itself (libsodium, as daq/ does).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FUZZ_SODIUM REQUIRED IMPORTED_TARGET libsodium)
+target_link_libraries(fuzz_datagram PRIVATE PkgConfig::FUZZ_SODIUM)
