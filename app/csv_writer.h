@@ -47,7 +47,6 @@ class CsvWriter {
     bool is_open() const { return fd_ >= 0; }
     bool failed() const { return !error_.empty(); }
     std::uint64_t rows() const { return rows_on_disk_; }  // complete rows in the file
-    std::uint64_t rows_lost() const { return rows_given_ - rows_on_disk_; }
 
     static std::string header();
 

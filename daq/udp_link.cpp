@@ -204,7 +204,6 @@ void UdpLink::handle(std::span<const std::uint8_t> datagram, std::int64_t arriva
     }
     if (decoded.error != DatagramError::ok) {
         malformed_.add();
-        last_malformed_ = decoded.error;
         return;
     }
     if (session_ == 0) session_ = decoded.session;  // the first authentic datagram names the run

@@ -110,7 +110,6 @@ class UdpLink {
     // When the last plausible datagram of the session (received, not implausible) reached this
     // host: CLOCK_MONOTONIC ns, from the kernel's receive timestamp; 0 before the first.
     std::int64_t last_arrival_ns() const noexcept { return last_arrival_ns_; }
-    DatagramError last_malformed() const noexcept { return last_malformed_; }
 
     UdpLinkCounters counters() const noexcept;
 
@@ -131,7 +130,6 @@ class UdpLink {
     std::uint64_t newest_sequence_ = 0;
     std::int64_t last_arrival_ns_ = 0;
     bool has_newest_ = false;
-    DatagramError last_malformed_ = DatagramError::ok;
     RelaxedCounter sent_, send_failed_, received_, accepted_, lost_, late_, duplicated_, malformed_,
         bad_mac_, wrong_session_, out_of_window_, implausible_, foreign_, unreachable_,
         receive_errors_;

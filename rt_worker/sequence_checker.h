@@ -25,7 +25,6 @@ class SequenceChecker {
     std::uint64_t lost() const noexcept { return lost_; }
     std::uint64_t gaps() const noexcept { return gaps_; }
     std::uint64_t out_of_order() const noexcept { return out_of_order_; }
-    std::uint64_t next_expected() const noexcept { return expected_; }
     bool continuous() const noexcept { return lost_ == 0 && out_of_order_ == 0; }
 
     std::string text() const;  // see continuity_text

@@ -175,10 +175,6 @@ void RunPanel::read(const RunConfig& config) {
     daq_card_->setEnabled(card);
 }
 
-QList<ExactSpinBox*> RunPanel::spin_fields() const {
-    return {duration_, t_ss_, period_, substeps_, ai_noise_, ao_noise_, ai_delay_, ao_delay_};
-}
-
 void RunPanel::write(RunConfig& config) const {
     config.duration_s = duration_->si();
     config.t_ss_s = t_ss_->si();  // as shown: never moved without a word

@@ -46,8 +46,6 @@ class RunPanel : public QWidget {
     ExactSpinBox* ao_noise() const { return ao_noise_; }
     ExactSpinBox* ai_delay() const { return ai_delay_; }
     ExactSpinBox* ao_delay() const { return ao_delay_; }
-    // Every spin field of the panel (for the window to show their refusals).
-    QList<ExactSpinBox*> spin_fields() const;
     QComboBox* plant_model() const { return plant_model_; }
     QComboBox* daq_backend() const { return daq_backend_; }
     QComboBox* daq_profile() const { return daq_profile_; }
