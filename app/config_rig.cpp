@@ -24,29 +24,47 @@ constexpr Range kSpeedLimitRange{0.0, 1e4};      // rad/s
 constexpr Range kPressureLimitRange{-1e9, 1e9};  // Pa
 const QStringList kSupplyKinds{"step", "csv"};
 
-// What `value` means for each kind, its range and unit; stuck, dropout, stuck_spool take none.
+// What `value` means for each kind: its range, its unit (the channel's SI unit for a sensor)
+// and, for the messages, what it does; stuck, dropout, stuck_spool take none.
 struct ValueRule {
     bool needed;
     Range range;
     QString unit;
+    QString meaning;
 };
 
-ValueRule value_rule(FaultKind kind) {
+QString channel_unit(FaultTarget target) {
+    switch (target) {
+        case FaultTarget::Theta:
+            return "rad";
+        case FaultTarget::ThetaDot:
+            return "rad/s";
+        case FaultTarget::Xv:
+            return "m";
+        case FaultTarget::XvDot:
+            return "m/s";
+        default:
+            return "Pa";
+    }
+}
+
+ValueRule value_rule(FaultKind kind, FaultTarget target) {
+    const QString unit = channel_unit(target);
     switch (kind) {
         case FaultKind::Offset:
-            return {true, kSensorValueRange, "(the channel's SI unit)"};
+            return {true, kSensorValueRange, unit, "the offset added to the reading"};
         case FaultKind::Gain:
-            return {true, kGainErrorRange, "(relative: 0.1 = +10%)"};
+            return {true, kGainErrorRange, {}, "the relative gain error: 0.1 = +10%"};
         case FaultKind::Drift:
-            return {true, kSensorValueRange, "(the channel's SI unit per s)"};
+            return {true, kSensorValueRange, unit + "/s", "the reading's drift rate"};
         case FaultKind::Noise:
-            return {true, kNoiseSigmaRange, "(σ, the channel's SI unit)"};
+            return {true, kNoiseSigmaRange, unit, "σ of the noise added each period"};
         case FaultKind::Blockage:
-            return {true, kBlockageRange, "(f: the valve's flow gain k_q × f)"};
+            return {true, kBlockageRange, {}, "f: the valve's flow gain becomes k_q × f"};
         case FaultKind::Loss:
-            return {true, kLossRampRange, "s (the ramp from p_s to p_t)"};
+            return {true, kLossRampRange, "s", "the ramp from p_s to p_t"};
         default:
-            return {false, {0, 0}, {}};
+            return {false, {0, 0}, {}, {}};
     }
 }
 
@@ -87,13 +105,23 @@ void read_fault(const QJsonValue& item, const QString& path, ConfigErrors& error
                        (reduced ? "sensor.p_L" : "sensor.p1, sensor.p2") + ")");
     }
     if (!kind.isEmpty()) {
-        const ValueRule rule = value_rule(f.kind);
-        if (rule.needed) {
-            if (!r.has("value"))
-                errors.add(r.path_of("value"), "missing: a " + kind + " fault needs a value in [" +
-                                                   number_text(rule.range.min) + ", " +
-                                                   number_text(rule.range.max) + "] " + rule.unit);
-            f.value = r.number("value", 0.0, rule.range, rule.unit);
+        const ValueRule rule = value_rule(f.kind, f.target);
+        const QString unit = rule.unit.isEmpty() ? QString() : " " + rule.unit;
+        const QString allowed = "[" + number_text(rule.range.min) + ", " +
+                                number_text(rule.range.max) + "]" + unit + " (" + rule.meaning +
+                                ")";
+        if (rule.needed && !r.has("value")) {
+            errors.add(r.path_of("value"),
+                       "missing: a " + kind + " fault needs a value in " + allowed);
+        } else if (rule.needed) {
+            // Read unbounded, then checked here: the message names the range once, with its
+            // meaning.
+            constexpr double inf = std::numeric_limits<double>::infinity();
+            const int before = errors.lines().size();
+            f.value = r.number("value", 0.0, {-inf, inf}, rule.unit);
+            if (errors.lines().size() == before && !rule.range.contains(f.value))
+                errors.add(r.path_of("value"), "value " + number_text(f.value) + unit +
+                                                   " is outside the allowed range " + allowed);
         }
     }
     if (r.has("until_s")) {
@@ -192,7 +220,7 @@ void write_rig(const RunConfig& c, QJsonObject& top) {
             const FaultSpec& f = c.faults.items[i];
             QJsonObject o{
                 {"at_s", f.at_s}, {"target", qt_name(f.target)}, {"kind", qt_name(f.kind)}};
-            if (value_rule(f.kind).needed) o["value"] = f.value;
+            if (value_rule(f.kind, f.target).needed) o["value"] = f.value;
             if (std::isfinite(f.until_s)) o["until_s"] = f.until_s;
             list.append(o);
         }

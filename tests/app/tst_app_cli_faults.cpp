@@ -196,6 +196,31 @@ class TestCliFaults : public QObject {
         expect_bad({"faults_seed=-3"}, {"faults_seed"});
     }
 
+    // A fault's value is refused with its range, unit and meaning said once (the blockage's
+    // meaning was once repeated after the value and after the range).
+    void fault_values_are_refused_with_their_unit_and_range_once() {
+        const CliResult blockage =
+            run_hilbench({"--batch", "--set",
+                          R"(faults=[{"at_s":1,"target":"valve","kind":"blockage","value":2}])"});
+        QCOMPARE(blockage.exit_code, 2);
+        QVERIFY2(
+            blockage.err.contains("faults[0].value: value 2 is outside the allowed range [0, 1] "
+                                  "(f: the valve's flow gain becomes k_q × f)"),
+            qPrintable(blockage.err));
+        QCOMPARE(blockage.err.count("flow gain"), 1);
+        const CliResult offset = run_hilbench(
+            {"--batch", "--set",
+             R"(faults=[{"at_s":1,"target":"sensor.theta","kind":"drift","value":1e12}])"});
+        QCOMPARE(offset.exit_code, 2);
+        QVERIFY2(offset.err.contains("value 1e+12 rad/s is outside the allowed range"),
+                 qPrintable(offset.err));
+        const CliResult missing = run_hilbench(
+            {"--batch", "--set", R"(faults=[{"at_s":1,"target":"sensor.p1","kind":"noise"}])"});
+        QCOMPARE(missing.exit_code, 2);
+        QVERIFY2(missing.err.contains("needs a value in [0, ") && missing.err.contains("] Pa (σ"),
+                 qPrintable(missing.err));
+    }
+
     // `hilbench sweep` takes the rig's keys like any other: a list item's field and a
     // disturbance's amplitude as grid axes; a row is what --batch says for the same sets.
     void a_sweep_varies_a_fault_value_and_the_push() {
