@@ -10,6 +10,7 @@ add_library(hil_app STATIC
   config_json.cpp
   config_save.cpp
   config_rig.cpp
+  config_sensing.cpp
   trajectory_file.cpp
   csv_writer.cpp
   daq_setup.cpp
@@ -21,6 +22,7 @@ add_library(hil_app STATIC
   batch_command.cpp
   paper_command.cpp
   bench_command.cpp
+  study_command.cpp
   timer_test_command.cpp
   timer_test_load.cpp
   node_summary.cpp

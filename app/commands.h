@@ -19,6 +19,7 @@ enum ExitStatus {
 int batch_command(const QStringList& args);  // hilbench --batch [CONFIG] [--csv OUT] [--set k=v]...
 int paper_command(const QStringList& args);  // hilbench paper
 int bench_command(const QStringList& args);  // hilbench bench [--periods N]
+int study_command(const QStringList& args);  // hilbench study noise [--set k=v]...
 int timer_test_command(const QStringList& args);  // hilbench timer-test [--period 1ms] [--wave ...]
 int plant_node_command(const QStringList& args);  // hilbench plant-node CONFIG [...]
 int controller_node_command(const QStringList& args);  // hilbench controller-node CONFIG [...]

@@ -11,6 +11,7 @@
 
 #include "config_overrides.h"
 #include "config_wave.h"
+#include "config_sensing.h"
 #include "core/format.h"
 #include "core/step_stability.h"
 #include "core/units.h"
@@ -232,6 +233,7 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
                                       ConfigErrors& errors) {
     RunConfig c;
     ObjectReader top(json, {}, errors);
+    QJsonObject filters;
     c.description = top.string("description", {}).toStdString();
 
     {
@@ -260,8 +262,10 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
                 read_wave(r, "stimulus", c.stimulus, {"_A", "A", 1.0, kStimulusRange}, base_dir);
         }
         if (info.uses_model) read_overrides(r, "model_overrides", c);
+        filters = r.object("filters");  // read once T is known
         r.finish("a " + type + " controller");
     }
+    const QJsonObject observer = top.object("observer");
     c.reference = read_wave(top, "reference", c.reference, {"_deg", "deg", kRadPerDeg, {0.0, 89.0}},
                             base_dir);
     read_daq(top, c.daq);
@@ -296,6 +300,8 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
         r.finish();
     }
     top.finish();
+    read_filters(filters, errors, c);
+    read_observer(observer, errors, c);
 
     if (errors.empty()) {
         for (const ParameterProblem& problem : validate(c.plant)) {
@@ -344,6 +350,7 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
                        "\"" + QString::fromStdString(c.daq.profile) + "\": " + error.what());
         }
     }
+    if (errors.empty()) check_observer(errors, c);
     if (!errors.empty()) return std::nullopt;
     return c;
 }

@@ -3,6 +3,7 @@
 #include <QSaveFile>
 
 #include "config_json.h"
+#include "config_sensing.h"
 #include "config_wave.h"
 #include "core/units.h"
 #include "json_reader.h"
@@ -95,6 +96,8 @@ QJsonObject config_to_json(const RunConfig& c) {
                            {"duration_s", c.duration_s},
                            {"t_ss_s", c.t_ss_s}};
     if (!c.check_time_step) simulation.insert("check_time_step", false);  // only when off
+    if (const QJsonObject filters = filters_json(c); !filters.isEmpty())
+        controller["filters"] = filters;
     QJsonObject top{
         {"description", QString::fromStdString(c.description)},
         {"plant", QJsonObject{{"model", qt_name(c.plant_model)}, {"parameters", parameters}}},
@@ -104,6 +107,8 @@ QJsonObject config_to_json(const RunConfig& c) {
         {"realtime", QJsonObject{{"priority", c.realtime.priority}, {"cpu", c.realtime.cpu}}},
         {"simulation", simulation},
     };
+    if (const QJsonObject observer = observer_json(c); !observer.isEmpty())
+        top["observer"] = observer;
     write_rig(c, top);
     return top;
 }

@@ -1,5 +1,9 @@
 #include "daq_setup.h"
 
+#include <cmath>
+
+#include "daq/card_profile.h"
+#include "daq/channel_map.h"
 #include "daq/signal_path_factory.h"
 
 namespace hil::app {
@@ -19,7 +23,30 @@ daq::SimOptions card_options(const RunConfig& config) {
     options.ai_delay_periods = static_cast<std::size_t>(d.ai_delay_periods);
     options.ao_delay_periods = static_cast<std::size_t>(d.ao_delay_periods);
     options.seed = d.seed;
+    // Sensors the rig lacks (an observer lists the ones it has) take no AI channel.
+    const std::array<bool, kSensorCount> sensed = sensed_channels(config);
+    for (int i = 0; i < kSensorCount; ++i)
+        if (!sensed[static_cast<std::size_t>(i)]) options.wiring.unwired |= 1u << i;
     return options;
+}
+
+std::array<double, kSensorCount> daq_measurement_noise(const RunConfig& config) {
+    std::array<double, kSensorCount> sigma = config.observer.default_measurement_noise;
+    const bool ideal = config.daq.backend == "ideal";
+    const daq::SimOptions options = card_options(config);
+    const daq::ChannelMap map(daq::parse_card_set(ideal ? "sim" : config.daq.profile),
+                              options.wiring);
+    const double noise_v = ideal ? 0.0 : config.daq.ai_noise_v;
+    for (std::size_t i = 0; i < map.ai_count(); ++i) {
+        const daq::AnalogChannel& ch = map.ai(i);
+        const daq::ChannelConfig& c = ch.config();
+        const double eng_per_volt = std::abs((c.eng_max - c.eng_min) / (c.v_max - c.v_min));
+        const double step = ch.step_v();
+        const double volts = std::sqrt(noise_v * noise_v + step * step / 12.0);
+        sigma[static_cast<std::size_t>(map.ai_sensor(i))] = eng_per_volt * volts;
+    }
+    // p_L of chamber wiring is rebuilt as p1 − α p2: its σ follows from theirs.
+    return sigma;
 }
 
 std::unique_ptr<SignalPath> make_daq_path(const RunConfig& config) {

@@ -28,6 +28,8 @@ void print_usage() {
         "  hilbench paper      the paper's three cases against what the paper reports\n"
         "  hilbench bench [--periods N]   cost of one control period per model and controller\n"
         "  hilbench bench --sweep [--runs N]   the sweep engine: runs/s with 1 and all jobs\n"
+        "  hilbench study noise [--set k=v]...   ss/rms error vs AI noise for each derivative "
+        "option\n"
         "  hilbench timer-test [--period 1ms] [--wave square|sine] [--load none|model] [--duration "
         "S]\n"
         "      [--priority P] [--cpu C] [--no-lock] [--json]   the paper's real-time test (Tables "
@@ -70,6 +72,7 @@ int dispatch(QStringList args) {
     if (command == "--batch") return batch_command(args);
     if (command == "paper") return paper_command(args);
     if (command == "bench") return bench_command(args);
+    if (command == "study") return study_command(args);
     if (command == "timer-test") return timer_test_command(args);
     if (command == "plant-node") return plant_node_command(args);
     if (command == "controller-node") return controller_node_command(args);

@@ -11,6 +11,12 @@ add_library(hil_core STATIC
   controllers/open_loop.cpp
   controllers/controller_table.cpp
   live_reference.cpp
+  sensor.cpp
+  lowpass_filter.cpp
+  measurement_filters.cpp
+  ekf_observer.cpp
+  command_filter.cpp
+  command_filtered_backstepping.cpp
   metrics.cpp
   step_metrics.cpp
   plant_stage.cpp

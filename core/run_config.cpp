@@ -52,6 +52,34 @@ std::unique_ptr<Controller> make_controller(const SimConfig& config) {
     return info.make(std::move(setup));
 }
 
+std::array<bool, kSensorCount> sensed_channels(const SimConfig& config) {
+    if (config.observer.kind != ObserverKind::None) return config.observer.sensed;
+    std::array<bool, kSensorCount> all{};
+    const bool chambers = config.plant_model == PlantKind::TwoChamber;
+    for (int i = 0; i < kSensorCount; ++i) {
+        const auto s = static_cast<Sensor>(i);
+        all[static_cast<std::size_t>(i)] =
+            chambers ? s != Sensor::p_L : (s != Sensor::p1 && s != Sensor::p2);
+    }
+    return all;
+}
+
+SensorProcessing make_sensor_processing(const SimConfig& config) {
+    const PlantParameters model = controller_model(config);
+    MeasurementFilters filters(config.filters, config.control_period_s,
+                               config.plant_model == PlantKind::TwoChamber, derive(model).alpha);
+    std::unique_ptr<EkfObserver> observer;
+    if (config.observer.kind == ObserverKind::Ekf) {
+        ObserverConfig o = config.observer;
+        for (std::size_t i = 0; i < o.measurement_noise.size(); ++i)
+            if (!std::isfinite(o.measurement_noise[i]))
+                o.measurement_noise[i] = o.default_measurement_noise[i];
+        observer =
+            std::make_unique<EkfObserver>(config.plant_model, model, config.control_period_s, o);
+    }
+    return {filters, std::move(observer)};
+}
+
 SimulationSetup make_setup(const SimConfig& config) {
     SimulationSetup setup;
     setup.plant_kind = config.plant_model;
@@ -59,6 +87,7 @@ SimulationSetup make_setup(const SimConfig& config) {
     setup.integrator = config.integrator;
     setup.period_s = config.control_period_s;
     setup.controller = make_controller(config);
+    setup.sensing = make_sensor_processing(config);
     setup.reference = config.reference.shape;
     if (config.reference.shape.kind == WaveKind::Table)
         setup.reference_table = make_waveform(config.reference);

@@ -6,6 +6,8 @@
 
 #include "controllers/controller_info.h"
 #include "integrator.h"
+#include "measurement_filters.h"
+#include "observer_config.h"
 #include "parameters.h"
 #include "plant_model.h"
 #include "range.h"
@@ -49,6 +51,8 @@ struct SimConfig {
     std::vector<std::pair<std::string, double>> controller_model_overrides;
     WaveConfig stimulus;                       // open loop only, in A
     WaveConfig reference = paper_reference();  // in rad
+    FilterConfigs filters{};  // controller.filters: per sensor channel, none by default
+    ObserverConfig observer;  // observer: none by default
     DisturbanceConfig disturbance;
     FaultList faults;
     unsigned long long faults_seed = 1;  // the noise faults' generator (GSL mt19937)
@@ -87,6 +91,12 @@ std::unique_ptr<Controller> make_controller(const SimConfig& config);
 
 // The live part of a config: what the running loop can take through its mailbox.
 LiveSettings live_settings(const SimConfig& config);
+
+// The filters and observer between the wires and the controller.
+SensorProcessing make_sensor_processing(const SimConfig& config);
+
+// The sensors a config's wiring carries for its plant model (every one, or the observer's).
+std::array<bool, kSensorCount> sensed_channels(const SimConfig& config);
 
 // The simulation of a validated config, with ideal wires; callers add a DAQ path. Throws
 // std::invalid_argument as make_waveform does.

@@ -45,6 +45,12 @@ struct Sample {
     double theta_measured_rad = 0.0;  // θ as the controller saw it (sensor faults, DAQ)
     std::uint32_t faults_active = 0;  // bit i: faults[i] in effect
     bool safety = false;              // a safety rule is violated this period
+    // With an observer: its estimate of the plant state at t_k (two-chamber order θ, θ̇, p1,
+    // p2, x_v, ẋ_v; reduced θ, θ̇, p_L, x_v, ẋ_v, 0) and the normalised estimation error squared
+    // against the true state. Without one: estimated false, the values unset.
+    bool estimated = false;
+    std::array<double, 6> estimate{};
+    double estimate_nees = 0.0;
 };
 
 }  // namespace hil

@@ -28,8 +28,8 @@ Simulation::Simulation(SimulationSetup setup)
     : plant_(setup.plant_kind, setup.plant_parameters, setup.integrator, std::move(setup.rig),
              setup.period_s),
       control_(std::move(setup.controller), setup.reference, std::move(setup.reference_table),
-               setup.plant_parameters.i_max, setup.safety, setup.plant_parameters.theta_min,
-               setup.plant_parameters.theta_max),
+               setup.plant_parameters.i_max, std::move(setup.sensing), setup.safety,
+               setup.plant_parameters.theta_min, setup.plant_parameters.theta_max),
       signal_path_(setup.signal_path ? std::move(setup.signal_path)
                                      : std::make_unique<IdealSignalPath>()),
       period_s_(setup.period_s) {}
@@ -44,6 +44,7 @@ void Simulation::reset() {
 
 void Simulation::apply(const LiveSettings& settings) {
     control_.controller().apply(settings.controller);
+    control_.sensing().set_model(settings.controller.model);
     control_.set_reference(settings.reference, time_s());
     control_.set_current_limit(settings.plant.i_max);
     plant_.set_parameters(settings.plant);
@@ -67,6 +68,12 @@ StepStatus Simulation::step(Sample& out) {
     out.p_s_plant_pa = plant_.supply_pa();
     out.theta_measured_rad = seen.theta_rad;
     out.faults_active = plant_.faults_active();
+    if (const EkfObserver* observer = control_.sensing().observer()) {
+        out.estimated = true;
+        const PlantState estimate = observer->estimate();
+        for (int i = 0; i < 6; ++i) out.estimate[static_cast<std::size_t>(i)] = estimate[i];
+        out.estimate_nees = observer->nees(plant_.state());
+    }
     if (control.stop) {  // the safety monitor ends the run: this row is its last
         ++period_index_;
         return StepStatus::SafetyStop;

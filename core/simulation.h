@@ -23,6 +23,7 @@ struct SimulationSetup {
     std::unique_ptr<SignalPath> signal_path;    // null: ideal wires
     RigSetup rig;                               // disturbances and faults (MODEL.md §6)
     SafetyLimits safety;                        // the safety monitor, off by default
+    SensorProcessing sensing;                   // filters and observer (default: none)
 };
 
 // Everything that may change while a run goes on, crossing into the loop whole.

@@ -30,6 +30,22 @@ const WiringParams& validated(const WiringParams& w) {
     return w;
 }
 
+// The sensors a wiring carries, in assignment order, without the unwired ones.
+struct SensorList {
+    std::array<Sensor, ChannelMap::kMaxAi> items{};
+    std::size_t count = 0;
+    std::span<const Sensor> span() const { return {items.data(), count}; }
+};
+
+SensorList wanted_sensors(const WiringParams& w) {
+    SensorList list;
+    for (Sensor s : ChannelMap::wired_sensors(w.pressures)) {
+        if (w.unwired & (1u << static_cast<unsigned>(s))) continue;
+        list.items[list.count++] = s;
+    }
+    return list;
+}
+
 std::string card_set_name(std::span<const CardProfile> cards) {
     std::string name;
     for (const CardProfile& card : cards) name += (name.empty() ? "" : "+") + card.name;
@@ -63,7 +79,8 @@ ChannelConfig sensor_channel(Sensor sensor, const AnalogBank& bank, const Wiring
 
 // Checks that the cards can carry the wiring and says everything that is missing at once.
 std::vector<CardProfile> checked_cards(std::span<const CardProfile> cards, const WiringParams& w) {
-    const std::span<const Sensor> wanted = ChannelMap::wired_sensors(w.pressures);
+    const SensorList list = wanted_sensors(w);
+    const std::span<const Sensor> wanted = list.span();
     std::string problems;
     if (total_ai(cards) < wanted.size()) {
         std::string list;
@@ -98,26 +115,6 @@ AnalogChannel command_channel(std::span<const CardProfile> cards, const WiringPa
 
 }  // namespace
 
-std::string_view to_string(Sensor sensor) noexcept {
-    switch (sensor) {
-        case Sensor::theta:
-            return "theta";
-        case Sensor::theta_dot:
-            return "theta_dot";
-        case Sensor::p1:
-            return "p1";
-        case Sensor::p2:
-            return "p2";
-        case Sensor::p_L:
-            return "p_L";
-        case Sensor::x_v:
-            return "x_v";
-        case Sensor::x_v_dot:
-            return "x_v_dot";
-    }
-    return "?";
-}
-
 std::span<const Sensor> ChannelMap::wired_sensors(PressureWiring pressures) noexcept {
     if (pressures == PressureWiring::chambers) return kChamberSensors;
     return kLoadSensors;
@@ -131,7 +128,8 @@ ChannelMap::ChannelMap(std::span<const CardProfile> cards, const WiringParams& w
     : cards_(checked_cards(cards, validated(wiring))),
       wiring_(wiring),
       ao_(command_channel(cards_, wiring_, ao_slot_)) {
-    const std::span<const Sensor> wanted = wired_sensors(wiring_.pressures);
+    const SensorList list = wanted_sensors(wiring_);
+    const std::span<const Sensor> wanted = list.span();
     ai_.reserve(wanted.size());
     ai_slots_.reserve(wanted.size());
     std::size_t card = 0;
@@ -161,52 +159,6 @@ std::string ChannelMap::describe() const {
     for (std::size_t i = 0; i < ai_.size(); ++i) line(ai_[i], "AI", ai_slots_[i]);
     line(ao_, "AO", ao_slot_);
     return text;
-}
-
-double sensor_value(const Measurement& m, Sensor sensor) noexcept {
-    switch (sensor) {
-        case Sensor::theta:
-            return m.theta_rad;
-        case Sensor::theta_dot:
-            return m.theta_dot_rad_s;
-        case Sensor::p1:
-            return m.p1_pa;
-        case Sensor::p2:
-            return m.p2_pa;
-        case Sensor::p_L:
-            return m.p_L_pa;
-        case Sensor::x_v:
-            return m.x_v_m;
-        case Sensor::x_v_dot:
-            return m.x_v_dot_m_s;
-    }
-    return 0.0;
-}
-
-void set_sensor_value(Measurement& m, Sensor sensor, double value) noexcept {
-    switch (sensor) {
-        case Sensor::theta:
-            m.theta_rad = value;
-            return;
-        case Sensor::theta_dot:
-            m.theta_dot_rad_s = value;
-            return;
-        case Sensor::p1:
-            m.p1_pa = value;
-            return;
-        case Sensor::p2:
-            m.p2_pa = value;
-            return;
-        case Sensor::p_L:
-            m.p_L_pa = value;
-            return;
-        case Sensor::x_v:
-            m.x_v_m = value;
-            return;
-        case Sensor::x_v_dot:
-            m.x_v_dot_m_s = value;
-            return;
-    }
 }
 
 }  // namespace hil::daq

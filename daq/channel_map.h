@@ -9,15 +9,16 @@
 #include <vector>
 
 #include "core/measurement.h"
+#include "core/sensor.h"
 #include "core/units.h"
 #include "daq/card_profile.h"
 #include "daq/channel.h"
 
 namespace hil::daq {
 
-// The signals that can be wired to an analog input.
-enum class Sensor : std::uint8_t { theta, theta_dot, p1, p2, p_L, x_v, x_v_dot };
-std::string_view to_string(Sensor sensor) noexcept;
+// The signals that can be wired to an analog input (core/sensor.h).
+using hil::Sensor;
+using hil::to_string;
 
 // How the pressures reach the controller.
 //  chambers: the two-chamber plant's p1 and p2 are wired, each 0–25 MPa ↔ 0–10 V, and the
@@ -34,6 +35,9 @@ struct WiringParams {
     double omega_v_rad_s = 628.0;  // valve natural frequency
     double alpha = 0.75;           // A2/A1, for p_L = p1 − α p2
     PressureWiring pressures = PressureWiring::chambers;
+    // Sensors the rig does not have (bit 1 << Sensor): left out of the wiring, so they take no
+    // AI channel and decode as NaN (a rig sensing only θ, p1, p2, x_v runs an observer).
+    std::uint8_t unwired = 0;
 };
 
 // The full-scale values chosen for the wiring (all bipolar ones symmetric about 0 V):
@@ -76,7 +80,7 @@ class ChannelMap {
     ChannelMap(std::span<const CardProfile> cards, const WiringParams& wiring);
 
     static std::size_t ai_channels_needed(PressureWiring pressures) noexcept;
-    // The sensors wired for a pressure wiring, in assignment order.
+    // The sensors wired for a pressure wiring, in assignment order (before `unwired`).
     static std::span<const Sensor> wired_sensors(PressureWiring pressures) noexcept;
 
     const WiringParams& wiring() const noexcept { return wiring_; }
@@ -104,8 +108,7 @@ class ChannelMap {
     std::vector<ChannelSlot> ai_slots_;
 };
 
-// Read/write the Measurement field a sensor stands for.
-double sensor_value(const Measurement& m, Sensor sensor) noexcept;
-void set_sensor_value(Measurement& m, Sensor sensor, double value) noexcept;
+using hil::sensor_value;
+using hil::set_sensor_value;
 
 }  // namespace hil::daq

@@ -6,9 +6,8 @@ namespace hil::daq {
 
 Measurement decode_sensor_frame(const ChannelMap& map, std::span<const double> volts) noexcept {
     constexpr double kNotWired = std::numeric_limits<double>::quiet_NaN();
-    Measurement sensed;
-    sensed.p1_pa = kNotWired;
-    sensed.p2_pa = kNotWired;
+    Measurement sensed{kNotWired, kNotWired, kNotWired, kNotWired,
+                       kNotWired, kNotWired, kNotWired};  // what no channel carries
     for (std::size_t i = 0; i < map.ai_count(); ++i) {
         const double v = i < volts.size() ? volts[i] : kNotWired;
         set_sensor_value(sensed, map.ai_sensor(i), map.ai(i).to_eng(v));

@@ -23,7 +23,8 @@ struct SensorFrame {
 // (AnalogChannel::to_eng, no clipping or quantization: that happened at the converter). With
 // chamber wiring p_L = p1 − α·p2 is rebuilt from the *sensed* p1, p2; with load wiring p1 and
 // p2 are NaN (not wired). volts.size() must equal map.ai_count(); extra values are ignored,
-// missing channels read NaN. Never allocates or throws.
+// missing channels and sensors left unwired (WiringParams::unwired) read NaN. Never allocates or
+// throws.
 Measurement decode_sensor_frame(const ChannelMap& map, std::span<const double> volts) noexcept;
 
 // The command u on the AO wire, in both directions (AnalogChannel's linear scale,

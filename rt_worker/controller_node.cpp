@@ -52,8 +52,8 @@ class ScopedFifo {
 
 ControllerNode::ControllerNode(ControllerNodeSetup setup)
     : control_(std::move(setup.simulation.controller), setup.simulation.reference,
-               std::move(setup.simulation.reference_table),
-               setup.simulation.plant_parameters.i_max),
+               std::move(setup.simulation.reference_table), setup.simulation.plant_parameters.i_max,
+               std::move(setup.simulation.sensing)),
       map_(setup.cards, setup.wiring),
       link_(sensor_link(setup, map_, kCommandValues)),
       metrics_(setup.simulation.period_s, setup.t_ss_s),

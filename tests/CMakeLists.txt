@@ -24,6 +24,7 @@ add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh
 
 # core's suites link core alone: the physics is tested without the config layer or I/O.
 foreach(suite kinematics plant integrators controllers references faults)
+foreach(suite kinematics plant integrators controllers references estimation)
   hil_add_test(core_${suite} hil::core core/tst_core_${suite}.cpp)
 endforeach()
 
@@ -49,6 +50,7 @@ hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)
 hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)
 hil_add_test(app_cli_args hil::app app/tst_app_cli_args.cpp)
 hil_add_cli_test(app_cli_faults app/tst_app_cli_faults.cpp)
+hil_add_cli_test(app_cli_estimation app/tst_app_cli_estimation.cpp)
 
 # The DAQ layer's own suites (daq_*).
 add_subdirectory(daq)

@@ -115,6 +115,50 @@ class TestEngineNoAllocation : public QObject {
         QVERIFY(result.recorder.continuous);
         QCOMPARE(allocations, std::uint64_t{0});
     }
+
+    // The same with the measurement filters and the EKF observer on (θ, p1, p2, x_v sensed,
+    // so θ̇ and ẋ_v come from the estimate), and live settings arriving.
+    void runningEngineWithFiltersAndObserverAllocatesNothing() {
+        hil::RunConfig config = wired_config();
+        config.filters[static_cast<std::size_t>(hil::Sensor::p1)] = {hil::LowPassKind::SecondOrder,
+                                                                     200.0};
+        config.filters[static_cast<std::size_t>(hil::Sensor::theta)] = {
+            hil::LowPassKind::FirstOrder, 300.0};
+        config.observer.kind = hil::ObserverKind::Ekf;
+        for (hil::Sensor s :
+             {hil::Sensor::theta, hil::Sensor::p1, hil::Sensor::p2, hil::Sensor::x_v})
+            config.observer.sensed[static_cast<std::size_t>(s)] = true;
+        config.observer.default_measurement_noise = hil::app::daq_measurement_noise(config);
+        hil::rt::RunEngine engine(hil::app::make_wired_setup(config), paced_options());
+        Observed seen;
+        engine.start();
+        engine.attach_recorder([&seen](const hil::Sample& s) {
+            if (s.estimated) seen.rows.fetch_add(1, std::memory_order_relaxed);
+        });
+        hil::LiveSettings live = hil::live_settings(config);
+        std::this_thread::sleep_for(50ms);
+
+        const std::uint64_t periods_before = engine.periods_done();
+        counter::open_window();
+        for (auto start = std::chrono::steady_clock::now();
+             std::chrono::steady_clock::now() - start < 500ms;) {
+            live.controller.model.m = 6.4 + 0.01 * static_cast<double>(seen.rows.load() % 3);
+            engine.post(live);  // the observer's model follows the controller's
+            std::this_thread::sleep_for(5ms);
+        }
+        counter::close_window();
+        const std::uint64_t periods_in_window = engine.periods_done() - periods_before;
+        const std::uint64_t allocations = counter::rt_allocations();
+        engine.request_stop();
+        const hil::rt::EngineResult result = engine.wait();
+        qInfo("%llu periods with the EKF in the window, %llu allocator calls on the RT thread",
+              static_cast<unsigned long long>(periods_in_window),
+              static_cast<unsigned long long>(allocations));
+        QVERIFY2(periods_in_window >= 400, "the loop must really run, paced, in the window");
+        QVERIFY2(seen.rows.load() >= 300, "the samples must carry the observer's estimate");
+        QVERIFY(result.state == hil::rt::EngineState::Stopped);
+        QCOMPARE(allocations, std::uint64_t{0});
+    }
 };
 
 QTEST_GUILESS_MAIN(TestEngineNoAllocation)

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <array>
+#include <limits>
+
+#include "sensor.h"
+
+namespace hil {
+
+enum class ObserverKind { None, Ekf };
+
+// observer.* of a config. Noise figures are standard deviations in SI units: process noise per
+// state and per control period (the model's error over one period), measurement noise per
+// sensor (NaN: not given, the caller fills in the DAQ channel's noise).
+struct ObserverConfig {
+    ObserverKind kind = ObserverKind::None;
+    std::array<bool, kSensorCount> sensed{};  // indexed by Sensor
+    // Two-chamber state order: θ, θ̇, p1, p2, x_v, ẋ_v (reduced: θ, θ̇, p_L, x_v, ẋ_v).
+    std::array<double, 6> process_noise{1e-7, 1e-4, 2e3, 2e3, 1e-8, 1e-5};
+    std::array<double, kSensorCount> measurement_noise{
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::quiet_NaN()};
+    // The σ assumed where measurement_noise has none: the DAQ channel's (app/ fills it from the
+    // card and daq.ai_noise_V); these defaults are a 16-bit ±10 V channel's quantisation
+    // (step/√12 = 88 µV) on the standard wiring scales (daq/channel_map.h).
+    std::array<double, kSensorCount> default_measurement_noise{1.38e-5, 8.8e-5, 220.0,  220.0,
+                                                               220.0,   2.9e-9, 1.84e-6};
+    int substeps = 10;  // RK4 sub-steps of the prediction over one period
+
+    bool senses(Sensor s) const { return sensed[static_cast<std::size_t>(s)]; }
+};
+
+}  // namespace hil

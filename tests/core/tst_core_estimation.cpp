@@ -1,0 +1,177 @@
+// The measurement filters, the command filter and the EKF observer (README "Noise-robust
+// control"): each against what it must do, in the real loop where it runs there.
+#include <QtTest>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/command_filter.h"
+#include "core/ekf_observer.h"
+#include "core/lowpass_filter.h"
+#include "core/metrics.h"
+#include "core/run_config.h"
+#include "core/simulation.h"
+
+using namespace hil;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Amplitude of a sine of frequency f through the filter, after it settled (projection on sin
+// and cos over the second half, so the samples need not hit the peak).
+double gain_at(LowPassKind kind, double cutoff_hz, double f_hz, double T) {
+    LowPassFilter filter(kind, cutoff_hz, T);
+    const int n = 200000;  // long enough that the partial last period does not matter
+    double s = 0.0, c = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const double phase = 2.0 * kPi * f_hz * k * T;
+        const double y = filter.filter(std::sin(phase));
+        if (k >= n / 2) {
+            s += y * std::sin(phase);
+            c += y * std::cos(phase);
+        }
+    }
+    return 2.0 * std::hypot(s, c) / (n - n / 2);
+}
+
+SimConfig observed_config(std::array<bool, kSensorCount> sensed) {
+    SimConfig config;  // two_chamber, Table 6, the paper's sine
+    config.observer.kind = ObserverKind::Ekf;
+    config.observer.sensed = sensed;
+    return config;
+}
+
+std::array<bool, kSensorCount> sensors(std::initializer_list<Sensor> list) {
+    std::array<bool, kSensorCount> out{};
+    for (Sensor s : list) out[static_cast<std::size_t>(s)] = true;
+    return out;
+}
+
+}  // namespace
+
+class TestEstimation : public QObject {
+    Q_OBJECT
+  private slots:
+    void lowPassFiltersHaveUnitDcGainAndTheirCutoffAtMinus3dB() {
+        const double T = 1e-3;
+        for (LowPassKind kind : {LowPassKind::FirstOrder, LowPassKind::SecondOrder}) {
+            LowPassFilter filter(kind, 50.0, T);
+            QCOMPARE(filter.filter(9e6), 9e6);  // starts at rest at the first value
+            for (int k = 0; k < 100; ++k) QVERIFY(std::abs(filter.filter(9e6) - 9e6) < 1e-6);
+            // Pre-warped: exactly 1/√2 at the cutoff, even close to Nyquist.
+            for (double fc : {5.0, 50.0, 300.0}) {
+                const double g = gain_at(kind, fc, fc, T);
+                QVERIFY2(std::abs(g - std::sqrt(0.5)) < 2e-3, qPrintable(QString::number(g)));
+            }
+        }
+        // Above the cutoff: the analog prototype's gain at the warped frequency ratio
+        // r = tan(π f T)/tan(π f_c T): 1/√(1 + r²) and (Butterworth) 1/√(1 + r⁴).
+        const double r = std::tan(kPi * 200.0 * T) / std::tan(kPi * 20.0 * T);
+        QVERIFY(std::abs(gain_at(LowPassKind::FirstOrder, 20.0, 200.0, T) -
+                         1.0 / std::sqrt(1.0 + r * r)) < 1e-3);
+        QVERIFY(std::abs(gain_at(LowPassKind::SecondOrder, 20.0, 200.0, T) -
+                         1.0 / std::sqrt(1.0 + r * r * r * r)) < 1e-3);
+    }
+
+    // A first-order filter on θ delays it by τ = 1/(2π f_c) at low frequency; the loop tracks the
+    // delayed angle, so the true error is about τ·max|θ̇_d| (0.05° at 200 Hz for the 10°, 1 Hz
+    // sine). Without filters the loop is the default one, untouched.
+    void thetaFilterCostsItsLagInTheLoop() {
+        SimConfig config;
+        const unsigned long long periods = period_count(config);
+        Simulation plain(make_setup(config));
+        const double fc = 200.0;
+        config.filters[static_cast<std::size_t>(Sensor::theta)] = {LowPassKind::FirstOrder, fc};
+        Simulation filtered(make_setup(config));
+        MetricsAccumulator a(config.control_period_s, config.t_ss_s),
+            b(config.control_period_s, config.t_ss_s);
+        Sample s1, s2;
+        for (unsigned long long k = 0; k < periods; ++k) {
+            QCOMPARE(plain.step(s1), StepStatus::Ok);
+            QCOMPARE(filtered.step(s2), StepStatus::Ok);
+            a.add(s1);
+            b.add(s2);
+        }
+        const double predicted = 1.0 / (2.0 * kPi * fc) * 10.0 * 2.0 * kPi;  // deg
+        qInfo("ss max: %.4f deg without, %.4f deg with a %g Hz filter on theta (lag: %.4f)",
+              a.result().ss_max_error_deg, b.result().ss_max_error_deg, fc, predicted);
+        QVERIFY(a.result().ss_max_error_deg < 0.004);
+        QVERIFY(b.result().ss_max_error_deg > 0.5 * predicted);
+        QVERIFY(b.result().ss_max_error_deg < 1.5 * predicted);
+    }
+
+    void commandFilterFollowsItsInputAndGivesItsDerivative() {
+        const double T = 1e-3, omega = 500.0, zeta = 0.9;
+        CommandFilter filter(omega, zeta, T);
+        const double w = 2.0 * kPi;  // 1 Hz
+        double worst = 0.0;
+        for (int k = 0; k < 3000; ++k) {
+            const double t = k * T;
+            const CommandFilter::Output out = filter.update(std::sin(w * t));
+            // Steady state: the derivative error is (1 − H) on ẋ⁰, ≈ (2ζ/ω) |ẍ⁰| = 2ζ w²/ω.
+            if (t > 0.5) worst = std::max(worst, std::abs(out.derivative - w * std::cos(w * t)));
+        }
+        const double bound = (2.0 * zeta / omega + T) * w * w;
+        qInfo("derivative error %.3g, bound %.3g", worst, bound);
+        QVERIFY(worst < bound);
+    }
+
+    void observerSensorsMustMakeTheModelObservable() {
+        const auto rank = [](std::array<bool, kSensorCount> s) {
+            SimConfig c = observed_config(s);
+            c.observer.measurement_noise = c.observer.default_measurement_noise;
+            return EkfObserver(c.plant_model, c.plant, c.control_period_s, c.observer)
+                .observable_rank();
+        };
+        QCOMPARE(rank(sensors({Sensor::theta, Sensor::p1, Sensor::p2, Sensor::x_v})), 6);
+        QCOMPARE(rank(sensors({Sensor::theta, Sensor::p1, Sensor::x_v})), 6);
+        QVERIFY(rank(sensors({Sensor::theta, Sensor::x_v})) < 6);  // the mean pressure is lost
+        QVERIFY(rank(sensors({Sensor::x_v})) < 6);
+    }
+
+    // Noise-free, after 50 ms of wrong readings (θ 0.02 rad and p1 1 MPa off), the estimate of
+    // every state, θ̇ unsensed included, converges to the true state of the plant it watches.
+    void ekfConvergesToTheTrueStateWithoutNoise() {
+        SimConfig config;  // the plant runs Table 6 on perfect sensors; the EKF only watches
+        Simulation simulation(make_setup(config));
+        ObserverConfig o =
+            observed_config(sensors({Sensor::theta, Sensor::p1, Sensor::p2, Sensor::x_v})).observer;
+        o.measurement_noise = o.default_measurement_noise;
+        EkfObserver ekf(config.plant_model, config.plant, config.control_period_s, o);
+        Sample sample;
+        double u_prev = 0.0;
+        std::vector<double> error_theta_dot, error_p1;
+        for (int k = 0; k < 3000; ++k) {
+            const PlantState truth = simulation.state();
+            Measurement y = simulation.plant().measure(truth);
+            if (k < 50) {  // a wrong start: θ and p1 read 0.02 rad and 1 MPa off for 50 ms
+                y.theta_rad += 0.02;
+                y.p1_pa += 1e6;
+            }
+            ekf.update(y, u_prev);
+            const PlantState x = ekf.estimate();
+            error_theta_dot.push_back(std::abs(x[1] - truth[1]));
+            error_p1.push_back(std::abs(x[2] - truth[2]));
+            QCOMPARE(simulation.step(sample), StepStatus::Ok);
+            u_prev = sample.u_a;
+        }
+        const double disturbed =
+            *std::max_element(error_theta_dot.begin() + 50, error_theta_dot.begin() + 100);
+        qInfo("the offset's removal: |theta_dot error| up to %.3g rad/s", disturbed);
+        QVERIFY(disturbed > 0.05);  // it looked like a fast motion
+        double late_dot = 0.0, late_p1 = 0.0;
+        for (int k = 1000; k < 3000; ++k) {
+            late_dot = std::max(late_dot, error_theta_dot[static_cast<std::size_t>(k)]);
+            late_p1 = std::max(late_p1, error_p1[static_cast<std::size_t>(k)]);
+        }
+        qInfo("after 1 s: |theta_dot error| <= %.3g rad/s, |p1 error| <= %.3g Pa", late_dot,
+              late_p1);
+        QVERIFY(late_dot < 2e-3);
+        QVERIFY(late_p1 < 2e4);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestEstimation)
+#include "tst_core_estimation.moc"
