@@ -71,6 +71,15 @@ int bench_command(const QStringList& args) {
                         std::string(name_of(controller)).c_str(), us, 1000.0 / us);
         }
     }
+    RunConfig observed;  // the EKF on the RT path (six sensors), beside the line above
+    observed.observer.sensed = sensed_channels(observed);
+    observed.observer.kind = ObserverKind::Ekf;
+    const double ekf_us = microseconds_per_period(observed, periods, repeats);
+    std::printf(
+        "\ntwo_chamber + backstepping + EKF observer (6 sensors): %.3f us/period "
+        "(%.3f us more; target <= 10 us: %s)\n",
+        ekf_us, ekf_us - target_us, ekf_us <= 10.0 ? "met" : "NOT met");
+
     RunConfig gsl;
     gsl.integrator.kind = IntegratorKind::GslRk4;
     const double gsl_us = microseconds_per_period(gsl, periods, repeats);

@@ -1,6 +1,6 @@
 // `hilbench study noise`: the noise-robustness study of issue 11. Table 6 through the paper's
 // 16-bit cards (paper_backstepping_2_usb_daq, 5 s, steady state t >= 2 s) at AI noise
-// σ ∈ {0, 0.5, 1, 1.5, 2, 3} mV, for each way of getting the derivatives the controller needs;
+// σ ∈ {0, 0.5, 1, 1.5, 2, 3} mV, for each way of conditioning what the controller sees;
 // each option is a list of --set lines, printed so any cell can be rerun with --batch.
 #include <cstdio>
 
@@ -20,15 +20,9 @@ struct StudyOption {
 const QList<StudyOption>& study_options() {
     static const QList<StudyOption> options{
         {"backward difference", {}},
-        {"low-pass filters",
-         {R"(controller.filters={"theta":{"type":"lowpass2","cutoff_hz":60},)"
-          R"("theta_dot":{"type":"lowpass2","cutoff_hz":60},)"
-          R"("p1":{"type":"lowpass2","cutoff_hz":100},"p2":{"type":"lowpass2","cutoff_hz":100},)"
-          R"("x_v":{"type":"lowpass2","cutoff_hz":150},)"
-          R"("x_v_dot":{"type":"lowpass2","cutoff_hz":150}})"}},
-        {"command filter",
-         {"controller.derivatives=command_filter",
-          R"(controller.command_filter={"omega_rad_s":300,"zeta":1})"}},
+        // θ's noise dominates: k_1 k_2 θ reaches x_3d and three differences amplify it.
+        {"low-pass filter on theta",
+         {R"(controller.filters={"theta":{"type":"lowpass1","cutoff_hz":200}})"}},
         {"EKF (6 sensors)", {R"(observer={"type":"ekf"})"}},
         {"EKF (theta,p1,p2,x_v)",
          {R"(observer={"type":"ekf","sensors":["theta","p1","p2","x_v"]})"}},
