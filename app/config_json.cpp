@@ -10,8 +10,8 @@
 #include <algorithm>
 
 #include "config_overrides.h"
-#include "config_wave.h"
 #include "config_sensing.h"
+#include "config_wave.h"
 #include "core/format.h"
 #include "core/step_stability.h"
 #include "core/units.h"

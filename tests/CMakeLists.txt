@@ -23,8 +23,7 @@ endfunction()
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 
 # core's suites link core alone: the physics is tested without the config layer or I/O.
-foreach(suite kinematics plant integrators controllers references faults)
-foreach(suite kinematics plant integrators controllers references estimation)
+foreach(suite kinematics plant integrators controllers references faults estimation)
   hil_add_test(core_${suite} hil::core core/tst_core_${suite}.cpp)
 endforeach()
 

@@ -1,5 +1,6 @@
 // Measurement filters and the observer through the real command line: bad settings refused
 // with status 2 naming the key, and a rig that senses only θ, p1, p2, x_v running on the EKF.
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -74,6 +75,31 @@ class TestCliEstimation : public QObject {
         QVERIFY2(with.exit_code == 0, qPrintable(with.err));
         const QJsonObject s = summary_of(with);
         QVERIFY2(s["ss_max_error_deg"].toDouble() < 0.2, qPrintable(with.out));
+    }
+
+    // The safety monitor sees what the controller acts on (core/control_stage.cpp): on a rig
+    // without a θ̇ sensor that is the observer's θ̂̇, so max_speed still guards the arm (the raw
+    // θ̇ there is NaN and would never trip it). The paper's sine has θ̇_d = 1.0966 cos(2πt)
+    // rad/s: after the start's transient a 0.9 rad/s limit becomes violated each half period,
+    // at t = 0.5 k − acos(0.9/1.0966)/(2π) = 0.5 k − 0.0969 s.
+    void safetyMonitorSeesTheObserversSpeed() {
+        const CliResult r =
+            run_hilbench({"--batch", kUsbDaq, "--set", "daq.profile=usb-5817+usb-5820", "--set",
+                          R"(observer={"type":"ekf","sensors":["theta","p1","p2","x_v"]})", "--set",
+                          R"(safety={"max_speed_rad_s":0.9,"reaction":"report"})"});
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        const QJsonArray events = summary_of(r)["safety_events"].toArray();
+        int late = 0;
+        for (const QJsonValue& e : events) {
+            QCOMPARE(e["rule"].toString(), QString("max_speed"));
+            const double t = e["t_s"].toDouble();
+            if (t < 0.3) continue;  // the start, where the arm catches up with the sine
+            const double expected = 0.5 * std::round((t + 0.0969) / 0.5) - 0.0969;
+            QVERIFY2(std::abs(t - expected) < 0.003, qPrintable(r.out));
+            QVERIFY(std::abs(e["value"].toDouble()) < 0.91);
+            ++late;
+        }
+        QCOMPARE(late, 10);
     }
 };
 

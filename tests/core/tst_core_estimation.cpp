@@ -12,12 +12,11 @@
 #include "core/metrics.h"
 #include "core/run_config.h"
 #include "core/simulation.h"
+#include "core/units.h"
 
 using namespace hil;
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // Amplitude of a sine of frequency f through the filter, after it settled (projection on sin
 // and cos over the second half, so the samples need not hit the peak).
@@ -170,6 +169,46 @@ class TestEstimation : public QObject {
               late_p1);
         QVERIFY(late_dot < 2e-3);
         QVERIFY(late_p1 < 2e4);
+    }
+
+    // The filters and the observer act on what the controller measures: after the sensor
+    // faults of MODEL.md section 6 (and the DAQ). A θ offset b from t = 0 reaches the controller
+    // through them, so the loop holds the measured θ on θ_d and the true error settles at −b
+    // (plus the filter's lag); the EKF's estimate carries the offset (θ̂ ≈ θ + b), it does not
+    // see the true θ.
+    void filtersAndObserverSeeTheFaultySensor() {
+        constexpr double b = 0.005;  // rad (0.29°)
+        for (int variant = 0; variant < 2; ++variant) {
+            RunConfig config =
+                observed_config(sensors({Sensor::theta, Sensor::p1, Sensor::p2, Sensor::x_v}));
+            if (variant == 0) {
+                config.observer = {};
+                config.filters[static_cast<std::size_t>(Sensor::theta)] = {LowPassKind::FirstOrder,
+                                                                           200.0};
+            }
+            config.faults.add({0.0, FaultTarget::Theta, FaultKind::Offset, b});
+            Simulation simulation(make_setup(config));
+            Sample s;
+            double worst = 0.0, worst_hat = 0.0;
+            for (int k = 0; k < 4000; ++k) {
+                QCOMPARE(simulation.step(s), StepStatus::Ok);
+                QCOMPARE(s.theta_measured_rad, s.theta_rad + b);
+                if (k < 2000) continue;
+                worst = std::max(worst, std::abs(s.error_rad + b));
+                if (variant == 1) {
+                    QVERIFY(s.estimated);
+                    worst_hat = std::max(worst_hat, std::abs(s.estimate[0] - (s.theta_rad + b)));
+                }
+            }
+            qInfo("%s after a %.3g rad theta offset: |e + b| <= %.3g deg over t >= 2 s%s",
+                  variant == 0 ? "200 Hz filter on theta" : "EKF (theta, p1, p2, x_v)", b,
+                  worst * 180.0 / kPi,
+                  variant == 1 ? qPrintable(QString(", |theta_hat - (theta + b)| <= %1 deg")
+                                                .arg(worst_hat * 180.0 / kPi))
+                               : "");
+            QVERIFY(worst * 180.0 / kPi < 0.06);
+            if (variant == 1) QVERIFY(worst_hat * 180.0 / kPi < 0.01);
+        }
     }
 };
 
