@@ -179,7 +179,7 @@ class TestEstimation : public QObject {
     void filtersAndObserverSeeTheFaultySensor() {
         constexpr double b = 0.005;  // rad (0.29°)
         for (int variant = 0; variant < 2; ++variant) {
-            RunConfig config =
+            SimConfig config =
                 observed_config(sensors({Sensor::theta, Sensor::p1, Sensor::p2, Sensor::x_v}));
             if (variant == 0) {
                 config.observer = {};
