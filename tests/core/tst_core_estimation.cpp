@@ -4,12 +4,16 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "core/command_filter.h"
+#include "core/controller.h"
 #include "core/ekf_observer.h"
+#include "core/integrator.h"
 #include "core/lowpass_filter.h"
 #include "core/metrics.h"
+#include "core/plant_model.h"
 #include "core/run_config.h"
 #include "core/simulation.h"
 #include "core/units.h"
@@ -209,6 +213,75 @@ class TestEstimation : public QObject {
             QVERIFY(worst * 180.0 / kPi < 0.06);
             if (variant == 1) QVERIFY(worst_hat * 180.0 / kPi < 0.01);
         }
+    }
+    // Consistency with noise (Bar-Shalom, Li, Kirubarajan, "Estimation with Applications to
+    // Tracking and Navigation", 2001, section 5.4.2): the truth is the EKF's own model (RK4 over
+    // T, Table 6 closing the loop on the true outputs) with the process noise it assumes,
+    // w_k ~ N(0, Q), added each period, and θ, p1, p2, x_v read with the noise it assumes,
+    // N(0, R). A consistent filter's NEES ε_k = eᵀ P⁻¹ e is then χ²(6); averaged over M = 20
+    // independent runs, M ε̄_k is χ²(120), whose two-sided 95% band is [91.57, 152.21]. So ε̄_k
+    // must lie in [4.58, 7.61] at about 95% of the instants (checked: at least 90%, after the
+    // first 0.5 s), and its mean over the run near 6. An overconfident filter (P too small)
+    // sits above the band, a pessimistic one below.
+    void ekfErrorIsConsistentWithItsCovariance() {
+        const SimConfig config;
+        ObserverConfig o =
+            observed_config(sensors({Sensor::theta, Sensor::p1, Sensor::p2, Sensor::x_v})).observer;
+        for (std::size_t i = 0; i < o.measurement_noise.size(); ++i)
+            o.measurement_noise[i] = 10.0 * o.default_measurement_noise[i];
+        const double T = config.control_period_s;
+        constexpr int kRuns = 20, kPeriods = 1500, kSkip = 500;
+        std::vector<double> mean_nees(kPeriods, 0.0);
+        for (int run = 0; run < kRuns; ++run) {
+            std::mt19937_64 rng(1000 + static_cast<unsigned>(run));
+            std::normal_distribution<double> gauss;
+            const std::unique_ptr<PlantModel> plant = make_plant(config.plant_model, config.plant);
+            const std::unique_ptr<Integrator> rk4 =
+                make_integrator(config.integrator, plant->dimension());
+            const std::unique_ptr<Controller> controller = make_controller(config);
+            EkfObserver ekf(config.plant_model, config.plant, T, o);
+            PlantState x = plant->initial_state();
+            double u_prev = 0.0;
+            for (int k = 0; k < kPeriods; ++k) {
+                const double t = k * T;
+                const Measurement truth = plant->measure(x);
+                Measurement y = truth;
+                for (Sensor s : {Sensor::theta, Sensor::p1, Sensor::p2, Sensor::x_v}) {
+                    set_sensor_value(
+                        y, s,
+                        sensor_value(truth, s) +
+                            o.measurement_noise[static_cast<std::size_t>(s)] * gauss(rng));
+                }
+                ekf.update(y, u_prev);
+                mean_nees[static_cast<std::size_t>(k)] += ekf.nees(x) / kRuns;
+                const WaveSample r = evaluate(config.reference.shape, t);
+                const double u =
+                    std::clamp(controller->update(
+                                   truth, {r.value, r.first_derivative, r.second_derivative}, t),
+                               -config.plant.i_max, config.plant.i_max);
+                rk4->advance(*plant, x, u, T);
+                for (int i = 0; i < plant->dimension(); ++i)
+                    x[i] += o.process_noise[static_cast<std::size_t>(i)] * gauss(rng);
+                u_prev = u;
+            }
+        }
+        const double lo = 91.57 / kRuns, hi = 152.21 / kRuns;
+        int inside = 0, below = 0, above = 0;
+        double sum = 0.0;
+        for (int k = kSkip; k < kPeriods; ++k) {
+            const double e = mean_nees[static_cast<std::size_t>(k)];
+            sum += e;
+            inside += e >= lo && e <= hi;
+            below += e < lo;
+            above += e > hi;
+        }
+        const int n = kPeriods - kSkip;
+        qInfo(
+            "NEES averaged over %d runs: mean %.3f (6 expected), in [%.2f, %.2f] at %.1f%% of "
+            "%d instants (%d below, %d above)",
+            kRuns, sum / n, lo, hi, 100.0 * inside / n, n, below, above);
+        QVERIFY(inside >= 0.90 * n);
+        QVERIFY(std::abs(sum / n - 6.0) < 0.6);
     }
 };
 

@@ -13,13 +13,16 @@ struct SplitRun {
     QJsonObject p, c;
 };
 
-SplitRun run_split() {
+// `sets`: --set lines both nodes get (they read the same config).
+SplitRun run_split(const QStringList& sets = {}) {
     SplitRun run;
     const NodePorts ports;
     NodeProcess controller, plant;
-    controller.start(node_args("controller-node", ports));  // it waits for the plant
+    QStringList more;
+    for (const QString& s : sets) more << "--set" << s;
+    controller.start(node_args("controller-node", ports, more));  // it waits for the plant
     QThread::msleep(200);
-    plant.start(node_args("plant-node", ports));
+    plant.start(node_args("plant-node", ports, more));
     run.plant = plant.finish(30000);
     run.controller = controller.finish(10000);
     run.p = summary_of(run.plant);
@@ -101,6 +104,32 @@ class TestNodeSplitRun : public QObject {
         const qint64 flowing = on_time + late_commands(r.p);
         QVERIFY2(on_time >= flowing * 95 / 100, qPrintable(disturbances(r)));
         QCOMPARE(r.p["round_trip_ns"].toObject()["count"].toInteger(), on_time);
+    }
+
+    // The filters and the observer live in the controller node (its ControlStage runs them):
+    // a rig that senses only θ, p1, p2, x_v, on the paper's single USB-5817 with the USB-5820,
+    // sends four values a frame and the controller node runs on the EKF's estimates, θ̇ and ẋ_v
+    // included. Without the observer the same card pair is refused (exit 2, daq.profile).
+    void four_sensor_rig_runs_on_the_controller_nodes_observer() {
+        const QStringList sets{"daq.profile=usb-5817+usb-5820", "daq.ai_noise_V=0.001",
+                               R"(observer={"type":"ekf","sensors":["theta","p1","p2","x_v"]})"};
+        SplitRun r = run_split(sets);
+        if (r.p["ss_max_error_deg"].toDouble() > 0.2 && disturbed_by_the_machine(r)) {
+            qWarning("first split run disturbed (%s); running again", qPrintable(disturbances(r)));
+            r = run_split(sets);
+        }
+        QVERIFY2(r.plant.exit_code == 0, qPrintable(r.plant.err));
+        QVERIFY2(r.controller.exit_code == 0, qPrintable(r.controller.err));
+        QCOMPARE(r.p["periods"].toInteger(), 5000);
+        const double ss = r.p["ss_max_error_deg"].toDouble();
+        qInfo("split, 4 sensors + EKF, 1 mV: ss max %.4f deg; %s", ss, qPrintable(disturbances(r)));
+        QVERIFY2(ss <= 0.2, qPrintable(QString("ss %1 deg; %2").arg(ss).arg(disturbances(r))));
+
+        const NodePorts ports;
+        const CliResult refused =
+            run_hilbench(node_args("controller-node", ports, {"--set", sets[0]}));
+        QCOMPARE(refused.exit_code, 2);
+        QVERIFY2(refused.err.contains("daq.profile"), qPrintable(refused.err));
     }
 };
 
