@@ -16,7 +16,7 @@ option(HILBENCH_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz.sh)"
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(HILBENCH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(HILBENCH_FUZZ)

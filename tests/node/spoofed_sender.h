@@ -41,7 +41,8 @@ class SpoofedSender {
         const std::uint16_t fields[4] = {htons(from_port), htons(to_port),
                                          htons(static_cast<std::uint16_t>(8 + payload.size())), 0};
         std::memcpy(udp, fields, 8);  // checksum 0: none (allowed for UDP over IPv4)
-        std::memcpy(udp + 8, payload.data(), payload.size());
+        if (!payload.empty())
+            std::memcpy(udp + 8, payload.data(), payload.size());  // data() may be null
         sockaddr_in to{};
         to.sin_family = AF_INET;
         to.sin_addr.s_addr = loopback;
