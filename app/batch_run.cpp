@@ -8,6 +8,7 @@
 
 #include "csv_writer.h"
 #include "daq_setup.h"
+#include "step_summary.h"
 
 namespace hil::app {
 
@@ -40,12 +41,16 @@ rt::EngineOptions engine_options(const RunConfig& config, bool paced) {
 RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool paced,
                      const std::atomic<bool>* interrupt, const Progress& progress) {
     rt::EngineOptions options = engine_options(config, paced);
-    options.record = !csv_path.empty();
+    const bool want_csv = !csv_path.empty();
+    // A step reference's response is measured off the RT thread, from the recorder's samples.
+    const bool want_step = reports_step_metrics(config);
+    options.record = want_csv || want_step;
     options.external_stop = interrupt;
     rt::RunEngine engine(make_wired_setup(config), options);
     CsvWriter csv;
+    StepMetricsAccumulator step;
     if (uses_real_rig(config)) csv.add_rig_columns(has_sensor_fault(config));
-    if (options.record) {
+    if (want_csv) {
         // Created before the run, so a bad path fails before any work; the status line says
         // whether the run was real-time (known once the RT thread exists).
         RunSummary failed;
@@ -62,21 +67,30 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         failed.paced = paced;
         failed.outcome = RunOutcome::Failed;
         failed.message = thread_failure(error, "control loop's");
-        if (options.record) {
+        if (want_csv) {
             failed.engine.recorder.continuous = true;               // no row was made, none lost
             csv.write_header(&controller_info(config.controller));  // the CSV stays, with no rows
             settle_csv(failed, csv);
         }
         return failed;
     }
+    auto summarize = [&](rt::EngineResult result, std::string_view stopped) {
+        RunSummary s =
+            summarize_run(config, paced, std::move(result), want_csv ? &csv : nullptr, stopped);
+        if (want_step) s.step = step.result();
+        return s;
+    };
     if (options.record) {
-        if (paced) csv.comment("# " + engine.rt_status().text());
-        csv.write_header(&controller_info(config.controller));
+        if (want_csv && paced) csv.comment("# " + engine.rt_status().text());
+        if (want_csv) csv.write_header(&controller_info(config.controller));
         try {
-            engine.attach_recorder([&csv](const Sample& sample) { csv.write(sample); });
+            engine.attach_recorder([&csv, &step, want_csv, want_step](const Sample& sample) {
+                if (want_step) step.add(sample);
+                if (want_csv) csv.write(sample);
+            });
         } catch (const std::system_error& error) {
             engine.request_stop();
-            RunSummary failed = summarize_run(config, paced, engine.wait(), &csv, "");
+            RunSummary failed = summarize(engine.wait(), "");
             failed.outcome = RunOutcome::Failed;
             failed.message = thread_failure(error, "CSV recorder");
             return failed;
@@ -86,8 +100,7 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         std::this_thread::sleep_for(std::chrono::milliseconds(250));
         progress(engine.periods_done(), options.periods);
     }
-    return summarize_run(config, paced, engine.wait(), options.record ? &csv : nullptr,
-                         "stopped before the end of the run");
+    return summarize(engine.wait(), "stopped before the end of the run");
 }
 
 }  // namespace hil::app

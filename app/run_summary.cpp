@@ -3,6 +3,7 @@
 #include "core/format.h"
 #include "csv_writer.h"
 #include "rig_summary.h"
+#include "step_summary.h"
 
 namespace hil::app {
 
@@ -86,8 +87,9 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
         .number("ise_deg2_s", m.ise_deg2_s)
         .number("itae_deg_s2", m.itae_deg_s2)
         .count("endstop_hits", m.endstop_hits)
-        .number("clipped_time_s", m.clipped_time_s)
-        .count("periods", s.engine.periods)
+        .number("clipped_time_s", m.clipped_time_s);
+    if (s.step) j.raw("step_metrics", step_metrics_json(*s.step));
+    j.count("periods", s.engine.periods)
         .number("sim_time_s", s.sim_time_s)
         .number("wall_time_s", s.engine.wall_time_s)
         .number("realtime_factor", s.realtime_factor)

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "app/run_config.h"
 #include "core/metrics.h"
+#include "core/step_metrics.h"
 #include "json_fields.h"
 #include "rt_worker/run_engine.h"
 
@@ -35,6 +37,9 @@ struct RunSummary {
     std::uint64_t csv_rows = 0;  // complete rows that reached the file
     double sim_time_s = 0.0;
     double realtime_factor = 0.0;  // simulated seconds per wall-clock second
+    // A step or square reference's step response (app/step_summary.h), from every recorded
+    // sample; reported as "step_metrics".
+    std::optional<StepMetrics> step;
     const RunMetrics& metrics() const { return engine.metrics; }
 };
 

@@ -50,6 +50,7 @@ hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)
 hil_add_test(app_cli_args hil::app app/tst_app_cli_args.cpp)
 hil_add_cli_test(app_cli_faults app/tst_app_cli_faults.cpp)
 hil_add_cli_test(app_cli_estimation app/tst_app_cli_estimation.cpp)
+hil_add_cli_test(app_cli_step app/tst_app_cli_step.cpp)
 
 # The DAQ layer's own suites (daq_*).
 add_subdirectory(daq)

@@ -79,6 +79,7 @@ bool RunController::start(const RunConfig& config, RunMode mode, QString* error)
     session_ = std::move(fresh);
     checker_ = rt::SequenceChecker{};
     metrics_ = std::make_unique<MetricsAccumulator>(config.control_period_s, config.t_ss_s);
+    step_ = StepMetricsAccumulator{};
     last_time_s_ = 0.0;
     samples_seen_ = 0;
     ticks_ = 0;
@@ -110,6 +111,7 @@ void RunController::reset() {
     timer_.stop();
     session_.reset();  // stops and joins a run still going
     metrics_.reset();
+    step_ = StepMetricsAccumulator{};
     checker_ = rt::SequenceChecker{};
     last_time_s_ = 0.0;
     samples_seen_ = 0;
@@ -151,6 +153,7 @@ void RunController::drain() {
         batch_.push_back(sample);
         checker_.feed(sample);
         metrics_->add(sample);
+        step_.add(sample);
         last_time_s_ = sample.t_s;
     });
     samples_seen_ += batch_.size();

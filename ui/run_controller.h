@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/metrics.h"
+#include "core/step_metrics.h"
 #include "rt_worker/sequence_checker.h"
 #include "ui/run_session.h"
 
@@ -67,6 +68,8 @@ class RunController : public QObject {
                    : 0;
     }
     const RunMetrics live_metrics() const { return metrics_ ? metrics_->result() : RunMetrics{}; }
+    // The step response so far (from the drained samples), for a step or square reference.
+    StepMetrics live_step() const { return step_.result(); }
     std::uint64_t ticks() const { return ticks_; }
     void set_tick_hz(int hz) { timer_.setInterval(1000 / hz); }
 
@@ -95,6 +98,7 @@ class RunController : public QObject {
     std::vector<Sample> batch_;
     rt::SequenceChecker checker_;
     std::unique_ptr<MetricsAccumulator> metrics_;
+    StepMetricsAccumulator step_;
     double last_time_s_ = 0.0;
     std::uint64_t samples_seen_ = 0;
     std::uint64_t ticks_ = 0;

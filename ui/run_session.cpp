@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "app/daq_setup.h"
+#include "app/step_summary.h"
 
 namespace hil::ui {
 
@@ -51,6 +52,7 @@ void RunSession::record(const Sample& sample) {
         }
     }
     csv_.write(sample);
+    step_.add(sample);
 }
 
 RunSession::~RunSession() {
@@ -66,6 +68,7 @@ const app::RunSummary& RunSession::finish() {
     summary_ = app::summarize_run(
         config_, mode_.paced, engine_->wait(), &csv_,
         mode_.continuous ? "stopped (continuous run)" : "stopped before the end of the run");
+    if (app::reports_step_metrics(config_)) summary_.step = step_.result();  // as run_batch
     return summary_;
 }
 

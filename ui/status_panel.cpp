@@ -4,7 +4,9 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <cmath>
 
+#include "app/step_summary.h"
 #include "ui/latency_chart.h"
 #include "ui/run_controller.h"
 #include "ui/units.h"
@@ -24,7 +26,24 @@ QString metrics_text(const RunMetrics& m) {
 
 const char* kLabels[StatusPanel::kFieldCount] = {"State",    "Real time", "Period",    "Latency",
                                                  "Overruns", "End stops", "Clipped u", "Plots",
-                                                 "CSV",      "Error"};
+                                                 "CSV",      "Error",     "Step"};
+
+// "rise 52.0 ms · overshoot 3.1 % · settling 180 ms · ss error 0.0021° (the step of 10° at
+// 0.5 s)": the figures of app/step_summary.h, in the units the eye reads them in.
+QString step_text(const StepMetrics& m) {
+    if (!m.valid) return "no step yet";
+    auto ms = [](double s, const char* missing) {
+        return std::isfinite(s) ? QString("%1 ms").arg(s * 1e3, 0, 'g', 4) : QString(missing);
+    };
+    return QString(
+               "rise %1 · overshoot %2 % · settling %3 · ss error %4° (the step of %5° at %6 s)")
+        .arg(ms(m.rise_time_s, "not yet at 90 %"))
+        .arg(m.overshoot_pct, 0, 'g', 3)
+        .arg(ms(m.settling_time_s, "not settled (2 %)"))
+        .arg(m.ss_error_deg, 0, 'g', 3)
+        .arg(m.step_deg, 0, 'g', 4)
+        .arg(m.step_t_s, 0, 'g', 6);
+}
 
 QString size_text(qint64 bytes) {
     if (bytes < 0) return "unknown";
@@ -48,7 +67,7 @@ QString csv_text(const RunController& run, bool final) {
 }  // namespace
 
 StatusPanel::StatusPanel(QWidget* parent) : QWidget(parent), histogram_(new LatencyChart(this)) {
-    auto* form = new QFormLayout;
+    auto* form = form_ = new QFormLayout;
     form->setContentsMargins(0, 0, 0, 0);
     form->setVerticalSpacing(3);
     for (int f = 0; f < kFieldCount; ++f) {
@@ -77,8 +96,11 @@ void StatusPanel::show_setup(const RunConfig& config, RunMode mode) {
                                            ? QString("continuous")
                                            : QString("%1 s").arg(config.duration_s, 0, 'g', 6)));
     for (int f = kLatency; f < kFieldCount; ++f) fields_[f]->setText("—");
+    show_step_row(app::reports_step_metrics(config));
     histogram_->clear();
 }
+
+void StatusPanel::show_step_row(bool shown) { form_->setRowVisible(fields_[kStep], shown); }
 
 void StatusPanel::show_common(const RunController& run, bool final) {
     const RunSession* session = run.session();
@@ -131,6 +153,13 @@ void StatusPanel::show_common(const RunController& run, bool final) {
             .arg(run.samples_seen())
             .arg(run.view_lost() ? QString("%1 lost").arg(run.view_lost()) : QString("none lost")));
     fields_[kMetrics]->setText(metrics_text(m));
+    const bool step = app::reports_step_metrics(config);
+    show_step_row(step);
+    if (step) {
+        const app::RunSummary* summary = final ? run.summary() : nullptr;
+        fields_[kStep]->setText(
+            step_text(summary && summary->step ? *summary->step : run.live_step()));
+    }
     fields_[kCsv]->setText(csv_text(run, final));
     fields_[kCsv]->setToolTip(run.csv_path());
     if (paced && (final || histogram_age_.elapsed() > 500)) {

@@ -7,6 +7,7 @@
 #include "app/run_config.h"
 #include "ui/run_session.h"
 
+class QFormLayout;
 class QLabel;
 
 namespace hil::ui {
@@ -32,6 +33,7 @@ class StatusPanel : public QWidget {
         kView,
         kCsv,
         kMetrics,
+        kStep,  // a step or square reference's step response (hidden for other references)
         kFieldCount
     };
 
@@ -46,8 +48,10 @@ class StatusPanel : public QWidget {
 
   private:
     void show_common(const RunController& run, bool final);
+    void show_step_row(bool shown);
 
     QLabel* fields_[kFieldCount];
+    QFormLayout* form_;
     LatencyChart* histogram_;
     QElapsedTimer histogram_age_;
     QElapsedTimer text_age_;
