@@ -21,14 +21,21 @@ add_library(hil_ui STATIC
   controller_panel.cpp
   run_panel.cpp
   live_plot.cpp
+  live_plot_compare.cpp
+  run_trace.cpp
   plot_panel.cpp
+  plot_panel_compare.cpp
   latency_chart.cpp
   status_panel.cpp
   recent_files.cpp
+  dock_scroll.cpp
   main_window.cpp
   main_window_run.cpp
   main_window_files.cpp
   main_window_runs.cpp
+  main_window_compare.cpp
+  compare_table.cpp
+  xy_plot.cpp
   screenshot.cpp
   gui_bench.cpp
   results_figures.cpp

@@ -164,8 +164,8 @@ void LivePlot::autoscale_values() {
              {axis_rect->axis(QCPAxis::atLeft), axis_rect->axis(QCPAxis::atRight)}) {
             bool found = false;
             QCPRange total;
-            for (QCPGraph* graph : graphs_) {
-                if (graph->valueAxis() != axis || !graph->visible()) continue;
+            for (QCPGraph* graph : axis->graphs()) {  // the overlay's too
+                if (!graph->visible()) continue;
                 bool ok = false;
                 const QCPRange r = graph->getValueRange(ok, QCP::sdBoth, graph->keyAxis()->range());
                 if (!ok) continue;
@@ -217,6 +217,13 @@ void LivePlot::set_cursor(double t_s) {
     }
 }
 
+QString LivePlot::unit(int index) const {
+    const QString label = specs_[index].right
+                              ? rects_[specs_[index].row]->axis(QCPAxis::atRight)->label()
+                              : rects_[specs_[index].row]->axis(QCPAxis::atLeft)->label();
+    return label.contains('[') ? label.mid(label.indexOf('[') + 1).chopped(1) : QString();
+}
+
 QString LivePlot::readout(double t_s) const {
     QStringList parts;
     for (int i = 0; i < graphs_.size(); ++i) {
@@ -224,17 +231,18 @@ QString LivePlot::readout(double t_s) const {
         if (!graph->visible() || graph->data()->isEmpty()) continue;
         auto it = graph->data()->findBegin(t_s, false);
         if (it == graph->data()->constEnd()) --it;
-        const QString label = specs_[i].right
-                                  ? rects_[specs_[i].row]->axis(QCPAxis::atRight)->label()
-                                  : rects_[specs_[i].row]->axis(QCPAxis::atLeft)->label();
-        const QString unit =
-            label.contains('[') ? label.mid(label.indexOf('[') + 1).chopped(1) : QString();
+        const QString unit = this->unit(i);
         parts << specs_[i].name + " " + value_text(it->value) + (unit.isEmpty() ? "" : " " + unit);
     }
     return parts.join("   ");
 }
 
 void LivePlot::mouseMoveEvent(QMouseEvent* event) {
+    if (dragging_ >= 0) {
+        const double t = rects_[0]->axis(QCPAxis::atBottom)->pixelToCoord(event->pos().x());
+        emit measure_dragged(dragging_, t);
+        return;
+    }
     QCustomPlot::mouseMoveEvent(event);
     for (QCPAxisRect* axis_rect : rects_) {
         if (axis_rect->rect().contains(event->pos())) {

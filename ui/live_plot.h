@@ -4,8 +4,11 @@
 
 #include <QColor>
 #include <QList>
+#include <QMap>
+#include <QPointF>
 #include <QString>
 #include <QVector>
+#include <limits>
 
 namespace hil::ui {
 
@@ -49,6 +52,20 @@ class LivePlot : public QCustomPlot {
     void trim_markers_before(double t_s);
     QVector<double> markers() const { return marker_times_; }
 
+    // An earlier run drawn faded under series `index` (same axes, same colour, lighter), below
+    // the current run's lines; not trimmed with the history. clear_overlay removes them all.
+    void set_overlay(int index, const QVector<double>& t_s, const QVector<double>& values);
+    void clear_overlay();
+    QCPGraph* overlay_graph(int index) const { return overlays_.value(index, nullptr); }
+
+    // Two measuring cursors A and B (NaN hides one); dragged with the mouse when shown.
+    void set_measure(double a_s, double b_s);
+    double measure(int which) const { return measure_s_[which]; }
+    // The sample of series `index` nearest t: its time and value (NaN if it has none).
+    QPointF sample_near(int index, double t_s) const;
+
+    QString unit(int index) const;  // of series `index`, from its axis label ("deg")
+
     void set_cursor(double t_s);  // NaN hides it
     // "θ 3.210 deg  θ_d 3.300 deg" at the sample nearest t.
     QString readout(double t_s) const;
@@ -57,8 +74,11 @@ class LivePlot : public QCustomPlot {
     void user_interacted();  // the user dragged or zoomed
     void time_range_changed(QCPRange range);
     void cursor_moved(double t_s);
+    void measure_dragged(int which, double t_s);  // the user moved cursor A (0) or B (1)
 
   protected:
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void leaveEvent(QEvent* event) override;
 
@@ -70,6 +90,11 @@ class LivePlot : public QCustomPlot {
     QList<QCPItemStraightLine*> cursors_;
     QList<QList<QCPItemStraightLine*>> marker_items_;  // per marker, one line per row
     QVector<double> marker_times_;
+    QMap<int, QCPGraph*> overlays_;
+    QList<QCPItemStraightLine*> measure_lines_[2];  // per cursor, one line per row
+    double measure_s_[2] = {std::numeric_limits<double>::quiet_NaN(),
+                            std::numeric_limits<double>::quiet_NaN()};
+    int dragging_ = -1;
     bool syncing_ = false;
 };
 

@@ -7,14 +7,18 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "app/config_json.h"
 #include "app/json_reader.h"
+#include "ui/compare_table.h"
 #include "ui/controller_panel.h"
+#include "ui/dock_scroll.h"
 #include "ui/parameter_panel.h"
 #include "ui/plot_panel.h"
 #include "ui/recent_files.h"
@@ -24,6 +28,7 @@
 #include "ui/status_panel.h"
 #include "ui/units.h"
 #include "ui/wave_editor.h"
+#include "ui/xy_plot.h"
 
 namespace hil::ui {
 
@@ -36,6 +41,8 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
       plots_(new PlotPanel),
       status_(new StatusPanel),
       banner_(new QLabel),
+      compare_(new CompareTable),
+      xy_(new XyPlot),
       history_(new RunHistory(this)) {
     runs_panel_ = new RunsPanel(*history_, this);
     setWindowTitle("HIL Bench");
@@ -49,14 +56,16 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
     layout->addWidget(banner_);
+    layout->addWidget(compare_);
     layout->addWidget(plots_, 1);
     setCentralWidget(central);
     build_docks();
     build_menus();
     connect_panels();
+    connect_compare();
     QString error;
     open_config(app::preset_path("paper_backstepping_2"), &error);  // the paper's Table 6 case
-    resize(1600, 1000);
+    fit_to_screen();
     QSettings settings;
     set_recordings_folder(
         settings.value("recording/folder", RunController::default_folder()).toString());
@@ -71,13 +80,32 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
+QSize MainWindow::default_size(const QSize& available, const QSize& minimum) {
+    // 1600×1000 where there is room; on a smaller screen (1366×768) what it has, less the window
+    // manager's title bar and borders.
+    return kDefaultSize.boundedTo(available - kFrameAllowance).expandedTo(minimum);
+}
+
+void MainWindow::fit_to_screen() {
+    const QRect available = screen() ? screen()->availableGeometry() : QRect({0, 0}, kDefaultSize);
+    const QSize size = default_size(available.size(), minimumSizeHint());
+    resize(size);
+    size_docks();
+    move(available.center() -
+         QPoint(size.width() / 2, (size.height() + kFrameAllowance.height()) / 2));
+}
+
 QDockWidget* MainWindow::dock(const QString& title, const QString& name, QWidget* content,
                               Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
     d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                    QDockWidget::DockWidgetClosable);
-    d->setWidget(content);
+    // In a scroll area: a dock never forces the window taller or wider than a small screen, and
+    // nothing in it is clipped (it scrolls instead).
+    auto* scroll = new DockScroll(content);
+    scroll->setObjectName(name + "_scroll");
+    d->setWidget(scroll);
     addDockWidget(area, d);
     return d;
 }
@@ -95,16 +123,32 @@ void MainWindow::build_docks() {
         dock("Reference θ_d", "dock_reference", reference_box, Qt::LeftDockWidgetArea);
     QDockWidget* status = dock("Status", "dock_status", status_, Qt::RightDockWidgetArea);
     QDockWidget* runs = dock("Runs", "dock_runs", runs_panel_, Qt::RightDockWidgetArea);
+    QDockWidget* xy = dock("XY", "dock_xy", xy_, Qt::RightDockWidgetArea);
     QDockWidget* parameters =
         dock("Parameters (MODEL.md §1)", "dock_parameters", parameters_, Qt::RightDockWidgetArea);
     splitDockWidget(run, controller, Qt::Vertical);
     splitDockWidget(controller, reference, Qt::Vertical);
     splitDockWidget(status, parameters, Qt::Vertical);
-    tabifyDockWidget(status, runs);  // more panels (faults, filters) can join these tabs
+    tabifyDockWidget(status, runs);
+    tabifyDockWidget(runs, xy);  // more panels (faults, filters) can join these tabs
     status->raise();
-    resizeDocks({run, status}, {330, 470}, Qt::Horizontal);
-    resizeDocks({status, parameters}, {430, 520}, Qt::Vertical);
-    resizeDocks({run, controller, reference}, {330, 300, 260}, Qt::Vertical);
+}
+
+void MainWindow::size_docks() {
+    // At 1600×1000 the docks take 330 and 470 px and the plots the rest; on a smaller screen
+    // each side gives up the same share.
+    auto* run = findChild<QDockWidget*>("dock_run");
+    auto* controller = findChild<QDockWidget*>("dock_controller");
+    auto* reference = findChild<QDockWidget*>("dock_reference");
+    auto* status = findChild<QDockWidget*>("dock_status");
+    auto* parameters = findChild<QDockWidget*>("dock_parameters");
+    const double w = std::min(1.0, width() / double(kDefaultSize.width()));
+    const double h = std::min(1.0, height() / double(kDefaultSize.height()));
+    auto px = [](double v) { return static_cast<int>(v); };
+    resizeDocks({run, status}, {px(330 * std::max(w, 0.9)), px(470 * w * w)}, Qt::Horizontal);
+    resizeDocks({status, parameters}, {px(430 * h), px(520 * h)}, Qt::Vertical);
+    resizeDocks({run, controller, reference}, {px(330 * h), px(300 * h), px(260 * h)},
+                Qt::Vertical);
 }
 
 void MainWindow::show_banner(const QString& text, Severity severity) {
@@ -164,12 +208,13 @@ void MainWindow::load(const RunConfig& config, const QString& source) {
 bool MainWindow::unsaved() const { return app::config_to_json(edited_config()) != saved_json_; }
 
 void MainWindow::update_title() {
-    // "HIL Bench — run.json*: description", the star while the settings differ from the file.
-    setWindowTitle(QString("HIL Bench — %1%2%3")
-                       .arg(title_source_, unsaved() ? "*" : "",
-                            base_.description.empty()
-                                ? QString()
-                                : ": " + QString::fromStdString(base_.description)));
+    // "HIL Bench — run.json*: description": Qt's windowModified mark (the [*]) while the
+    // settings differ from the file as opened or saved.
+    QString description = QString::fromStdString(base_.description);
+    description.replace("[*]", "[ * ]");  // only our placeholder may be one
+    setWindowTitle(QString("HIL Bench — %1[*]%2")
+                       .arg(title_source_, description.isEmpty() ? QString() : ": " + description));
+    setWindowModified(unsaved());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -2,6 +2,7 @@
 
 #include <QJsonObject>
 #include <QMainWindow>
+#include <QSize>
 #include <QString>
 #include <QStringList>
 #include <optional>
@@ -17,6 +18,7 @@ class QMenu;
 
 namespace hil::ui {
 
+class CompareTable;
 class ControllerPanel;
 class ParameterPanel;
 class PlotPanel;
@@ -27,6 +29,7 @@ class RunsPanel;
 class StatusPanel;
 class TuneDialog;
 class WaveEditor;
+class XyPlot;
 
 // The workbench: parameters, controller, reference and run setup in docks around the live plots,
 // the status panel beside them. It drives the RT worker through a RunController (never runs the
@@ -35,6 +38,8 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
     enum class Severity { Info, Warning, Error };
+    static constexpr QSize kDefaultSize{1600, 1000};  // where the screen has room
+    static constexpr QSize kFrameAllowance{16, 48};   // title bar and borders of a window manager
 
     // restore_layout: the window geometry and docks remembered in QSettings (off for tests and
     // screenshots, which want the default layout).
@@ -60,6 +65,14 @@ class MainWindow : public QMainWindow {
     bool export_run(int history_index, const QString& path, QString* error);
     bool export_plots(const QString& path, QString* error) const;  // .png or .pdf
 
+    // Comparing (main_window_compare.cpp): run `history_index` (or a run's CSV from disk, which
+    // joins the history as such) faded on the plots, its figures beside the current run's.
+    bool overlay_run(int history_index, QString* error);
+    bool open_overlay_csv(const QString& path, QString* error);
+    void clear_overlay();
+    CompareTable* compare() const { return compare_; }
+    XyPlot* xy() const { return xy_; }
+
     // A question with buttons (the first is the default); the index clicked, -1 for Escape.
     int ask(const QString& title, const QString& text, const QStringList& buttons);
     // SIGTERM/SIGINT: stop a run, keep its CSV; says where it is (for stderr).
@@ -79,14 +92,20 @@ class MainWindow : public QMainWindow {
     bool unsaved() const;
     QLabel* banner() const { return banner_; }
     void show_banner(const QString& text, Severity severity);
+    // The default size (kDefaultSize) within the screen's available geometry, centred on it.
+    void fit_to_screen();
+    static QSize default_size(const QSize& available, const QSize& minimum);
 
   protected:
     void closeEvent(QCloseEvent* event) override;
 
   private:
     void build_docks();
+    void size_docks();
     void build_menus();
     void connect_panels();
+    void connect_compare();
+    void show_current_figures(const QString& label, const app::RunSummary* summary);
     QDockWidget* dock(const QString& title, const QString& name, QWidget* content,
                       Qt::DockWidgetArea area);
     void post_live();
@@ -122,6 +141,8 @@ class MainWindow : public QMainWindow {
     PlotPanel* plots_;
     StatusPanel* status_;
     QLabel* banner_;
+    CompareTable* compare_;
+    XyPlot* xy_;
     RunsPanel* runs_panel_ = nullptr;
     RunHistory* history_;
     QList<QAction*> run_actions_;

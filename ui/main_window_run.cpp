@@ -85,6 +85,7 @@ bool MainWindow::start_run() {
     plots_->clear();
     plots_->set_two_chamber(config->plant_model == PlantKind::TwoChamber);
     plots_->set_controller(config->controller);
+    show_current_figures(QString("Run %1 (running)").arg(run_number_), nullptr);
     warned_endstop_ = false;
     show_banner({}, Severity::Info);
     statusBar()->showMessage(run_panel_->mode().paced ? "running in real time"
@@ -201,6 +202,7 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
                            static_cast<qsizetype>(name_of(record.config->controller).size())));
     history_->add(record);
     runs_panel_->select(history_->size() - 1);
+    show_current_figures(record.label, &summary);
     plots_->refresh();
     status_->show_result(run_);
     const QString rows = QString("%1 rows").arg(summary.csv_rows);

@@ -9,34 +9,19 @@
 #include <QPushButton>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "app/json_reader.h"
+#include "ui/dock_scroll.h"
 #include "ui/live_plot.h"
+#include "ui/plot_channels.h"
 #include "ui/units.h"
 
 namespace hil::ui {
 
 namespace {
-
-// Which sample field goes to which series, in display units.
-struct Channel {
-    PlotPanel::PlotIndex plot;
-    int series;
-    double (*value)(const Sample&);
-};
-
-const Channel kChannels[] = {
-    {PlotPanel::kTheta, 0, [](const Sample& s) { return s.theta_rad * kDegPerRad; }},
-    {PlotPanel::kTheta, 1, [](const Sample& s) { return s.theta_ref_rad * kDegPerRad; }},
-    {PlotPanel::kPressure, 0, [](const Sample& s) { return s.p_L_pa * kMpaPerPa; }},
-    {PlotPanel::kPressure, 1, [](const Sample& s) { return s.p1_pa * kMpaPerPa; }},
-    {PlotPanel::kPressure, 2, [](const Sample& s) { return s.p2_pa * kMpaPerPa; }},
-    {PlotPanel::kValve, 0, [](const Sample& s) { return s.x_v_m * kMmPerM; }},
-    {PlotPanel::kValve, 1, [](const Sample& s) { return s.u_a * kMaPerA; }},
-    {PlotPanel::kError, 0, [](const Sample& s) { return s.error_rad * kDegPerRad; }},
-};
 
 const QColor kBlue(31, 102, 196), kRed(200, 40, 40), kBlack(30, 30, 30), kGreen(30, 140, 70),
     kPurple(130, 60, 170), kOrange(225, 120, 20);
@@ -101,6 +86,15 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
     fit->setToolTip("show the whole kept history (the last 60 s) and stop following");
     internal_ = new QCheckBox(this);
     label_internal();
+    measure_ = new QCheckBox("Cursors A/B", this);
+    measure_->setObjectName("measure_box");
+    measure_->setToolTip("two measuring cursors (drag them): Δt and Δy of every shown signal");
+    measure_readout_ = new QLabel(this);
+    measure_readout_->setObjectName("measure_readout");
+    measure_readout_->setWordWrap(true);  // readable whole in a 1366 px wide window
+    measure_readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    measure_readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    measure_readout_->hide();
     readout_ = new QLabel("move the mouse over a plot for values", this);
     readout_->setObjectName("plot_readout");
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -114,12 +108,17 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
     bar->addWidget(autoscale_);
     bar->addWidget(fit);
     bar->addWidget(internal_);
+    bar->addWidget(measure_);
     bar->addStretch();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addLayout(bar);
     layout->addWidget(readout_);
-    layout->addWidget(area_, 1);
+    layout->addWidget(measure_readout_);
+    // The plots scroll when the window is too short for all of them at their minimum heights.
+    auto* scroll = new DockScroll(area_, this);
+    scroll->setObjectName("plot_scroll");
+    layout->addWidget(scroll, 1);
 
     connect(window_, &QDoubleSpinBox::valueChanged, this, [this] {
         dirty_ = true;
@@ -142,6 +141,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
         refresh();
     });
     connect(internal_, &QCheckBox::toggled, this, &PlotPanel::set_internal_visible);
+    connect(measure_, &QCheckBox::toggled, this, &PlotPanel::set_measuring);
     set_internal_visible(false);
 }
 
@@ -150,7 +150,7 @@ void PlotPanel::append(const std::vector<Sample>& batch) {
     const auto n = static_cast<qsizetype>(batch.size());
     QVector<double> t(n), v(n);
     for (qsizetype i = 0; i < n; ++i) t[i] = batch[static_cast<std::size_t>(i)].t_s;
-    for (const Channel& c : kChannels) {
+    for (const PlotChannel& c : kPlotChannels) {
         for (qsizetype i = 0; i < n; ++i) v[i] = c.value(batch[static_cast<std::size_t>(i)]);
         plots_[c.plot]->append(c.series, t, v);
     }
@@ -196,6 +196,7 @@ void PlotPanel::refresh() {
 }
 
 void PlotPanel::clear() {
+    set_measuring(false);  // a new run or Reset: the old readout is gone
     for (LivePlot* p : plots_) p->clear_data();
     last_t_s_ = 0.0;
     have_samples_ = false;
@@ -238,17 +239,24 @@ void PlotPanel::set_controller(ControllerKind kind) {
     fresh->set_streaming(following());
     const QCPRange r = plots_[kTheta]->time_range();
     fresh->set_time_range(r.lower, r.upper);
+    apply_overlay(kInternal);
+    if (measuring()) fresh->set_measure(measure_s_[0], measure_s_[1]);
     label_internal();
     set_internal_visible(internal_->isChecked());
 }
 
 void PlotPanel::wire(LivePlot* p) {
-    p->setMinimumHeight(120);
+    p->setMinimumHeight(std::max(kMinPlotHeightPx, p->axisRectCount() * kMinRowHeightPx));
     p->set_streaming(true);
     connect(p, &LivePlot::user_interacted, this, [this] { set_following(false); });
     connect(p, &LivePlot::time_range_changed, this,
             [this](const QCPRange& r) { sync_time_range(r.lower, r.upper); });
     connect(p, &LivePlot::cursor_moved, this, &PlotPanel::show_cursor);
+    connect(p, &LivePlot::measure_dragged, this, [this](int which, double t_s) {
+        double t[2] = {measure_s_[0], measure_s_[1]};
+        t[which] = t_s;
+        set_measure(t[0], t[1]);
+    });
     if (p == plots_[kTheta]) connect(p, &QCustomPlot::afterReplot, this, [this] { ++replots_; });
 }
 

@@ -3,6 +3,7 @@
 #include <QList>
 #include <QWidget>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/controllers/controller_info.h"
@@ -18,6 +19,7 @@ class QVBoxLayout;
 namespace hil::ui {
 
 class LivePlot;
+struct RunTrace;
 
 // The live plots: θ with θ_d (deg); p_L with p1 and p2 for the two-chamber model (MPa); x_v (mm)
 // with u (mA); e_1 (deg); on request the controller's internal signals (backstepping's e_2…e_5),
@@ -30,7 +32,9 @@ class PlotPanel : public QWidget {
   public:
     enum PlotIndex { kTheta, kPressure, kValve, kError, kInternal, kPlotCount };
     static constexpr double kDefaultWindowS = 10.0;
-    static constexpr double kHistoryS = 60.0;  // kept for inspection; older samples are dropped
+    static constexpr int kMinPlotHeightPx = 100;  // four of them fit a 720 px high window
+    static constexpr int kMinRowHeightPx = 100;   // each of e_2…e_5 (the column scrolls)
+    static constexpr double kHistoryS = 60.0;     // kept for inspection; older samples are dropped
 
     explicit PlotPanel(QWidget* parent = nullptr);
 
@@ -54,6 +58,22 @@ class PlotPanel : public QWidget {
     QLabel* readout() const { return readout_; }
     QWidget* plot_area() const { return area_; }
 
+    // Comparing (plot_panel_compare.cpp): an earlier run faded under the current one, by its
+    // CSV's columns; it stays across new runs until cleared.
+    void set_overlay(const RunTrace& trace);
+    void clear_overlay();
+    const QString& overlay_label() const { return overlay_label_; }
+    // Two measuring cursors on every plot, snapped to the nearest samples; the readout gives
+    // Δt and Δy of every shown series. Cleared (hidden) by clear(), i.e. Reset and a new run.
+    void set_measuring(bool on);
+    bool measuring() const;
+    void set_measure(double a_s, double b_s);
+    double measure(int which) const { return measure_s_[which]; }
+    // y(B) − y(A) of one series, NaN without both cursors.
+    double measure_delta(PlotIndex plot, int series) const;
+    QLabel* measure_readout() const { return measure_readout_; }
+    QCheckBox* measure_box() const { return measure_; }
+
     bool export_png(const QString& path, QString* error) const;
     bool export_pdf(const QString& path, QString* error) const;
 
@@ -62,6 +82,7 @@ class PlotPanel : public QWidget {
     void sync_time_range(double lower_s, double upper_s);
     void wire(LivePlot* plot);
     void label_internal();
+    void update_measure_readout();
 
     QList<LivePlot*> plots_;
     QWidget* area_;
@@ -72,6 +93,12 @@ class PlotPanel : public QWidget {
     QVBoxLayout* plots_layout_ = nullptr;
     ControllerKind controller_ = ControllerKind::Backstepping;
     QLabel* readout_;
+    QCheckBox* measure_ = nullptr;
+    QLabel* measure_readout_ = nullptr;
+    double measure_s_[2] = {0.0, 0.0};
+    QString overlay_label_;
+    std::shared_ptr<const RunTrace> overlay_;  // re-applied when the internal plot is rebuilt
+    void apply_overlay(PlotIndex plot);
     double last_t_s_ = 0.0;
     bool have_samples_ = false;
     std::uint32_t generation_ = 0;

@@ -44,6 +44,9 @@ RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
       table_(new QTableWidget(0, 5, this)),
       keep_(new QSpinBox(this)),
       export_(new QPushButton("Export CSV…", this)),
+      overlay_(new QPushButton("Overlay", this)),
+      open_csv_(new QPushButton("Open CSV…", this)),
+      no_overlay_(new QPushButton("No overlay", this)),
       folder_button_(new QPushButton("Folder…", this)),
       folder_(new QLabel(this)) {
     table_->setHorizontalHeaderLabels({"Run", "Outcome", "Rows", "rms / ss max e [°]", "Exported"});
@@ -64,6 +67,11 @@ RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
     folder_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     export_->setToolTip("copy the selected run's CSV to a file of your choice");
     folder_button_->setToolTip("where runs are recorded");
+    overlay_->setToolTip(
+        "draw the selected run faded on the plots, its figures beside the current's");
+    open_csv_->setToolTip(
+        "a run's CSV from disk (as hilbench --batch --csv writes it), as the overlay");
+    no_overlay_->setToolTip("remove the overlay from the plots");
 
     auto* row = new QHBoxLayout;
     row->addWidget(new QLabel("Keep the last", this));
@@ -76,7 +84,13 @@ RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
     folder_row->addWidget(folder_button_);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
+    auto* compare_row = new QHBoxLayout;
+    compare_row->addWidget(overlay_);
+    compare_row->addWidget(open_csv_);
+    compare_row->addWidget(no_overlay_);
+    compare_row->addStretch();
     layout->addWidget(table_, 1);
+    layout->addLayout(compare_row);
     layout->addLayout(row);
     layout->addLayout(folder_row);
 
@@ -84,10 +98,17 @@ RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
     connect(export_, &QPushButton::clicked, this, [this] {
         if (selected() >= 0) emit export_requested(selected());
     });
+    connect(overlay_, &QPushButton::clicked, this, [this] {
+        if (selected() >= 0) emit overlay_requested(selected());
+    });
+    connect(open_csv_, &QPushButton::clicked, this, &RunsPanel::open_csv_requested);
+    connect(no_overlay_, &QPushButton::clicked, this, &RunsPanel::clear_overlay_requested);
     connect(keep_, &QSpinBox::valueChanged, this, &RunsPanel::keep_requested);
     connect(folder_button_, &QPushButton::clicked, this, &RunsPanel::folder_requested);
-    connect(table_, &QTableWidget::itemSelectionChanged, this,
-            [this] { export_->setEnabled(selected() >= 0); });
+    connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
+        export_->setEnabled(selected() >= 0);
+        overlay_->setEnabled(selected() >= 0);
+    });
     refresh();
 }
 
@@ -128,6 +149,7 @@ void RunsPanel::refresh() {
     keep_->setValue(history_.capacity());
     if (keep_selected >= 0 && keep_selected < runs.size()) select(keep_selected);
     export_->setEnabled(selected() >= 0);
+    overlay_->setEnabled(selected() >= 0);
 }
 
 }  // namespace hil::ui

@@ -26,11 +26,17 @@ class RunsPanel : public QWidget {
     QTableWidget* table() const { return table_; }
     QSpinBox* keep() const { return keep_; }
     QPushButton* export_button() const { return export_; }
+    QPushButton* overlay_button() const { return overlay_; }
+    QPushButton* open_csv_button() const { return open_csv_; }
+    QPushButton* no_overlay_button() const { return no_overlay_; }
     QPushButton* folder_button() const { return folder_button_; }
     QLabel* folder_label() const { return folder_; }
 
   signals:
     void export_requested(int index);
+    void overlay_requested(int index);  // draw that run faded under the current one
+    void open_csv_requested();          // a run's CSV from disk, as an overlay
+    void clear_overlay_requested();
     void keep_requested(int runs);
     void folder_requested();
 
@@ -41,6 +47,9 @@ class RunsPanel : public QWidget {
     QTableWidget* table_;
     QSpinBox* keep_;
     QPushButton* export_;
+    QPushButton* overlay_;
+    QPushButton* open_csv_;
+    QPushButton* no_overlay_;
     QPushButton* folder_button_;
     QLabel* folder_;
 };

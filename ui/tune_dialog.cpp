@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "app/json_reader.h"
 
@@ -54,6 +55,14 @@ TuneDialog::TuneDialog(const RunConfig& config, QWidget* parent)
     layout->addWidget(bar_);
     layout->addWidget(label_);
     layout->addWidget(buttons);
+    // Wide enough for the title in a window manager's title bar and a line of five gains; it
+    // grows when the progress line wraps, so nothing is cut off.
+    layout->setSizeConstraint(QLayout::SetMinimumSize);
+    label_->setMinimumWidth(std::max(480, fontMetrics().horizontalAdvance(windowTitle()) + 200));
+    label_->setMinimumHeight(fontMetrics().lineSpacing() * 4);  // the progress and result lines
+    label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    bar_->setTextVisible(true);
+    bar_->setValue(0);
     connect(start_, &QPushButton::clicked, this, &TuneDialog::start);
     // Cancel stops a tuning at its next iteration (the best so far stays); idle, it closes.
     disconnect(buttons, &QDialogButtonBox::rejected, nullptr, nullptr);
@@ -116,7 +125,7 @@ void TuneDialog::start() {
 
 void TuneDialog::on_progress(const app::TuneProgress& p) {
     bar_->setValue(std::min(p.evals, bar_->maximum()));
-    label_->setText(QString("iteration %1, %2 evaluations, best %3: %4")
+    label_->setText(QString("iteration %1, %2 evaluations, best %3:\n%4")
                         .arg(p.iteration)
                         .arg(p.evals)
                         .arg(p.best_score, 0, 'g', 4)

@@ -1,0 +1,230 @@
+// Comparing runs through the real widgets: an earlier run of the history (or a run's CSV from
+// disk) drawn faded on the plots with its figures beside the current run's; the two measuring
+// cursors' Δt and Δy equal the CSV's; e_2…e_5 each on its own axis of readable height; the XY
+// dock draws any CSV column against any other.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QTableWidget>
+
+#include "ui/compare_table.h"
+#include "ui/controller_panel.h"
+#include "ui/live_plot.h"
+#include "ui/plot_panel.h"
+#include "ui/run_history.h"
+#include "ui/runs_panel.h"
+#include "ui/xy_plot.h"
+#include "ui_test_support.h"
+
+using hil::ui::CompareTable;
+using hil::ui::LivePlot;
+using hil::ui::MainWindow;
+using hil::ui::PlotPanel;
+using namespace ui_test;
+
+namespace {
+
+// One column of a run's CSV, as numbers.
+QVector<double> column(const QString& path, const QString& name) {
+    const int c = csv_column(path, name);
+    QVector<double> out;
+    for (const QString& row : csv_rows(path)) out.append(row.split(',')[c].toDouble());
+    return out;
+}
+
+bool near(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); }
+
+// Runs a preset free-running for `seconds` in the window.
+bool run_preset(MainWindow& w, const QString& name, double seconds) {
+    QString error;
+    if (!w.open_config(hil::app::preset_path(name), &error)) return false;
+    free_running(w, seconds);
+    return run_to_end(w);
+}
+
+}  // namespace
+
+class TestUiCompare : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+
+  private slots:
+    void initTestCase() { isolate_settings(dir_); }
+
+    void an_earlier_run_is_drawn_faded_with_its_figures() {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(run_preset(w, "paper_backstepping_1", 1.0));  // Table 5
+        QVERIFY(run_preset(w, "paper_backstepping_2", 1.0));  // Table 6
+        QCOMPARE(w.history().size(), 2);
+        const hil::ui::RunRecord table5 = w.history().runs()[0];
+        w.runs_panel()->select(0);
+        QTest::mouseClick(w.runs_panel()->overlay_button(), Qt::LeftButton);
+
+        // θ and p_L of the Table 5 run, row for row as its CSV has them, under Table 6's lines.
+        const QVector<double> theta = column(table5.csv_path, "theta_deg");
+        const QVector<double> p_L = column(table5.csv_path, "p_L_Pa");
+        const QVector<double> t = column(table5.csv_path, "t_s");
+        QCOMPARE(theta.size(), 1000);
+        for (auto [plot, series, values, scale] :
+             {std::tuple{PlotPanel::kTheta, 0, theta, 1.0},
+              std::tuple{PlotPanel::kPressure, 0, p_L, 1e-6}}) {
+            QCPGraph* overlay = w.plots()->plot(plot)->overlay_graph(series);
+            QVERIFY(overlay);
+            QCOMPARE(overlay->dataCount(), values.size());
+            for (int i = 0; i < values.size(); i += 97) {
+                QCOMPARE(overlay->data()->at(i)->key, t[i]);
+                QVERIFY(near(overlay->data()->at(i)->value, values[i] * scale));
+            }
+            QVERIFY(overlay->pen().color().alpha() < 255);  // faded
+            QCOMPARE(w.plots()->plot(plot)->series_graph(series)->dataCount(), 1000);
+        }
+        // Its label and figures beside the current run's.
+        CompareTable* compare = w.compare();
+        QVERIFY(compare->isVisible());
+        QTableWidget* table = compare->table();
+        QCOMPARE(table->item(1, CompareTable::kRun)->text(), table5.label);
+        QCOMPARE(table->item(1, CompareTable::kRms)->text(),
+                 QString::number(table5.summary->metrics().rms_error_deg, 'g', 4));
+        QCOMPARE(table->item(0, CompareTable::kRun)->text(), w.history().runs()[1].label);
+        QCOMPARE(table->item(0, CompareTable::kSsMax)->text(),
+                 QString::number(w.run().summary()->metrics().ss_max_error_deg, 'g', 4));
+        QVERIFY(table->item(0, CompareTable::kRms)->text() !=
+                table->item(1, CompareTable::kRms)->text());
+
+        // A new run keeps the overlay; "No overlay" removes it.
+        QVERIFY(run_to_end(w));
+        QCOMPARE(w.plots()->plot(PlotPanel::kTheta)->overlay_graph(0)->dataCount(), 1000);
+        QCOMPARE(w.history().size(), 3);
+        QTest::mouseClick(w.runs_panel()->no_overlay_button(), Qt::LeftButton);
+        QVERIFY(!w.plots()->plot(PlotPanel::kTheta)->overlay_graph(0));
+        QVERIFY(!compare->isVisible());
+    }
+
+    void a_csv_from_disk_is_an_overlay_too() {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(run_preset(w, "paper_backstepping_1", 0.5));
+        const QString path = dir_.filePath("table5.csv");
+        QString error;
+        QVERIFY2(w.export_csv(path, &error), qPrintable(error));
+        const double rms = w.run().summary()->metrics().rms_error_deg;
+        QVERIFY(run_preset(w, "paper_backstepping_2", 0.5));
+        QVERIFY2(w.open_overlay_csv(path, &error), qPrintable(error));
+        const hil::ui::RunRecord& record = w.history().runs().back();
+        QVERIFY(record.from_disk);
+        QCOMPARE(w.plots()->plot(PlotPanel::kTheta)->overlay_graph(0)->dataCount(), 500);
+        QCOMPARE(w.plots()->plot(PlotPanel::kInternal)->overlay_graph(0)->dataCount(), 500);
+        // Its figures come from its rows: the rms error the run's summary had.
+        const QString cell = w.compare()->table()->item(1, CompareTable::kRms)->text();
+        QCOMPARE(cell, QString::number(rms, 'g', 4));
+        // Not a run's CSV: refused in words, the history as it was.
+        const QString bad = dir_.filePath("other.csv");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("x,y\n1,2\n");
+        f.close();
+        const int before = w.history().size();
+        QVERIFY(!w.open_overlay_csv(bad, &error));
+        QVERIFY2(error.contains("no column t_s"), qPrintable(error));
+        QCOMPARE(w.history().size(), before);
+    }
+
+    void the_cursors_read_the_csvs_differences() {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(run_preset(w, "paper_backstepping_2", 2.0));
+        const QString csv = w.run().csv_path();
+        PlotPanel* plots = w.plots();
+        QTest::mouseClick(plots->measure_box(), Qt::LeftButton);
+        QVERIFY(plots->measuring());
+        plots->set_measure(0.5004, 1.5);  // snapped to the rows at 0.5 s and 1.5 s
+        QCOMPARE(plots->measure(0), 0.5);
+        QCOMPARE(plots->measure(1), 1.5);
+        const QVector<double> theta = column(csv, "theta_deg");
+        const QVector<double> p_L = column(csv, "p_L_Pa");
+        const QVector<double> u = column(csv, "u_A");
+        QVERIFY(near(plots->measure_delta(PlotPanel::kTheta, 0), theta[1500] - theta[500]));
+        QVERIFY(near(plots->measure_delta(PlotPanel::kPressure, 0), (p_L[1500] - p_L[500]) * 1e-6));
+        QVERIFY(near(plots->measure_delta(PlotPanel::kValve, 1), (u[1500] - u[500]) * 1e3));
+        const QString text = plots->measure_readout()->text();
+        QVERIFY2(text.contains("Δt</b> 1.000 s"), qPrintable(text));
+        QVERIFY2(text.contains("Δθ " + QString::number(theta[1500] - theta[500], 'g', 4) + " deg"),
+                 qPrintable(text));
+        QVERIFY(plots->measure_readout()->wordWrap());
+
+        // Dragging cursor A with the mouse moves it (and not the plot).
+        LivePlot* plot = plots->plot(PlotPanel::kTheta);
+        QCPAxis* time = plot->axisRect(0)->axis(QCPAxis::atBottom);
+        const QCPRange before = time->range();
+        const int y = plot->axisRect(0)->rect().center().y();
+        const QPoint from(static_cast<int>(time->coordToPixel(plots->measure(0))), y);
+        const QPoint to = from + QPoint(40, 0);
+        QTest::mousePress(plot, Qt::LeftButton, {}, from);
+        QMouseEvent move(QEvent::MouseMove, to, plot->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                         {});
+        QCoreApplication::sendEvent(plot, &move);
+        QTest::mouseRelease(plot, Qt::LeftButton, {}, to);
+        QVERIFY2(plots->measure(0) > 0.55, qPrintable(QString::number(plots->measure(0))));
+        QCOMPARE(time->range().lower, before.lower);
+        QVERIFY(near(plots->measure_delta(PlotPanel::kTheta, 0),
+                     theta[1500] - theta[static_cast<int>(std::lround(plots->measure(0) * 1000))]));
+
+        // Reset clears the readout.
+        QTest::mouseClick(w.run_panel()->reset_button(), Qt::LeftButton);
+        QVERIFY(!plots->measuring());
+        QVERIFY(plots->measure_readout()->text().isEmpty());
+    }
+
+    void e2_to_e5_each_have_their_own_readable_axis() {
+        MainWindow w(false);
+        w.show();
+        w.resize(1350, 720);  // a 1366×768 screen
+        w.plots()->set_internal_visible(true);
+        QVERIFY(run_preset(w, "paper_backstepping_2", 0.5));
+        LivePlot* internal = w.plots()->plot(PlotPanel::kInternal);
+        QCOMPARE(internal->axisRectCount(), 4);
+        QStringList labels;
+        for (int r = 0; r < 4; ++r) {
+            QCPAxisRect* rect = internal->axisRect(r);
+            QVERIFY2(rect->height() >= 40, qPrintable(QString::number(rect->height())));
+            labels << rect->axis(QCPAxis::atLeft)->label();
+            // Its own scale: the axis spans that signal's values, not the others'.
+            bool ok = false;
+            const QCPRange values = internal->series_graph(r)->getValueRange(ok);
+            QVERIFY(ok);
+            const QCPRange axis = rect->axis(QCPAxis::atLeft)->range();
+            QVERIFY(axis.size() < 10 * std::max(values.size(), 1e-300));
+        }
+        QCOMPARE(labels.size(), 4);
+        QVERIFY(labels[1].contains("e_3"));
+    }
+
+    void the_xy_dock_draws_any_column_against_any() {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(run_preset(w, "paper_backstepping_2", 0.5));
+        const QString csv = w.run().csv_path();
+        hil::ui::XyPlot* xy = w.xy();
+        QCOMPARE(xy->x_column()->count(), csv_rows(csv).isEmpty() ? 0 : xy->x_column()->count());
+        QVERIFY(xy->x_column()->findText("e3_Pa") >= 0);
+        for (auto [x, y] :
+             {std::pair{"x_v_m", "p_L_Pa"}, std::pair{"theta_deg", "theta_dot_rad_s"}}) {
+            xy->x_column()->setCurrentText(x);
+            xy->y_column()->setCurrentText(y);
+            const QVector<double> xs = column(csv, x), ys = column(csv, y);
+            QCOMPARE(xy->curve()->dataCount(), xs.size());
+            for (int i = 0; i < xs.size(); i += 53) {
+                QCOMPARE(xy->curve()->data()->at(i)->key, xs[i]);
+                QCOMPARE(xy->curve()->data()->at(i)->value, ys[i]);
+            }
+        }
+        QString error;
+        QVERIFY(run_preset(w, "paper_backstepping_1", 0.3));
+        QVERIFY2(w.overlay_run(0, &error), qPrintable(error));
+        QCOMPARE(xy->overlay_curve()->dataCount(), 500);
+        QCOMPARE(xy->curve()->dataCount(), 300);
+    }
+};
+
+QTEST_MAIN(TestUiCompare)
+#include "tst_ui_compare.moc"

@@ -1,0 +1,72 @@
+#include "ui/compare_table.h"
+
+#include <QHeaderView>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace hil::ui {
+
+namespace {
+
+QString number(double v, double scale = 1.0) {
+    return std::isfinite(v) ? QString::number(v * scale, 'g', 4) : QString("—");
+}
+
+}  // namespace
+
+CompareTable::CompareTable(QWidget* parent)
+    : QWidget(parent), table_(new QTableWidget(2, kColumns, this)) {
+    table_->setObjectName("compare_table");
+    table_->setHorizontalHeaderLabels({"Run", "rms e [°]", "max e [°]", "ss max e [°]", "rise [ms]",
+                                       "overshoot [%]", "settling [ms]", "ss error [°]"});
+    table_->setVerticalHeaderLabels({"now", "overlay"});
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setSelectionMode(QAbstractItemView::NoSelection);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(kRun, QHeaderView::Stretch);
+    table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    table_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
+                           2 * table_->verticalHeader()->defaultSectionSize() + 4);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(table_);
+    fill(0, Row{"(no run yet)", {}, {}});
+    hide();
+}
+
+void CompareTable::fill(int row, const Row& r) {
+    QString cells[kColumns];
+    for (QString& c : cells) c = "—";
+    cells[kRun] = r.label;
+    if (r.metrics) {
+        cells[kRms] = number(r.metrics->rms_error_deg);
+        cells[kMax] = number(r.metrics->max_error_deg);
+        cells[kSsMax] = number(r.metrics->ss_max_error_deg);
+    }
+    if (r.step && r.step->valid) {
+        cells[kRise] = number(r.step->rise_time_s, 1e3);
+        cells[kOvershoot] = number(r.step->overshoot_pct);
+        cells[kSettling] = number(r.step->settling_time_s, 1e3);
+        cells[kSsError] = number(r.step->ss_error_deg);
+    }
+    for (int c = 0; c < kColumns; ++c) {
+        auto* item = new QTableWidgetItem(cells[c]);
+        if (row == 1) item->setForeground(QColor(110, 110, 110));  // faded, as on the plots
+        table_->setItem(row, c, item);
+    }
+}
+
+void CompareTable::set_current(const Row& row) { fill(0, row); }
+
+void CompareTable::set_overlay(const std::optional<Row>& row) {
+    if (!row) {
+        hide();
+        return;
+    }
+    fill(1, *row);
+    show();
+}
+
+}  // namespace hil::ui

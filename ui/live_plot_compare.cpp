@@ -1,0 +1,98 @@
+// LivePlot: comparing — an earlier run drawn faded under the current one, and two measuring
+// cursors A and B the mouse can drag.
+#include <cmath>
+
+#include "ui/live_plot.h"
+
+namespace hil::ui {
+
+namespace {
+
+constexpr int kGrabPx = 6;  // a press this close to a cursor line drags it instead of the plot
+const QColor kMeasureColors[2] = {QColor(0, 120, 90), QColor(170, 0, 140)};
+
+}  // namespace
+
+void LivePlot::set_overlay(int index, const QVector<double>& t_s, const QVector<double>& values) {
+    QCPGraph*& graph = overlays_[index];
+    if (!graph) {
+        if (!layer("overlay")) addLayer("overlay", layer("main"), QCustomPlot::limBelow);
+        const QCPGraph* current = graphs_[index];
+        graph = addGraph(current->keyAxis(), current->valueAxis());
+        graph->setLayer("overlay");
+        QColor faded = specs_[index].color;
+        faded.setAlpha(85);
+        graph->setPen(QPen(faded, 2.2, specs_[index].style));
+        graph->setName(specs_[index].name + " (overlay)");
+        graph->setAdaptiveSampling(true);
+    }
+    graph->setVisible(graphs_[index]->visible());
+    graph->setData(t_s, values, true);
+}
+
+void LivePlot::clear_overlay() {
+    for (QCPGraph* graph : overlays_) removeGraph(graph);
+    overlays_.clear();
+}
+
+void LivePlot::set_measure(double a_s, double b_s) {
+    const double t[2] = {a_s, b_s};
+    for (int c = 0; c < 2; ++c) {
+        measure_s_[c] = t[c];
+        if (measure_lines_[c].isEmpty()) {
+            for (QCPAxisRect* axis_rect : rects_) {
+                auto* line = new QCPItemStraightLine(this);
+                line->setClipAxisRect(axis_rect);
+                line->point1->setAxes(axis_rect->axis(QCPAxis::atBottom),
+                                      axis_rect->axis(QCPAxis::atLeft));
+                line->point2->setAxes(axis_rect->axis(QCPAxis::atBottom),
+                                      axis_rect->axis(QCPAxis::atLeft));
+                line->setPen(QPen(kMeasureColors[c], 1.5));
+                measure_lines_[c].append(line);
+            }
+        }
+        for (QCPItemStraightLine* line : measure_lines_[c]) {
+            line->setVisible(std::isfinite(t[c]));
+            if (!std::isfinite(t[c])) continue;
+            line->point1->setCoords(t[c], 0.0);
+            line->point2->setCoords(t[c], 1.0);
+        }
+    }
+}
+
+QPointF LivePlot::sample_near(int index, double t_s) const {
+    const QCPGraphDataContainer& data = *graphs_[index]->data();
+    if (data.isEmpty()) return {std::nan(""), std::nan("")};
+    auto after = data.findBegin(t_s, false);  // the first sample at or after t
+    if (after == data.constEnd()) --after;
+    auto best = after;
+    if (after != data.constBegin()) {
+        auto before = after - 1;
+        if (std::abs(before->key - t_s) <= std::abs(after->key - t_s)) best = before;
+    }
+    return {best->key, best->value};
+}
+
+void LivePlot::mousePressEvent(QMouseEvent* event) {
+    if (event->button() == Qt::LeftButton) {
+        const QCPAxis* time = rects_[0]->axis(QCPAxis::atBottom);
+        for (int c = 0; c < 2; ++c) {
+            if (!std::isfinite(measure_s_[c])) continue;
+            if (std::abs(time->coordToPixel(measure_s_[c]) - event->pos().x()) <= kGrabPx) {
+                dragging_ = c;
+                return;  // not a pan of the plot
+            }
+        }
+    }
+    QCustomPlot::mousePressEvent(event);
+}
+
+void LivePlot::mouseReleaseEvent(QMouseEvent* event) {
+    if (dragging_ >= 0) {
+        dragging_ = -1;
+        return;
+    }
+    QCustomPlot::mouseReleaseEvent(event);
+}
+
+}  // namespace hil::ui

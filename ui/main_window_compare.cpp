@@ -1,0 +1,99 @@
+// MainWindow: comparing runs — an earlier run of the history, or a run's CSV from disk, drawn
+// faded on the plots with its figures beside the current run's.
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QStatusBar>
+
+#include "app/step_summary.h"
+#include "ui/compare_table.h"
+#include "ui/main_window.h"
+#include "ui/plot_panel.h"
+#include "ui/run_history.h"
+#include "ui/run_trace.h"
+#include "ui/runs_panel.h"
+#include "ui/xy_plot.h"
+
+namespace hil::ui {
+
+namespace {
+
+// A run's figures: its summary's when it has one, else read off its CSV (t_ss as `t_ss_s`).
+CompareTable::Row row_of(const RunRecord& record, const RunTrace& trace, double t_ss_s) {
+    CompareTable::Row row{record.label, {}, {}};
+    if (record.summary) {
+        row.metrics = record.summary->metrics();
+        row.step = record.summary->step;
+    } else {
+        row.metrics = trace.metrics(t_ss_s);
+        const StepMetrics step = trace.step();
+        if (step.valid) row.step = step;
+    }
+    return row;
+}
+
+}  // namespace
+
+void MainWindow::connect_compare() {
+    connect(runs_panel_, &RunsPanel::overlay_requested, this, [this](int index) {
+        QString error;
+        if (!overlay_run(index, &error)) show_banner(error, Severity::Error);
+    });
+    connect(runs_panel_, &RunsPanel::open_csv_requested, this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, "Overlay a run's CSV", run_.folder(), "CSV (*.csv)");
+        if (path.isEmpty()) return;
+        QString error;
+        if (!open_overlay_csv(path, &error)) show_banner(error, Severity::Error);
+    });
+    connect(runs_panel_, &RunsPanel::clear_overlay_requested, this, &MainWindow::clear_overlay);
+}
+
+bool MainWindow::overlay_run(int index, QString* error) {
+    if (index < 0 || index >= history_->size()) {
+        *error = "No such run in the history";
+        return false;
+    }
+    const RunRecord& record = history_->runs()[index];
+    const auto trace = read_run_trace(record.csv_path, record.label, error);
+    if (!trace) {
+        *error = "Cannot overlay " + record.label + ": " + *error;
+        return false;
+    }
+    plots_->set_overlay(*trace);
+    xy_->set_overlay(&*trace);
+    compare_->set_overlay(row_of(record, *trace, edited_config().t_ss_s));
+    statusBar()->showMessage("overlay: " + record.label + " (faded on the plots)", 5000);
+    return true;
+}
+
+bool MainWindow::open_overlay_csv(const QString& path, QString* error) {
+    if (!read_run_trace(path, {}, error)) return false;  // refused before it joins the history
+    RunRecord record;
+    record.csv_path = QFileInfo(path).absoluteFilePath();
+    record.label = QFileInfo(path).fileName() + " (from disk)";
+    record.started = QFileInfo(path).lastModified();
+    record.from_disk = true;
+    history_->add(record);
+    runs_panel_->select(history_->size() - 1);
+    return overlay_run(history_->size() - 1, error);
+}
+
+void MainWindow::clear_overlay() {
+    plots_->clear_overlay();
+    xy_->set_overlay(nullptr);
+    compare_->set_overlay(std::nullopt);
+}
+
+void MainWindow::show_current_figures(const QString& label, const app::RunSummary* summary) {
+    CompareTable::Row row{label, {}, {}};
+    if (summary) {
+        row.metrics = summary->metrics();
+        row.step = summary->step;
+    }
+    compare_->set_current(row);
+    if (!summary) return;
+    QString error;  // the XY dock draws the run that ended, read back from its CSV
+    if (const auto trace = read_run_trace(run_.csv_path(), label, &error)) xy_->set_run(*trace);
+}
+
+}  // namespace hil::ui

@@ -1,0 +1,107 @@
+#include "ui/run_trace.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <cmath>
+#include <limits>
+
+#include "core/units.h"
+
+namespace hil::ui {
+
+const QVector<double>* RunTrace::values(const QString& name) const {
+    const int c = column(name);
+    return c < 0 ? nullptr : &data[c];
+}
+
+RunMetrics RunTrace::metrics(double t_ss_s) const {
+    const QVector<double>& t = *values("t_s");
+    const QVector<double>& theta = *values("theta_deg");
+    const QVector<double>& ref = *values("theta_ref_deg");
+    const QVector<double>* error = values("error_deg");
+    const double period = rows() > 1 ? t[1] - t[0] : 0.001;
+    MetricsAccumulator accumulator(period, t_ss_s);
+    for (qsizetype i = 0; i < rows(); ++i) {
+        Sample s{};
+        s.t_s = t[i];
+        s.theta_rad = theta[i] * kRadPerDeg;
+        s.theta_ref_rad = ref[i] * kRadPerDeg;
+        s.error_rad = error ? (*error)[i] * kRadPerDeg : s.theta_rad - s.theta_ref_rad;
+        s.theta_measured_rad = s.theta_rad;
+        accumulator.add(s);
+    }
+    return accumulator.result();
+}
+
+StepMetrics RunTrace::step() const {
+    const QVector<double>& t = *values("t_s");
+    const QVector<double>& theta = *values("theta_deg");
+    const QVector<double>& ref = *values("theta_ref_deg");
+    StepMetricsAccumulator accumulator;
+    for (qsizetype i = 0; i < rows(); ++i) {
+        Sample s{};
+        s.t_s = t[i];
+        s.theta_rad = theta[i] * kRadPerDeg;
+        s.theta_ref_rad = ref[i] * kRadPerDeg;
+        accumulator.add(s);
+    }
+    return accumulator.result();
+}
+
+std::optional<RunTrace> read_run_trace(const QString& path, const QString& label, QString* error) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = "cannot read " + path + ": " + file.errorString();
+        return std::nullopt;
+    }
+    RunTrace trace;
+    trace.path = path;
+    trace.label = label.isEmpty() ? QFileInfo(path).fileName() : label;
+    qsizetype line_number = 0;
+    while (!file.atEnd()) {
+        const QByteArray line = file.readLine().trimmed();
+        ++line_number;
+        if (line.isEmpty() || line.startsWith('#')) continue;
+        const QList<QByteArray> cells = line.split(',');
+        if (trace.columns.isEmpty()) {
+            for (const QByteArray& c : cells) trace.columns << QString::fromUtf8(c);
+            trace.data.resize(trace.columns.size());
+            for (const char* needed : {"t_s", "theta_deg", "theta_ref_deg"}) {
+                if (trace.column(needed) < 0) {
+                    *error = path + ": no column " + needed +
+                             " (not a run's CSV as hilbench --batch --csv writes it)";
+                    return std::nullopt;
+                }
+            }
+            continue;
+        }
+        if (cells.size() != trace.columns.size()) {
+            *error = QString("%1 line %2: %3 cells, the header has %4")
+                         .arg(path)
+                         .arg(line_number)
+                         .arg(cells.size())
+                         .arg(trace.columns.size());
+            return std::nullopt;
+        }
+        for (qsizetype c = 0; c < cells.size(); ++c) {
+            bool ok = true;
+            const double v = cells[c].isEmpty() ? std::numeric_limits<double>::quiet_NaN()
+                                                : cells[c].toDouble(&ok);
+            if (!ok) {
+                *error = QString("%1 line %2: %3 = \"%4\" is not a number")
+                             .arg(path)
+                             .arg(line_number)
+                             .arg(trace.columns[c], QString::fromUtf8(cells[c]));
+                return std::nullopt;
+            }
+            trace.data[c].append(v);
+        }
+    }
+    if (trace.columns.isEmpty()) {
+        *error = path + ": empty (no header)";
+        return std::nullopt;
+    }
+    return trace;
+}
+
+}  // namespace hil::ui

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <QWidget>
+#include <memory>
+
+class QComboBox;
+class QCPCurve;
+class QCustomPlot;
+class QLabel;
+
+namespace hil::ui {
+
+struct RunTrace;
+
+// The XY dock: any column of a run's CSV against any other (p_L vs x_v, θ vs θ̇, ...), in the
+// CSV's own units, as a curve in time order; the overlay's run faded under it when there is one.
+class XyPlot : public QWidget {
+    Q_OBJECT
+  public:
+    explicit XyPlot(QWidget* parent = nullptr);
+    ~XyPlot() override;
+
+    void set_run(const RunTrace& trace);
+    void set_overlay(const RunTrace* trace);  // null: none
+    void choose(const QString& x_column, const QString& y_column);
+
+    QComboBox* x_column() const { return x_; }
+    QComboBox* y_column() const { return y_; }
+    QCPCurve* curve() const { return curve_; }
+    QCPCurve* overlay_curve() const { return overlay_curve_; }
+    QCustomPlot* plot() const { return plot_; }
+
+  private:
+    void redraw();
+
+    QComboBox* x_;
+    QComboBox* y_;
+    QLabel* source_;
+    QCustomPlot* plot_;
+    QCPCurve* curve_;
+    QCPCurve* overlay_curve_;
+    std::unique_ptr<RunTrace> run_, overlay_;
+};
+
+}  // namespace hil::ui
