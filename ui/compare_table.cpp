@@ -24,7 +24,7 @@ CompareTable::CompareTable(QWidget* parent)
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setSectionResizeMode(kRun, QHeaderView::Stretch);
+    table_->horizontalHeader()->setStretchLastSection(true);
     table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     table_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
     table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
@@ -58,7 +58,21 @@ void CompareTable::fill(int row, const Row& r) {
     }
 }
 
-void CompareTable::set_current(const Row& row) { fill(0, row); }
+void CompareTable::set_current(const Row& row) {
+    fill(0, row);
+    show_step_columns();
+}
+
+void CompareTable::show_step_columns() {
+    // The step figures only when a run has them: the labels keep the room otherwise.
+    bool any = false;
+    for (int r = 0; r < 2; ++r) {
+        const QTableWidgetItem* item = table_->item(r, kRise);
+        any = any || (item && item->text() != "—") ||
+              (table_->item(r, kSsError) && table_->item(r, kSsError)->text() != "—");
+    }
+    for (int c = kRise; c <= kSsError; ++c) table_->setColumnHidden(c, !any);
+}
 
 void CompareTable::set_overlay(const std::optional<Row>& row) {
     if (!row) {
@@ -66,6 +80,7 @@ void CompareTable::set_overlay(const std::optional<Row>& row) {
         return;
     }
     fill(1, *row);
+    show_step_columns();
     show();
 }
 

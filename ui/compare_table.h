@@ -31,6 +31,7 @@ class CompareTable : public QWidget {
 
   private:
     void fill(int row, const Row& values);
+    void show_step_columns();
     QTableWidget* table_;
 };
 

@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <cstdio>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "ui/main_window.h"
 #include "ui/plot_panel.h"
 #include "ui/run_panel.h"
+#include "ui/run_trace.h"
 
 namespace hil::ui {
 
@@ -63,7 +65,27 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
     };
     const app::RunSummary before = run_headless();
 
-    // 2. The window, every plot on, a 10 s window, continuous paced run.
+    // 2. With --overlay: an earlier run of the config, 60 s (the plots' history), as the overlay.
+    QTemporaryDir overlay_dir;
+    if (options.overlay) {
+        RunConfig earlier = *config;
+        earlier.duration_s = PlotPanel::kHistoryS;
+        earlier.t_ss_s = std::min(earlier.t_ss_s, earlier.duration_s);
+        const QString csv = overlay_dir.filePath("earlier.csv");
+        const app::RunSummary s = app::run_batch(earlier, csv.toStdString(), false);
+        QString error;
+        const auto trace = read_run_trace(csv, "earlier run (60 s)", &error);
+        if (s.outcome != app::RunOutcome::Completed || !trace) {
+            std::fprintf(stderr, "hilbench gui-bench: the overlay run failed: %s%s\n",
+                         s.message.c_str(), qPrintable(error));
+            return 1;
+        }
+        window.plots()->set_overlay(*trace);
+        std::printf("gui-bench: overlay of a 60 s run (%lld rows per series)\n",
+                    static_cast<long long>(trace->rows()));
+    }
+
+    // 3. The window, every plot on, a 10 s window, continuous paced run.
     window.plots()->set_internal_visible(true);
     window.plots()->set_window_s(10.0);
     window.run_panel()->set_mode({true, true});
@@ -137,10 +159,10 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
     const bool lossless = s->engine.live_overruns == 0 && window.run().view_lost() == 0 &&
                           s->engine.recorder.continuous && s->csv_rows == s->engine.periods;
     std::printf(
-        "redraw: %.1f frames/s over %.0f s with 5 plots (13 series) showing 10 s at %.0f Hz; "
+        "redraw: %.1f frames/s over %.0f s with 5 plots (13 series%s) showing 10 s at %.0f Hz; "
         "mean replot %.2f ms per plot\n",
-        fps, total_s - wall_at_10s, 1.0 / config->control_period_s,
-        replot_ms / std::max<std::uint64_t>(1, replots_all));
+        fps, total_s - wall_at_10s, options.overlay ? " and a 60 s run's overlay" : "",
+        1.0 / config->control_period_s, replot_ms / std::max<std::uint64_t>(1, replots_all));
     std::printf(
         "RT latency p99: window %.0f us vs headless before it %.0f us (%+.0f %%); mean %.1f vs "
         "%.1f us; max "
@@ -167,11 +189,13 @@ int run_gui_bench(MainWindow& window, const GuiBenchOptions& options) {
     std::printf(
         "{\"fps\":%.2f,\"replot_ms\":%.3f,\"p99_window_us\":%.1f,\"p99_headless_us\":%.1f,"
         "\"p99_headless_after_us\":%.1f,\"rss_start_mib\":%.1f,\"rss_end_mib\":%.1f,"
-        "\"rss_growth_mib_per_min\":%.4f,\"seconds\":%.0f,\"periods\":%llu,\"lossless\":%s}\n",
+        "\"rss_growth_mib_per_min\":%.4f,\"seconds\":%.0f,\"periods\":%llu,\"lossless\":%s,"
+        "\"overlay\":%s}\n",
         fps, replot_ms / std::max<std::uint64_t>(1, replots_all), us(gui.p99_ns), us(ref.p99_ns),
         us(ref_after.p99_ns), rss_mib.empty() ? 0.0 : rss_mib.front(),
         rss_mib.empty() ? 0.0 : rss_mib.back(), growth, total_s,
-        static_cast<unsigned long long>(s->engine.periods), lossless ? "true" : "false");
+        static_cast<unsigned long long>(s->engine.periods), lossless ? "true" : "false",
+        options.overlay ? "true" : "false");
     return lossless ? 0 : 1;
 }
 

@@ -10,6 +10,9 @@ struct GuiBenchOptions {
     double seconds = 60.0;           // the streaming run with the window (simulated = wall)
     double headless_seconds = 20.0;  // the headless paced run it is compared with
     int tick_hz = 0;                 // the window's drain/replot rate; 0 = its default
+    // --overlay: an earlier run of the same config (60 s, free-running, its CSV read back) drawn
+    // faded under the streaming one, as Runs ▸ Overlay draws it.
+    bool overlay = false;
 };
 
 // `hilbench gui-bench`: the Speed figures of issue 4. A headless paced run first (RT latency

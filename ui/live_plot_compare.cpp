@@ -25,6 +25,7 @@ void LivePlot::set_overlay(int index, const QVector<double>& t_s, const QVector<
         graph->setPen(QPen(faded, 2.2, specs_[index].style));
         graph->setName(specs_[index].name + " (overlay)");
         graph->setAdaptiveSampling(true);
+        if (legend) graph->removeFromLegend(legend);  // the compare table names the overlay
     }
     graph->setVisible(graphs_[index]->visible());
     graph->setData(t_s, values, true);

@@ -34,14 +34,15 @@ void usage_error(const QString& line) {
         "usage: hilbench [--config CONFIG.json] [--start]\n"
         "       hilbench --screenshot FILE.png [--config CONFIG.json] [--run-for SECONDS]\n"
         "       hilbench gui-bench [--seconds N] [--headless-seconds M] [--tick-hz 30..60] "
-        "[--config CONFIG.json]\n");
+        "[--overlay] [--config CONFIG.json]\n");
 }
 
 bool parse(const QStringList& all_args, Options& o) {
     o.bench = !all_args.isEmpty() && all_args[0] == "gui-bench";
     const QStringList args = o.bench ? all_args.mid(1) : all_args;
     const app::CliSpec spec =
-        o.bench ? app::CliSpec{{}, {"--config", "--seconds", "--tick-hz", "--headless-seconds"}}
+        o.bench ? app::CliSpec{{"--overlay"},
+                               {"--config", "--seconds", "--tick-hz", "--headless-seconds"}}
                 : app::CliSpec{{"--start"}, {"--config", "--screenshot", "--run-for"}};
     const app::CliArgs parsed = app::parse_cli(args, spec);
     for (const app::CliItem& item : parsed.items) {
@@ -66,6 +67,8 @@ bool parse(const QStringList& all_args, Options& o) {
             o.screenshot = item.value;
         } else if (arg == "--start") {
             o.start = true;
+        } else if (arg == "--overlay") {
+            o.bench_options.overlay = true;
         } else if (arg == "--run-for") {
             if (!number(&o.run_for_s, 0.001)) return false;
         } else if (arg == "--seconds") {

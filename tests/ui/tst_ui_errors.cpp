@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QSpinBox>
 
+#include "test_files.h"
 #include "ui/exact_spin_box.h"
 #include "ui/status_panel.h"
 #include "ui/wave_editor.h"
@@ -18,13 +19,6 @@ class TestUiErrors : public QObject {
     Q_OBJECT
     QTemporaryDir dir_;
 
-    QString write_config(const QString& name, const QByteArray& json) {
-        QFile file(dir_.filePath(name));
-        file.open(QIODevice::WriteOnly);
-        file.write(json);
-        return file.fileName();
-    }
-
   private slots:
     void initTestCase() { isolate_settings(dir_); }
 
@@ -34,8 +28,8 @@ class TestUiErrors : public QObject {
         // 10 ms periods with one RK4 step: the valve model goes unstable (as the CLI test does);
         // the time-step check, which refuses that pair, is off in this config.
         QString error;
-        QVERIFY2(w.open_config(write_config("unchecked_step.json",
-                                            R"({"simulation": {"check_time_step": false}})"),
+        QVERIFY2(w.open_config(write_file(dir_.filePath("unchecked_step.json"),
+                                          R"({"simulation": {"check_time_step": false}})"),
                                &error),
                  qPrintable(error));
         free_running(w, 5.0);
@@ -63,11 +57,11 @@ class TestUiErrors : public QObject {
         // Open loop, 1 mA: the valve drives the arm into its end stops (a reference beyond them
         // is refused before the run).
         QString error;
-        QVERIFY2(w.open_config(write_config("open_loop_push.json",
-                                            R"({"controller": {"type": "open_loop", "stimulus": )"
-                                            R"({"type": "sine", "amplitude_A": 0.001, )"
-                                            R"("frequency_hz": 0.5}}, "reference": )"
-                                            R"({"amplitude_deg": 0}})"),
+        QVERIFY2(w.open_config(write_file(dir_.filePath("open_loop_push.json"),
+                                          R"({"controller": {"type": "open_loop", "stimulus": )"
+                                          R"({"type": "sine", "amplitude_A": 0.001, )"
+                                          R"("frequency_hz": 0.5}}, "reference": )"
+                                          R"({"amplitude_deg": 0}})"),
                                &error),
                  qPrintable(error));
         free_running(w, 2.0);
