@@ -107,9 +107,7 @@ void read_fault(const QJsonValue& item, const QString& path, ConfigErrors& error
     if (!kind.isEmpty()) {
         const ValueRule rule = value_rule(f.kind, f.target);
         const QString unit = rule.unit.isEmpty() ? QString() : " " + rule.unit;
-        const QString allowed = "[" + number_text(rule.range.min) + ", " +
-                                number_text(rule.range.max) + "]" + unit + " (" + rule.meaning +
-                                ")";
+        const QString allowed = range_text(rule.range, rule.unit) + " (" + rule.meaning + ")";
         if (rule.needed && !r.has("value")) {
             errors.add(r.path_of("value"),
                        "missing: a " + kind + " fault needs a value in " + allowed);

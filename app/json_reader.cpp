@@ -25,6 +25,11 @@ void ConfigErrors::add(const QString& path, const QString& message) {
 
 QString number_text(double value) { return QString::fromStdString(shortest(value)); }
 
+QString range_text(Range range, const QString& unit) {
+    const QString text = "[" + number_text(range.min) + ", " + number_text(range.max) + "]";
+    return unit.isEmpty() ? text : text + " " + unit;
+}
+
 QString describe(const QJsonValue& value) {
     switch (value.type()) {
         case QJsonValue::Double:
@@ -53,8 +58,7 @@ double ObjectReader::number(const QString& key, double fallback, Range range, co
     if (!present(key)) return fallback;
     const QJsonValue value = object_.value(key);
     const QString suffix = unit.isEmpty() ? QString() : " " + unit;
-    const QString allowed =
-        "[" + number_text(range.min) + ", " + number_text(range.max) + "]" + suffix;
+    const QString allowed = range_text(range, unit);
     if (!value.isDouble()) {
         errors_.add(path_of(key), "expected a number in " + allowed + ", got " + describe(value));
         return fallback;
@@ -78,8 +82,8 @@ int ObjectReader::integer(const QString& key, int fallback, Range range) {
     const double v = number(key, fallback, range, {});
     if (errors_.lines().size() != errors_before) return fallback;
     if (v != std::floor(v)) {
-        errors_.add(path_of(key), "value " + number_text(v) + " must be a whole number in [" +
-                                      number_text(range.min) + ", " + number_text(range.max) + "]");
+        errors_.add(path_of(key), "value " + number_text(v) + " must be a whole number in " +
+                                      range_text(range, {}));
         return fallback;
     }
     return static_cast<int>(v);

@@ -88,5 +88,7 @@ class ObjectReader {
 // How a JSON value reads in a message: numbers shortest round-trip, strings quoted.
 QString describe(const QJsonValue& value);
 QString number_text(double value);
+// "[min, max] unit" (no unit: "[min, max]"), as every range message says it.
+QString range_text(Range range, const QString& unit);
 
 }  // namespace hil::app

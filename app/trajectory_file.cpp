@@ -18,10 +18,6 @@ bool read_number(QByteArrayView field, double& value) {
     return !text.isEmpty() && status == std::errc() && ptr == end;
 }
 
-QString range_text(double lo, double hi, const QString& unit) {
-    return "[" + number_text(lo) + ", " + number_text(hi) + "] " + unit;
-}
-
 }  // namespace
 
 bool parse_trajectory(const QByteArray& bytes, const QString& name, const TrajectoryUnits& units,
@@ -66,12 +62,12 @@ bool parse_trajectory(const QByteArray& bytes, const QString& name, const Trajec
         }
         if (!(t >= 0.0 && t <= kDurationRange.max)) {
             return fail("t = " + number_text(t) + " s is outside " +
-                        range_text(0.0, kDurationRange.max, "s"));
+                        range_text({0.0, kDurationRange.max}, "s"));
         }
         const double lo = units.stored.min / value_scale, hi = units.stored.max / value_scale;
         if (!(v >= lo && v <= hi)) {
             return fail("value " + number_text(v) + " " + value_unit + " is outside " +
-                        range_text(lo, hi, value_unit));
+                        range_text({lo, hi}, value_unit));
         }
         if (!table.t_s.empty() && !(t >= table.t_s.back() + kMinTrajectoryStepS)) {
             return fail(QString("t = %1 s after t = %2 s: times must increase by at least %3 s")
