@@ -149,6 +149,8 @@ int run_plant(const NodeConfig& node_config, const QString& csv_path) {
     setup.ring_capacity = 1 << 16;
 
     CsvWriter csv;
+    // The rig's columns as --batch writes them (the safety column from the controller's flags).
+    if (uses_real_rig(config)) csv.add_rig_columns(has_sensor_fault(config));
     std::string csv_error;
     if (setup.record && !csv.open(csv_path.toStdString(), &csv_error)) {
         error_line(command, "--csv " + QString::fromStdString(csv_error));

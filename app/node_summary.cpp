@@ -83,6 +83,8 @@ std::string plant_node_json(const RunConfig& config, const rt::PlantNodeReport& 
                             const std::string& message) {
     RunSummary s =
         base_summary(config, r.end, r.metrics, r.periods, r.wall_time_s, r.rt, r.timing, message);
+    s.engine.faults = r.faults;  // the faults act in the plant node
+    s.rig_parts = RigParts::faults;
     if (recorder) {
         s.engine.recorder = *recorder;
         s.csv = true;

@@ -22,11 +22,8 @@ void time_or_null(JsonFields& j, const char* key, double t_s) {
     }
 }
 
-}  // namespace
-
-void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics& m,
-                    const FaultReport& faults, const SafetyReport& safety) {
-    if (!uses_real_rig(config)) return;
+void add_fault_fields(JsonFields& json, const RunConfig& config, const RunMetrics& m,
+                      const FaultReport& faults) {
     if (has_sensor_fault(config)) {
         json.number("measured_rms_error_deg", m.measured_rms_error_deg)
             .number("measured_ss_max_error_deg", m.measured_ss_max_error_deg);
@@ -45,7 +42,10 @@ void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics&
         list += (i ? "," : "") + item.object();
     }
     json.raw("faults", list + "]");
-    list = "[";
+}
+
+void add_safety_fields(JsonFields& json, const SafetyReport& safety) {
+    std::string list = "[";
     for (std::size_t i = 0; i < safety.count; ++i) {
         const SafetyEvent& e = safety.events[i];
         JsonFields item;
@@ -59,6 +59,15 @@ void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics&
     json.raw("safety_events", list + "]")
         .count("safety_events_total", safety.total)
         .count("safety_violated_periods", safety.violated_periods);
+}
+
+}  // namespace
+
+void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics& m,
+                    const FaultReport& faults, const SafetyReport& safety, RigParts parts) {
+    if (!uses_real_rig(config)) return;
+    if (parts != RigParts::safety) add_fault_fields(json, config, m, faults);
+    if (parts != RigParts::faults) add_safety_fields(json, safety);
 }
 
 }  // namespace hil::app

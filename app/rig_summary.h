@@ -13,7 +13,11 @@ namespace hil::app {
 // beside the true ones; `faults` (each with effective_s and cleared_s, null when it never
 // did); `safety_events` ({t_s, rule, value, limit, reaction}; θ rules in degrees, the first
 // kMaxSafetyEvents) with `safety_events_total` and `safety_violated_periods`.
+// `parts`: a split HIL node reports its half: the plant node the faults (they act there), the
+// controller node the safety events (its monitor); --batch and the window both.
+enum class RigParts { all, faults, safety };
 void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics& metrics,
-                    const FaultReport& faults, const SafetyReport& safety);
+                    const FaultReport& faults, const SafetyReport& safety,
+                    RigParts parts = RigParts::all);
 
 }  // namespace hil::app

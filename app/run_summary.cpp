@@ -96,7 +96,7 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
         .text("mode", s.paced ? "paced" : "free-running")
         .flag("realtime", realtime)
         .text("realtime_status", s.paced ? s.engine.rt.text() : "not real-time: free-running");
-    add_rig_fields(j, config, m, s.engine.faults, s.engine.safety);
+    add_rig_fields(j, config, m, s.engine.faults, s.engine.safety, s.rig_parts);
     if (s.paced) j.fields(rt::to_json_fields(s.engine.timing));
     j.count("ring_overruns", s.engine.recorder.ring_overruns);
     if (s.csv) {

@@ -9,6 +9,7 @@
 #include "core/metrics.h"
 #include "core/step_metrics.h"
 #include "json_fields.h"
+#include "rig_summary.h"
 #include "rt_worker/run_engine.h"
 
 namespace hil::app {
@@ -32,6 +33,7 @@ struct RunSummary {
     // peer_lost).
     const char* status = nullptr;
     rt::EngineResult engine;
+    RigParts rig_parts = RigParts::all;  // a split HIL node: its half of the rig's fields
     bool paced = false;
     bool csv = false;            // a CSV was asked for
     std::uint64_t csv_rows = 0;  // complete rows that reached the file

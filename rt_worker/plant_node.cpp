@@ -38,7 +38,8 @@ daq::UdpLinkConfig command_link(const PlantNodeSetup& s, const daq::ChannelMap& 
 
 PlantNode::PlantNode(PlantNodeSetup setup)
     : plant_(setup.simulation.plant_kind, setup.simulation.plant_parameters,
-             setup.simulation.integrator),
+             setup.simulation.integrator, std::move(setup.simulation.rig),
+             setup.simulation.period_s),
       reference_(reference_of(setup.simulation)),
       cards_(setup.cards, setup.card_options),
       link_(command_link(setup, cards_.channels(), kCommandValues)),
@@ -91,6 +92,13 @@ bool PlantNode::wait_for_command(std::uint64_t period, std::int64_t tick_ns) noe
     return arrived;
 }
 
+daq::SensorFrame PlantNode::digitize(const Measurement& truth, double t_s) noexcept {
+    const daq::SensorFrame frame = cards_.digitize_sensors(plant_.sense(truth, t_s));
+    // θ as the controller will see it (the one-process loop's theta_measured_deg).
+    measured_theta_rad_ = daq::decode_sensor_frame(cards_.channels(), frame.values()).theta_rad;
+    return frame;
+}
+
 bool PlantNode::step() noexcept { return step_at(monotonic_now_ns()); }
 
 bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
@@ -101,12 +109,14 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
     const std::uint64_t k = period_;
     const double t = static_cast<double>(k) * period_s_;
 
-    // Sense: the true outputs through the AI converters, out to the controller node. Until the
-    // controller's first answer the plant holds its initial state: the frame of t = 0, sent
-    // again each period (digitized once, so noise and delays start with the run).
+    // Sense: the rig's period begins (faults, τ_ext, p_s,plant: MODEL.md section 6), the true
+    // outputs go through the sensor faults and the AI converters, out to the controller node.
+    // Until the controller's first answer the plant holds its initial state: the frame of t = 0,
+    // sent again each period (made once, so faults, noise and delays start with the run).
+    if (started_ ? k > 0 : !held_frame_ready_) plant_.begin_period(t);  // t = 0 only once
     const Measurement truth = plant_.measure();
     if (!started_) {
-        if (!held_frame_ready_) held_frame_ = cards_.digitize_sensors(truth);
+        if (!held_frame_ready_) held_frame_ = digitize(truth, t);
         held_frame_ready_ = true;
         link_.send(0, held_frame_.values());
         // An answer found at once answers an earlier resend: its round trip is timed from the
@@ -124,7 +134,7 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
         watchdog_.update(0, true);
         ++report_.command_age_periods[0];
     } else {
-        const daq::SensorFrame frame = cards_.digitize_sensors(truth);
+        const daq::SensorFrame frame = digitize(truth, t);
         link_.send(k, frame.values());
         // Command in: the answer to this very frame, as in the one-process loop. While commands
         // flow, wait for it (up to command_wait after the tick); late or lost, the newest one
@@ -154,6 +164,10 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
         live && (valve_volts <= ao.config().v_min || valve_volts >= ao.config().v_max);
     // applied.internal stays NaN: the internal signals are the controller node's own.
     fill_sample(sample_, k, t, truth, applied);
+    sample_.tau_ext_nm = plant_.tau_ext_nm();
+    sample_.p_s_plant_pa = plant_.supply_pa();
+    sample_.theta_measured_rad = measured_theta_rad_;
+    sample_.faults_active = plant_.faults_active();
 
     const StepStatus status = plant_.advance(u_a, period_s_, sample_.endstop_hit);
     metrics_.add(sample_);
@@ -200,6 +214,7 @@ PlantNodeReport PlantNode::wait() {
     r.ai_clipped = cards_.ai_clipped();
     r.ao_clipped = cards_.ao_clipped();
     r.ring_overruns = ring_.overruns();
+    r.faults = plant_.fault_report();
     return r;
 }
 

@@ -22,8 +22,9 @@ namespace hil::rt {
 
 // Everything the plant node needs, built (and validated) before the first period.
 struct PlantNodeSetup {
-    // make_setup(config): the plant model, its integrator, the period and the reference (θ_d,
-    // used only to record the error). The controller and signal path in it are not used.
+    // make_setup(config): the plant model, its integrator, the period, the rig (disturbances
+    // and faults) and the reference (θ_d, used only to record the error). The controller, the
+    // safety limits and the signal path in it are not used.
     SimulationSetup simulation;
     std::vector<daq::CardProfile> cards;  // the card set the sensors and the valve are wired to
     daq::SimOptions card_options;         // wiring scales, noise, delays, seed
@@ -81,15 +82,18 @@ struct PlantNodeReport {
     std::uint64_t ai_clipped = 0;
     std::uint64_t ao_clipped = 0;
     std::uint64_t ring_overruns = 0;
+    FaultReport faults;  // when each of the config's faults took effect and cleared
 };
 
 // The plant half of the split HIL (the paper's Figure 6): the plant model with its sensors and
 // valve behind a card set, exchanging channel volts with a controller node over UDP. Each
 // period k (t_k = k·T), on a PeriodicThread, the plant half of the one-process loop
 // (Simulation::step):
-//   measure the plant → digitize the sensors (CardFrontEnd) → send the AI volts with sequence k
-//   → command in → watchdog → convert the AO volts (CardFrontEnd) → advance the plant by T with
-//   u held → metrics, and the row for t_k into the ring.
+//   the rig's period begins (PlantStage::begin_period: faults, τ_ext, p_s,plant) → measure the
+//   plant → the sensor faults (PlantStage::sense) → digitize the sensors (CardFrontEnd) → send
+//   the AI volts with sequence k → command in → watchdog → convert the AO volts (CardFrontEnd)
+//   → advance the plant by T with u held → metrics (on the true θ), and the row for t_k into
+//   the ring. The faults act here, where the rig is; the safety monitor is the controller's.
 // Command in: as in the one-process loop, u over [t_k, t_k + T) is the controller's answer to
 // frame k. The controller node's ticks sit a fraction of a period after the plant's frames
 // arrive (ControllerNode::start), so while commands flow the plant waits on the socket for
@@ -136,6 +140,8 @@ class PlantNode {
     // Waits on the socket (ppoll) until the command answering frame `period` is here or the
     // budget from the tick is spent. True if any new command arrived.
     bool wait_for_command(std::uint64_t period, std::int64_t tick_ns) noexcept;
+    // The sensors' frame of `truth` at t_s: through the sensor faults, then the AI converters.
+    daq::SensorFrame digitize(const Measurement& truth, double t_s) noexcept;
 
     static constexpr std::size_t kCommandValues = 1;
     static constexpr std::size_t kRoundTripCapUs = 20'000;
@@ -163,6 +169,7 @@ class PlantNode {
     std::int64_t held_tick_ns_ = 0;  // the tick of the last resend of frame 0 (0: none yet)
     daq::SensorFrame held_frame_;    // the frame of t = 0, sent until then
     bool held_frame_ready_ = false;
+    double measured_theta_rad_ = 0.0;  // θ in the frame sent last, as the controller decodes it
     Sample sample_;
     PlantNodeReport report_;
     std::int64_t start_ns_ = 0;

@@ -13,8 +13,9 @@ hil_node_test(units tst_node_units.cpp ${HIL_TEST_SUPPORT}/alloc_counter.cpp)
 
 # Through the real binary: two processes over UDP loopback (split_spoof forges the source with
 # a raw socket, root only), and over a veth pair between two network namespaces (split_netns,
-# root and ip(8) only; each skips with the reason otherwise).
-foreach(suite split_run split_faults split_spoof split_netns)
+# root and ip(8) only; each skips with the reason otherwise); split_rig: faults and the safety
+# monitor across the two nodes.
+foreach(suite split_run split_faults split_rig split_spoof split_netns)
   hil_node_test(${suite} tst_node_${suite}.cpp)
   target_compile_definitions(tst_node_${suite} PRIVATE HILBENCH_BINARY="$<TARGET_FILE:hilbench>")
   add_dependencies(tst_node_${suite} hilbench)

@@ -107,3 +107,27 @@ inline QStringList node_args(const char* command, const NodePorts& ports,
                      "--set", "daq.key_file=" + test_key_file()};
     return args + more;
 }
+
+// One split run as a user starts it: the controller node first (it waits for the plant), the
+// plant 200 ms later. `sets`: --set lines both nodes get (they read the same config);
+// `plant_more`: arguments for the plant only (e.g. --csv FILE).
+struct SplitRun {
+    CliResult plant, controller;
+    QJsonObject p, c;
+};
+
+inline SplitRun run_split(const QStringList& sets = {}, const QStringList& plant_more = {}) {
+    SplitRun run;
+    const NodePorts ports;
+    NodeProcess controller, plant;
+    QStringList more;
+    for (const QString& s : sets) more << "--set" << s;
+    controller.start(node_args("controller-node", ports, more));
+    QThread::msleep(200);
+    plant.start(node_args("plant-node", ports, more + plant_more));
+    run.plant = plant.finish(30000);
+    run.controller = controller.finish(10000);
+    run.p = summary_of(run.plant);
+    run.c = summary_of(run.controller);
+    return run;
+}

@@ -8,28 +8,6 @@
 
 namespace {
 
-struct SplitRun {
-    CliResult plant, controller;
-    QJsonObject p, c;
-};
-
-// `sets`: --set lines both nodes get (they read the same config).
-SplitRun run_split(const QStringList& sets = {}) {
-    SplitRun run;
-    const NodePorts ports;
-    NodeProcess controller, plant;
-    QStringList more;
-    for (const QString& s : sets) more << "--set" << s;
-    controller.start(node_args("controller-node", ports, more));  // it waits for the plant
-    QThread::msleep(200);
-    plant.start(node_args("plant-node", ports, more));
-    run.plant = plant.finish(30000);
-    run.controller = controller.finish(10000);
-    run.p = summary_of(run.plant);
-    run.c = summary_of(run.controller);
-    return run;
-}
-
 // Commands the plant had to do without (late or lost: an older one held).
 qint64 late_commands(const QJsonObject& p) {
     const QJsonObject age = p["command_age_periods"].toObject();
