@@ -134,11 +134,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
         refresh();
     });
     connect(fit, &QPushButton::clicked, this, [this] {
-        set_following(false);
         const double lower = std::max(0.0, last_t_s_ - kHistoryS);
-        sync_time_range(lower, std::max(last_t_s_, lower + 1e-3));
-        dirty_ = true;
-        refresh();
+        show_time_range(lower, std::max(last_t_s_, lower + 1e-3));
     });
     connect(internal_, &QCheckBox::toggled, this, &PlotPanel::set_internal_visible);
     connect(measure_, &QCheckBox::toggled, this, &PlotPanel::set_measuring);
@@ -214,6 +211,13 @@ void PlotPanel::set_two_chamber(bool two_chamber) {
 
 void PlotPanel::set_window_s(double seconds) { window_->setValue(seconds); }
 double PlotPanel::window_s() const { return window_->value(); }
+void PlotPanel::show_time_range(double lower_s, double upper_s) {
+    set_following(false);
+    sync_time_range(lower_s, upper_s);
+    dirty_ = true;
+    refresh();
+}
+
 void PlotPanel::set_following(bool follow) { live_->setChecked(follow); }
 bool PlotPanel::following() const { return live_->isChecked(); }
 

@@ -45,6 +45,8 @@ class PlotPanel : public QWidget {
 
     void set_window_s(double seconds);
     double window_s() const;
+    // Holds still on [lower, upper] (values autoscaled to it when Autoscale is on), as "Fit all".
+    void show_time_range(double lower_s, double upper_s);
     void set_following(bool follow);
     bool following() const;
     void set_internal_visible(bool visible);

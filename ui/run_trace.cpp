@@ -37,6 +37,12 @@ StepMetrics RunTrace::step() const {
     const QVector<double>& t = *values("t_s");
     const QVector<double>& theta = *values("theta_deg");
     const QVector<double>& ref = *values("theta_ref_deg");
+    // A step or square reference holds θ_d between its jumps (the summary's step_metrics are
+    // only for those); a CSV does not say which reference it ran, so one whose θ_d changes in
+    // more than one row in ten (a sine, a chirp) has no step figures.
+    qsizetype jumps = 0;
+    for (qsizetype i = 1; i < rows(); ++i) jumps += ref[i] != ref[i - 1];
+    if (jumps * 10 > rows()) return {};
     StepMetricsAccumulator accumulator;
     for (qsizetype i = 0; i < rows(); ++i) {
         Sample s{};

@@ -14,8 +14,8 @@
 
 namespace hil::ui {
 
-Screenshot::Screenshot(MainWindow& window, QString path, double run_for_s)
-    : window_(window), path_(std::move(path)), run_for_s_(run_for_s) {}
+Screenshot::Screenshot(MainWindow& window, QString path, double run_for_s, View view)
+    : window_(window), path_(std::move(path)), run_for_s_(run_for_s), view_(view) {}
 
 void Screenshot::begin() {
     if (run_for_s_ > 0) {
@@ -50,6 +50,8 @@ void Screenshot::finish() {
     if (done_) return;
     done_ = true;
     if (window_.run().active()) window_.stop_run();
+    if (view_.upper_s > view_.lower_s)
+        window_.plots()->show_time_range(view_.lower_s, view_.upper_s);
     window_.plots()->refresh();
     for (QCustomPlot* plot : window_.findChildren<QCustomPlot*>())
         plot->replot(QCustomPlot::rpImmediateRefresh);

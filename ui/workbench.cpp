@@ -21,8 +21,10 @@ namespace {
 struct Options {
     QString config;
     QString screenshot;
+    QString overlay;  // a run's CSV drawn faded under the current run (the Runs panel's overlay)
     double run_for_s = 0.0;
-    bool start = false;  // --start: press Start once the window is up
+    Screenshot::View view;  // --view T0:T1
+    bool start = false;     // --start: press Start once the window is up
     bool bench = false;
     GuiBenchOptions bench_options;
 };
@@ -31,8 +33,9 @@ void usage_error(const QString& line) {
     std::fprintf(stderr, "hilbench: %s\n", qPrintable(line));
     std::fprintf(
         stderr,
-        "usage: hilbench [--config CONFIG.json] [--start]\n"
-        "       hilbench --screenshot FILE.png [--config CONFIG.json] [--run-for SECONDS]\n"
+        "usage: hilbench [--config CONFIG.json] [--overlay RUN.csv] [--start]\n"
+        "       hilbench --screenshot FILE.png [--config CONFIG.json] [--overlay RUN.csv] "
+        "[--run-for SECONDS] [--view T0:T1]\n"
         "       hilbench gui-bench [--seconds N] [--headless-seconds M] [--tick-hz 30..60] "
         "[--overlay] [--config CONFIG.json]\n");
 }
@@ -43,7 +46,8 @@ bool parse(const QStringList& all_args, Options& o) {
     const app::CliSpec spec =
         o.bench ? app::CliSpec{{"--overlay"},
                                {"--config", "--seconds", "--tick-hz", "--headless-seconds"}}
-                : app::CliSpec{{"--start"}, {"--config", "--screenshot", "--run-for"}};
+                : app::CliSpec{{"--start"},
+                               {"--config", "--screenshot", "--run-for", "--overlay", "--view"}};
     const app::CliArgs parsed = app::parse_cli(args, spec);
     for (const app::CliItem& item : parsed.items) {
         const QString& arg = item.name;
@@ -68,7 +72,23 @@ bool parse(const QStringList& all_args, Options& o) {
         } else if (arg == "--start") {
             o.start = true;
         } else if (arg == "--overlay") {
-            o.bench_options.overlay = true;
+            if (o.bench)
+                o.bench_options.overlay = true;
+            else
+                o.overlay = item.value;
+        } else if (arg == "--view") {
+            const QStringList ends = item.value.split(':');
+            bool ok0 = false, ok1 = false;
+            if (ends.size() == 2) {
+                o.view.lower_s = ends[0].toDouble(&ok0);
+                o.view.upper_s = ends[1].toDouble(&ok1);
+            }
+            if (!ok0 || !ok1 || !(o.view.lower_s >= 0) || !(o.view.upper_s > o.view.lower_s) ||
+                o.view.upper_s > 86400) {
+                usage_error("--view " + item.value +
+                            ": expected T0:T1 in seconds, 0 <= T0 < T1 <= 86400");
+                return false;
+            }
         } else if (arg == "--run-for") {
             if (!number(&o.run_for_s, 0.001)) return false;
         } else if (arg == "--seconds") {
@@ -90,8 +110,8 @@ bool parse(const QStringList& all_args, Options& o) {
                         : "unknown option " + parsed.error->arg);
         return false;
     }
-    if (o.run_for_s > 0 && o.screenshot.isEmpty()) {
-        usage_error("--run-for goes with --screenshot");
+    if ((o.run_for_s > 0 || o.view.upper_s > 0) && o.screenshot.isEmpty()) {
+        usage_error(QString(o.run_for_s > 0 ? "--run-for" : "--view") + " goes with --screenshot");
         return false;
     }
     return true;
@@ -101,7 +121,8 @@ bool parse(const QStringList& all_args, Options& o) {
 
 bool is_workbench_command(int argc, char** argv) {
     if (argc < 2) return true;
-    for (const char* gui : {"--config", "--screenshot", "--run-for", "--start", "gui-bench"}) {
+    for (const char* gui :
+         {"--config", "--screenshot", "--run-for", "--overlay", "--view", "--start", "gui-bench"}) {
         if (std::strcmp(argv[1], gui) == 0) return true;
     }
     return false;
@@ -136,11 +157,19 @@ int run_workbench(int argc, char** argv) {
             return 2;
         }
     }
+    if (!options.overlay.isEmpty()) {
+        QString error;
+        if (!window.open_overlay_csv(options.overlay, &error)) {
+            std::fprintf(stderr, "hilbench: --overlay %s: %s\n", qPrintable(options.overlay),
+                         qPrintable(error));
+            return 2;
+        }
+    }
     if (scripted) window.resize(1600, 1000);
     window.show();
     if (options.bench) return run_gui_bench(window, options.bench_options);
     if (!options.screenshot.isEmpty()) {
-        Screenshot shot(window, options.screenshot, options.run_for_s);
+        Screenshot shot(window, options.screenshot, options.run_for_s, options.view);
         QTimer::singleShot(200, &shot, &Screenshot::begin);
         return QApplication::exec();
     }

@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QTableWidget>
 
+#include "test_files.h"
 #include "ui/compare_table.h"
 #include "ui/controller_panel.h"
 #include "ui/live_plot.h"
@@ -117,6 +118,10 @@ class TestUiCompare : public QObject {
         // Its figures come from its rows: the rms error the run's summary had.
         const QString cell = w.compare()->table()->item(1, CompareTable::kRms)->text();
         QCOMPARE(cell, QString::number(rms, 'g', 4));
+        // A sine's CSV has no step figures (its θ_d changes every row): the step columns stay
+        // hidden, as for the sine run beside it.
+        QCOMPARE(w.compare()->table()->item(1, CompareTable::kRise)->text(), QString("—"));
+        QVERIFY(w.compare()->table()->isColumnHidden(CompareTable::kRise));
         // Not a run's CSV: refused in words, the history as it was.
         const QString bad = dir_.filePath("other.csv");
         QFile f(bad);
@@ -127,6 +132,27 @@ class TestUiCompare : public QObject {
         QVERIFY(!w.open_overlay_csv(bad, &error));
         QVERIFY2(error.contains("no column t_s"), qPrintable(error));
         QCOMPARE(w.history().size(), before);
+    }
+
+    void a_step_csv_from_disk_has_the_step_figures_of_its_run() {
+        MainWindow w(false);
+        w.show();
+        const QString config = write_file(
+            dir_.filePath("step.json"),
+            R"({"reference": {"type": "step", "step_time_s": 0.1, "amplitude_deg": 5}})");
+        QString error;
+        QVERIFY2(w.open_config(config, &error), qPrintable(error));
+        free_running(w, 1.0);
+        QVERIFY(run_to_end(w));
+        const QString path = dir_.filePath("step.csv");
+        QVERIFY2(w.export_csv(path, &error), qPrintable(error));
+        QVERIFY2(w.open_overlay_csv(path, &error), qPrintable(error));
+        QTableWidget* table = w.compare()->table();
+        QVERIFY(!table->isColumnHidden(CompareTable::kRise));
+        for (int c : {CompareTable::kRise, CompareTable::kOvershoot, CompareTable::kSsError}) {
+            QVERIFY(table->item(0, c)->text() != "—");
+            QCOMPARE(table->item(1, c)->text(), table->item(0, c)->text());
+        }
     }
 
     void the_cursors_read_the_csvs_differences() {

@@ -55,6 +55,41 @@ class TestUiScreenshot : public QObject {
         QVERIFY(!QImage(png).isNull());
     }
 
+    void an_overlay_csv_is_drawn_under_the_run_or_refused_by_name() {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        env.insert("XDG_CONFIG_HOME", dir_.filePath("config"));
+        const QString csv = dir_.filePath("table5.csv");
+        QCOMPARE(run({"--batch", ":/presets/paper_backstepping_1.json", "--csv", csv, "--set",
+                      "simulation.duration_s=0.5", "--set", "simulation.t_ss_s=0.2"},
+                     env),
+                 0);
+        const QString png = dir_.filePath("overlay.png");
+        QString err;
+        QCOMPARE(run({"--screenshot", png, "--config", ":/presets/paper_backstepping_2.json",
+                      "--overlay", csv, "--run-for", "0.5"},
+                     env, &err),
+                 0);
+        QVERIFY2(!QImage(png).isNull(), qPrintable(err));
+        // --view: the same with the plots on [0.3, 0.5] s; a bad range is refused in words.
+        QCOMPARE(run({"--screenshot", png, "--config", ":/presets/paper_backstepping_2.json",
+                      "--overlay", csv, "--run-for", "0.5", "--view", "0.3:0.5"},
+                     env, &err),
+                 0);
+        QCOMPARE(run({"--screenshot", png, "--view", "0.5:0.3"}, env, &err), 2);
+        QVERIFY2(err.contains("--view 0.5:0.3") && err.contains("T0 < T1"), qPrintable(err));
+        // A file that is not a run's CSV, and one that is not there: exit 2 naming the file.
+        const QString bad = dir_.filePath("not_a_run.csv");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("a,b\n1,2\n");
+        f.close();
+        QCOMPARE(run({"--screenshot", png, "--overlay", bad}, env, &err), 2);
+        QVERIFY2(err.contains("--overlay") && err.contains("not_a_run.csv"), qPrintable(err));
+        QCOMPARE(run({"--screenshot", png, "--overlay", dir_.filePath("gone.csv")}, env, &err), 2);
+        QVERIFY2(err.contains("gone.csv"), qPrintable(err));
+    }
+
     void bad_screenshot_arguments_are_refused() {
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert("QT_QPA_PLATFORM", "offscreen");
