@@ -17,6 +17,7 @@
 #include "daq/link_key.h"
 #include "daq_setup.h"
 #include "node_summary.h"
+#include "rig_summary.h"
 #include "rt_worker/controller_node.h"
 #include "rt_worker/plant_node.h"
 #include "rt_worker/recorder.h"
@@ -176,6 +177,10 @@ int run_plant(const NodeConfig& node_config, const QString& csv_path) {
     const rt::PlantNodeReport report = node.wait();
     std::optional<rt::RecorderReport> recorded;
     std::string message = report.failure;
+    if (report.end == rt::NodeEnd::safety_stop) {
+        message = "the controller node's safety monitor stopped the run at t = " +
+                  shortest(report.safety_stop_t_s) + " s";
+    }
     bool csv_ok = true;
     if (recorder) {
         recorded = recorder->stop();
@@ -183,7 +188,9 @@ int run_plant(const NodeConfig& node_config, const QString& csv_path) {
         RunSummary settled;
         settled.csv = true;
         settled.engine.recorder = *recorded;
-        settled.outcome = report.failure.empty() ? RunOutcome::Completed : RunOutcome::NonFinite;
+        settled.outcome = !report.failure.empty()                  ? RunOutcome::NonFinite
+                          : report.end == rt::NodeEnd::safety_stop ? RunOutcome::SafetyStop
+                                                                   : RunOutcome::Completed;
         settled.message = message;
         settle_csv(settled, csv);
         csv_ok = settled.outcome != RunOutcome::CsvFailed;
@@ -212,6 +219,10 @@ int run_plant(const NodeConfig& node_config, const QString& csv_path) {
     if (report.end == rt::NodeEnd::failed) {
         error_line(command, QString::fromStdString(report.failure));
         return kExitNonFinite;
+    }
+    if (report.end == rt::NodeEnd::safety_stop) {
+        error_line(command, QString::fromStdString(message));
+        return kExitSafetyStop;
     }
     if (report.tripped_at_end) return kExitLinkLost;
     return kExitOk;
@@ -248,6 +259,8 @@ int run_controller(const NodeConfig& node_config) {
     if (report.end == rt::NodeEnd::peer_silent) {
         message = "the plant node went silent: no sensor frame for " + shortest(kPlantSilenceS) +
                   " s after sequence " + std::to_string(report.last_sequence);
+    } else if (report.end == rt::NodeEnd::safety_stop) {
+        message = safety_stop_message(report.safety);
     }
     print_line(controller_node_json(config, report, message));
     if (report.end == rt::NodeEnd::failed) {
@@ -257,6 +270,10 @@ int run_controller(const NodeConfig& node_config) {
     if (report.end == rt::NodeEnd::peer_silent) {
         error_line(command, QString::fromStdString(message));
         return kExitLinkLost;
+    }
+    if (report.end == rt::NodeEnd::safety_stop) {
+        error_line(command, QString::fromStdString(message));
+        return kExitSafetyStop;
     }
     return kExitOk;
 }

@@ -45,6 +45,8 @@ RunOutcome outcome_of(rt::NodeEnd end) {
     switch (end) {
         case rt::NodeEnd::failed:
             return RunOutcome::NonFinite;
+        case rt::NodeEnd::safety_stop:
+            return RunOutcome::SafetyStop;
         case rt::NodeEnd::stopped:
         case rt::NodeEnd::peer_silent:
             return RunOutcome::Interrupted;
@@ -118,6 +120,13 @@ std::string plant_node_json(const RunConfig& config, const rt::PlantNodeReport& 
         ",\"command_age_periods\":{\"0\":%llu,\"1\":%llu,\"2\":%llu,\"3+\":%llu},"
         "\"ai_clipped\":%llu,\"ao_clipped\":%llu",
         ull(age[0]), ull(age[1]), ull(age[2]), ull(age[3]), ull(r.ai_clipped), ull(r.ao_clipped));
+    if (config.safety.enabled) {  // the controller's monitor, as its commands said
+        fields += format(
+            ",\"controller_safety\":{\"violated_periods\":%llu,\"valve_centred_t_s\":%s,"
+            "\"stop_t_s\":%s}",
+            ull(r.safety_periods), time_or_null(r.valve_centred_t_s).c_str(),
+            time_or_null(r.safety_stop_t_s).c_str());
+    }
     const rt::ChannelSummary& rtt = r.round_trip;
     fields += format(
         ",\"round_trip_ns\":{\"count\":%llu,\"min\":%lld,\"mean\":%.1f,\"p99\":%lld,\"p99_9\":%lld,"
@@ -133,6 +142,8 @@ std::string controller_node_json(const RunConfig& config, const rt::ControllerNo
     RunSummary s =
         base_summary(config, r.end, r.metrics, r.answered, r.wall_time_s, r.rt, r.timing, message);
     if (r.end == rt::NodeEnd::peer_silent) s.status = "peer_lost";
+    s.engine.safety = r.safety;  // the safety monitor runs in the controller node
+    s.rig_parts = RigParts::safety;
     std::string fields = format("\"role\":\"controller\",\"ended\":\"%s\",", rt::to_string(r.end));
     fields += addresses_json(config, r.session);
     fields += format(
@@ -141,11 +152,11 @@ std::string controller_node_json(const RunConfig& config, const rt::ControllerNo
         "llu,\"frames_"
         "skipped\":%llu,"
         "\"idle_periods\":%llu,\"first_sequence\":%lld,\"last_sequence\":%lld,\"phase_ns\":%lld,"
-        "\"start_attempts\":%d,",
+        "\"start_attempts\":%d,\"stop_answers\":%llu,",
         config.daq.controller_port, config.daq.plant_port, ull(r.periods), ull(r.resent),
         ull(r.answered), ull(r.caught_up), ull(r.frames_skipped), ull(r.idle_periods),
         static_cast<long long>(r.first_sequence), static_cast<long long>(r.last_sequence),
-        static_cast<long long>(r.phase_ns), r.start_attempts);
+        static_cast<long long>(r.phase_ns), r.start_attempts, ull(r.stop_answers));
     fields += received_json("sensor_link", r.link) + "," + sent_json("command_link", r.link);
     return with_fields(config, s, fields);
 }

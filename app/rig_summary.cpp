@@ -4,6 +4,8 @@
 #include <numbers>
 #include <string>
 
+#include "core/format.h"
+
 namespace hil::app {
 
 namespace {
@@ -62,6 +64,12 @@ void add_safety_fields(JsonFields& json, const SafetyReport& safety) {
 }
 
 }  // namespace
+
+std::string safety_stop_message(const SafetyReport& r) {
+    const SafetyEvent& e = r.events[r.count ? r.count - 1 : 0];
+    return format("the safety monitor stopped the run at t = %s s (%s)", shortest(e.t_s).c_str(),
+                  std::string(name_of(e.rule)).c_str());
+}
 
 void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics& m,
                     const FaultReport& faults, const SafetyReport& safety, RigParts parts) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "app/run_config.h"
 #include "core/faults.h"
 #include "core/metrics.h"
@@ -19,5 +21,8 @@ enum class RigParts { all, faults, safety };
 void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics& metrics,
                     const FaultReport& faults, const SafetyReport& safety,
                     RigParts parts = RigParts::all);
+
+// "the safety monitor stopped the run at t = ... s (rule)": the last event of `safety`.
+std::string safety_stop_message(const SafetyReport& safety);
 
 }  // namespace hil::app

@@ -44,11 +44,8 @@ RunSummary summarize_run(const RunConfig& config, bool paced, rt::EngineResult e
         s.outcome = RunOutcome::Interrupted;
         s.message = stopped_message;
     } else if (s.engine.state == rt::EngineState::SafetyStopped) {
-        const SafetyReport& r = s.engine.safety;
-        const SafetyEvent& e = r.events[r.count ? r.count - 1 : 0];
         s.outcome = RunOutcome::SafetyStop;
-        s.message = format("the safety monitor stopped the run at t = %s s (%s)",
-                           shortest(e.t_s).c_str(), std::string(name_of(e.rule)).c_str());
+        s.message = safety_stop_message(s.engine.safety);
     }
     if (csv) settle_csv(s, *csv);
     return s;

@@ -53,7 +53,9 @@ class ScopedFifo {
 ControllerNode::ControllerNode(ControllerNodeSetup setup)
     : control_(std::move(setup.simulation.controller), setup.simulation.reference,
                std::move(setup.simulation.reference_table), setup.simulation.plant_parameters.i_max,
-               std::move(setup.simulation.sensing)),
+               std::move(setup.simulation.sensing), setup.simulation.safety,
+               setup.simulation.plant_parameters.theta_min,
+               setup.simulation.plant_parameters.theta_max),
       map_(setup.cards, setup.wiring),
       link_(sensor_link(setup, map_, kCommandValues)),
       metrics_(setup.simulation.period_s, setup.t_ss_s),
@@ -100,6 +102,11 @@ bool ControllerNode::answer(std::uint64_t sequence) noexcept {
     if (heard_) report_.frames_skipped += sequence - last_sequence_ - 1;
     heard_ = true;
     last_sequence_ = sequence;
+    if (stopping_) {  // the run is over: the plant learns it from whichever frame it sends
+        link_.send(sequence, last_command_);
+        ++report_.stop_answers;
+        return true;
+    }
     const double t = static_cast<double>(sequence) * period_s_;  // the plant's time of the sample
     const Measurement seen = daq::decode_sensor_frame(map_, link_.newest());
     const ControlOutput out = control_.compute(seen, t);
@@ -107,11 +114,17 @@ bool ControllerNode::answer(std::uint64_t sequence) noexcept {
         report_.end = NodeEnd::failed;
         return false;
     }
-    last_volts_ = daq::command_to_volts(map_, out.u_a);
-    link_.send(sequence, std::span<const double>(&last_volts_, 1));
+    // With centre_valve the stage already made u = 0; the flag tells the plant to put 0 A at
+    // the valve itself, as 0 V through its AO converter is not exactly that.
+    const unsigned flags = (out.safety ? kFlagViolated : 0u) |
+                           (control_.safety().valve_centred() ? kFlagCentre : 0u) |
+                           (out.stop ? kFlagStop : 0u);
+    last_command_ = {daq::command_to_volts(map_, out.u_a), static_cast<double>(flags)};
+    link_.send(sequence, last_command_);
     ++report_.answered;
     fill_sample(sample_, sequence, t, seen, out);
     metrics_.add(sample_);
+    stopping_ = out.stop;
     return true;
 }
 
@@ -140,7 +153,7 @@ bool ControllerNode::step() noexcept {
             // The newest frame again: the plant still holds (its answer was lost or is on its
             // way) or the network duplicated it. The same answer again (once a period), not a
             // new computation.
-            if (resent++ == 0) link_.send(last_sequence_, std::span<const double>(&last_volts_, 1));
+            if (resent++ == 0) link_.send(last_sequence_, last_command_);
         } else if (datagrams_read() == read_before) {
             break;  // nothing more waiting
         }
@@ -149,6 +162,12 @@ bool ControllerNode::step() noexcept {
     if (answered == 0 && resent > 0) {
         silent_ = 0;  // the plant is there, holding
         return true;
+    }
+    if (stopping_) {  // ends once the plant, told to stop, has gone quiet
+        silent_ = answered == 0 ? silent_ + 1 : 0;
+        if (silent_ < kStopLingerPeriods) return true;
+        report_.end = NodeEnd::safety_stop;
+        return false;
     }
     if (answered == 0) {
         if (!heard_) return true;  // waiting for the plant node
@@ -183,6 +202,7 @@ ControllerNodeReport ControllerNode::wait() {
     r.timing = thread_.summary();
     r.link = link_.counters();
     r.session = link_.session();
+    r.safety = control_.safety().report();
     return r;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -18,8 +19,9 @@ namespace hil::rt {
 
 // Everything the controller node needs, built (and validated) before the first period.
 struct ControllerNodeSetup {
-    // make_setup(config): the controller (with its own model), the reference, the period and
-    // the valve's current limit (plant_parameters.i_max). Its plant and signal path are not used.
+    // make_setup(config): the controller (with its own model), the reference, the period, the
+    // valve's current limit (plant_parameters.i_max) and the safety limits (with the end stops
+    // θ_min, θ_max). Its plant, rig and signal path are not used.
     SimulationSetup simulation;
     std::vector<daq::CardProfile> cards;  // the same card set as the plant node's (the wiring)
     daq::WiringParams wiring;
@@ -42,7 +44,8 @@ struct ControllerNodeReport {
     std::uint64_t caught_up = 0;       // of those, computed in a period after the first frame of it
     std::uint64_t frames_skipped = 0;  // sequences never answered between the first and the last
     std::uint64_t idle_periods = 0;    // own periods without a new sensor frame (after the first)
-    std::uint64_t resent = 0;  // periods an answer was sent again for a repeated frame (held)
+    std::uint64_t resent = 0;        // periods an answer was sent again for a repeated frame (held)
+    std::uint64_t stop_answers = 0;  // frames after the stop answered with the stop flag only
     std::int64_t first_sequence = -1;
     std::int64_t last_sequence = -1;
     double wall_time_s = 0.0;
@@ -54,6 +57,7 @@ struct ControllerNodeReport {
     TimingSummary timing;
     std::uint64_t session = 0;  // the plant's, taken from its first authentic frame
     daq::UdpLinkCounters link;  // received ...: the sensors; sent: the commands
+    SafetyReport safety;        // the safety monitor's events (it runs here)
 };
 
 // The controller half of the split HIL (the paper's Figure 6), on its own PeriodicThread. Each
@@ -95,7 +99,6 @@ class ControllerNode {
     bool step() noexcept;
 
   private:
-    static constexpr std::size_t kCommandValues = 1;
     static constexpr std::size_t kMaxDatagramsPerPeriod = 64;    // bounds a period's work
     static constexpr std::chrono::milliseconds kWaitSlice{100};  // start(): stop flag checks
     // Where the ticks go, in % of T after the plant's frames arrive: late enough that a frame
@@ -103,6 +106,9 @@ class ControllerNode {
     // answer, gets it well inside its period.
     static constexpr std::int64_t kPhasePercent = 30;
     static constexpr int kAlignFrames = 8;  // start(): frames that locate the plant's ticks
+    // After its `stop`, the controller answers the plant's frames with the stop flag until the
+    // plant has been silent this long (a lost stop datagram is sent again), then ends.
+    static constexpr std::uint64_t kStopLingerPeriods = 20;
 
     std::uint64_t datagrams_read() const noexcept;
     bool answer(std::uint64_t sequence) noexcept;  // false: the command turned non-finite
@@ -121,7 +127,9 @@ class ControllerNode {
     bool heard_ = false;
     std::uint64_t last_sequence_ = 0;
     bool answer_pending_ = false;
-    double last_volts_ = 0.0;  // the newest answer, sent again for a repeated frame
+    bool stopping_ = false;  // the safety monitor's stop: only the stop flag is sent now
+    // The newest answer, sent again for a repeated frame: u in volts and the safety flags.
+    std::array<double, kCommandValues> last_command_{};
     RtStatus status_;
     Sample sample_;
     ControllerNodeReport report_;

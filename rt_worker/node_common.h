@@ -18,6 +18,7 @@ enum class NodeEnd : std::uint8_t {
     stopped,      // asked to stop (the stop flag a SIGINT/SIGTERM handler sets)
     failed,       // the plant state or the controller's command turned non-finite
     peer_silent,  // controller node only: the plant node stopped sending
+    safety_stop,  // the controller's safety monitor ended the run (its `stop` reaction)
 };
 
 inline const char* to_string(NodeEnd end) noexcept {
@@ -32,9 +33,20 @@ inline const char* to_string(NodeEnd end) noexcept {
             return "non_finite";
         case NodeEnd::peer_silent:
             return "plant_silent";
+        case NodeEnd::safety_stop:
+            return "safety_stop";
     }
     return "unknown";
 }
+
+// The command datagram: u in volts, then the controller's safety monitor as flags (a small
+// integer carried as a double, authenticated with the rest): the monitor runs in the controller
+// node, its reactions act at the plant's valve.
+inline constexpr std::size_t kCommandValues = 2;
+inline constexpr unsigned kFlagViolated = 1;  // a rule is violated in the period answered
+inline constexpr unsigned kFlagCentre = 2;    // centre_valve: u = 0 at the valve from now on
+inline constexpr unsigned kFlagStop = 4;      // stop: the run ends at the period answered
+inline constexpr daq::ValueRange kFlagRange{0.0, 7.0};
 
 // Where a node is and who its peer is, and what they share (from the config).
 struct NodeAddress {

@@ -30,7 +30,7 @@ daq::UdpLinkConfig command_link(const PlantNodeSetup& s, const daq::ChannelMap& 
                                 std::size_t command_values) {
     daq::UdpLinkConfig c = node_link(s.link, channels.ai_count(), command_values);
     c.session = s.session != 0 ? s.session : daq::random_session_id();
-    c.receive_ranges.assign(command_values, volt_range(channels.ao()));
+    c.receive_ranges = {volt_range(channels.ao()), kFlagRange};  // u in volts, the flags
     return c;
 }
 
@@ -71,6 +71,7 @@ bool PlantNode::receive_command(std::uint64_t period) noexcept {
     link_.set_sequence_limit(period);  // an answer to a frame not sent yet is not our controller's
     if (link_.poll() == 0) return false;
     held_volts_ = link_.newest()[0];
+    held_flags_ = static_cast<unsigned>(link_.newest()[1]);  // within kFlagRange: checked
     newest_command_ = link_.newest_sequence();
     return true;
 }
@@ -152,7 +153,11 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
     }
     const double valve_volts = cards_.convert_command(held_volts_);  // every period: keeps delays
     const daq::AnalogChannel& ao = cards_.channels().ao();
-    const bool live = gain_ > 0.0;
+    if ((held_flags_ & kFlagCentre) && !centred_) {
+        centred_ = true;
+        report_.valve_centred_t_s = t;
+    }
+    const bool live = gain_ > 0.0 && !centred_;
     const double u_a = live ? gain_ * daq::command_from_volts(cards_.channels(), valve_volts) : 0.0;
 
     // The row for t_k: the true state, θ_d(t_k), the u the valve gets over [t_k, t_k + T).
@@ -162,6 +167,8 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
     applied.u_a = u_a;
     applied.clipped =
         live && (valve_volts <= ao.config().v_min || valve_volts >= ao.config().v_max);
+    applied.safety = (held_flags_ & kFlagViolated) != 0;
+    if (applied.safety) ++report_.safety_periods;
     // applied.internal stays NaN: the internal signals are the controller node's own.
     fill_sample(sample_, k, t, truth, applied);
     sample_.tau_ext_nm = plant_.tau_ext_nm();
@@ -169,11 +176,18 @@ bool PlantNode::step_at(std::int64_t tick_ns) noexcept {
     sample_.theta_measured_rad = measured_theta_rad_;
     sample_.faults_active = plant_.faults_active();
 
-    const StepStatus status = plant_.advance(u_a, period_s_, sample_.endstop_hit);
+    const bool stop = (held_flags_ & kFlagStop) != 0;  // this row is the run's last
+    const StepStatus status =
+        stop ? StepStatus::SafetyStop : plant_.advance(u_a, period_s_, sample_.endstop_hit);
     metrics_.add(sample_);
     if (record_) ring_.push(sample_);
     period_ = k + 1;
     periods_done_.store(period_, std::memory_order_relaxed);
+    if (stop) {
+        report_.end = NodeEnd::safety_stop;
+        report_.safety_stop_t_s = t;
+        return false;
+    }
     if (status != StepStatus::Ok) {
         report_.end = NodeEnd::failed;
         return false;

@@ -83,6 +83,12 @@ struct PlantNodeReport {
     std::uint64_t ao_clipped = 0;
     std::uint64_t ring_overruns = 0;
     FaultReport faults;  // when each of the config's faults took effect and cleared
+    // The controller's safety monitor as its commands told it: periods whose command said a
+    // rule was violated, the first period the valve was held at u = 0 for its centre_valve, and
+    // the period its stop ended the run (-1: never).
+    std::uint64_t safety_periods = 0;
+    double valve_centred_t_s = -1.0;
+    double safety_stop_t_s = -1.0;
 };
 
 // The plant half of the split HIL (the paper's Figure 6): the plant model with its sensors and
@@ -104,6 +110,10 @@ struct PlantNodeReport {
 // sends it as the frame of t = 0 (sequence 0) every period, waiting for the answer as above;
 // the period the answer arrives in becomes period 0, so the clock, the reference and the CSV
 // start with the controller, whichever node was started first.
+// The command carries the controller's safety monitor (node_common.h's flags): centre_valve
+// puts u = 0 at the valve from the period its first such command is applied on, bypassing the
+// converter as a trip does; stop ends the run at the period whose command says it (the row is
+// written, the plant not advanced: --batch's last row), status safety_stop.
 // After watchdog hold_periods without a new command the held command decays to centre
 // (time constant decay_time_s); from the trip on u = 0 at the valve (bypassing the converter,
 // whose 0 V is not a level), without waiting, until commands arrive again.
@@ -143,7 +153,6 @@ class PlantNode {
     // The sensors' frame of `truth` at t_s: through the sensor faults, then the AI converters.
     daq::SensorFrame digitize(const Measurement& truth, double t_s) noexcept;
 
-    static constexpr std::size_t kCommandValues = 1;
     static constexpr std::size_t kRoundTripCapUs = 20'000;
 
     PlantStage plant_;
@@ -164,8 +173,10 @@ class PlantNode {
     std::uint64_t period_ = 0;
     std::atomic<std::uint64_t> periods_done_{0};
     double held_volts_ = 0.0;
-    double gain_ = 1.0;              // the watchdog's share of the held command
-    bool started_ = false;           // the controller's first answer has arrived
+    unsigned held_flags_ = 0;  // the held command's safety flags (node_common.h)
+    bool centred_ = false;     // the controller's centre_valve reached the plant: u = 0 from now
+    double gain_ = 1.0;        // the watchdog's share of the held command
+    bool started_ = false;     // the controller's first answer has arrived
     std::int64_t held_tick_ns_ = 0;  // the tick of the last resend of frame 0 (0: none yet)
     daq::SensorFrame held_frame_;    // the frame of t = 0, sent until then
     bool held_frame_ready_ = false;

@@ -3,6 +3,7 @@
 // controller node and its reactions reach the plant over the link. Judged on periods, flags
 // and means rather than wall times: these runs share two cores with builds.
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 
 #include "node_process.h"
@@ -55,6 +56,7 @@ class TestNodeSplitRig : public QObject {
         QVERIFY(faults[0].toObject()["cleared_s"].isNull());
         QVERIFY(r.p.contains("measured_rms_error_deg"));
         QVERIFY(!r.p.contains("safety_events"));
+        QVERIFY(!r.c.contains("faults"));  // the controller node has no rig
 
         // The same columns as --batch writes for this config, so tools read both.
         const QString batch_csv = dir.filePath("batch.csv");
@@ -102,6 +104,94 @@ class TestNodeSplitRig : public QObject {
         QVERIFY2(std::abs(true_mean + 0.1) < 0.04, qPrintable(QString::number(true_mean)));
         QVERIFY2(std::abs(measured_mean) < 0.04, qPrintable(QString::number(measured_mean)));
         QVERIFY(r.p["rms_error_deg"].toDouble() > r.p["measured_rms_error_deg"].toDouble());
+    }
+
+    // The monitor in the controller node, centre_valve at the plant's valve: θ within 51° of an
+    // end stop (|θ| > 9° on the ±10° sine) fires near 0.18 s; the controller reports the event,
+    // its commands say "centre" from then on and the plant puts exactly 0 A at the valve from
+    // the first period such a command is applied on (the same period when it came in time), to
+    // the end: the trapped oil holds the arm.
+    void centre_valve_goes_over_the_link_and_the_plant_holds_u_0() {
+        QTemporaryDir dir;
+        const QString csv_path = dir.filePath("plant.csv");
+        const SplitRun r = run_split({R"(safety={"theta_margin_deg":51,"reaction":"centre_valve"})",
+                                      "simulation.duration_s=3", "simulation.t_ss_s=1"},
+                                     {"--csv", csv_path});
+        QVERIFY2(r.plant.exit_code == 0, qPrintable(r.plant.err));
+        QVERIFY2(r.controller.exit_code == 0, qPrintable(r.controller.err));
+        const QJsonArray events = r.c["safety_events"].toArray();
+        QVERIFY2(!events.isEmpty(), qPrintable(r.controller.out));
+        const QJsonObject first = events[0].toObject();
+        QCOMPARE(first["rule"].toString(), QString("theta_margin"));
+        QCOMPARE(first["reaction"].toString(), QString("centre_valve"));
+        const double event_s = first["t_s"].toDouble();
+        QVERIFY2(event_s > 0.1 && event_s < 0.3, qPrintable(QString::number(event_s)));
+        QVERIFY(!r.p.contains("safety_events"));  // the plant has no monitor of its own ...
+        const QJsonObject told = r.p["controller_safety"].toObject();  // ... it is told
+        const double centred_s = told["valve_centred_t_s"].toDouble();
+        const qint64 late_periods = std::llround((centred_s - event_s) / 1e-3);
+        qInfo(
+            "centre_valve: event at %.3f s, the plant's valve at 0 A from %.3f s (%lld periods "
+            "later)",
+            event_s, centred_s, late_periods);
+        QVERIFY2(late_periods >= 0 && late_periods <= 50,
+                 qPrintable(QString::number(late_periods)));
+        QVERIFY(told["stop_t_s"].isNull());
+
+        const Csv csv = read_csv(csv_path);
+        QCOMPARE(csv.rows.size(), 3000);
+        const QList<double> t = csv.column("t_s"), u = csv.column("u_A");
+        const QList<double> safety = csv.column("safety"), theta = csv.column("theta_deg");
+        const qsizetype at = std::llround(centred_s / 1e-3);
+        QCOMPARE(t[at], centred_s);
+        QVERIFY(u[at - 1] != 0.0);  // the controller's own command up to then
+        for (qsizetype i = at; i < t.size(); ++i) QCOMPARE(u[i], 0.0);  // exactly, not via 0 V
+        QCOMPARE(safety[at], 1.0);  // the rule still violated: the command said so
+        double lo = 1e9, hi = -1e9;
+        for (qsizetype i = t.size() - 1000; i < t.size(); ++i) {
+            lo = std::min(lo, theta[i]);
+            hi = std::max(hi, theta[i]);
+        }
+        // It stands still near where it was centred (the oil settles it by a fraction of a
+        // degree), not falling and not swinging with the reference.
+        qInfo("the arm: %.4f deg when centred, [%.4f, %.4f] deg over the last second", theta[at],
+              lo, hi);
+        QVERIFY2(hi - lo < 0.05 && std::abs(0.5 * (lo + hi) - theta[at]) < 1.5,
+                 qPrintable(QString("%1 %2 after %3").arg(lo).arg(hi).arg(theta[at])));
+    }
+
+    // stop: the controller node ends with safety_stop (exit 4) and tells the plant, which writes
+    // the row of the period its command said so (--batch's last row) and ends the same way.
+    void stop_ends_both_nodes_with_exit_4_and_the_csv_kept() {
+        QTemporaryDir dir;
+        const QString csv_path = dir.filePath("plant.csv");
+        const SplitRun r = run_split({R"(safety={"theta_margin_deg":51,"reaction":"stop"})",
+                                      "simulation.duration_s=3", "simulation.t_ss_s=1"},
+                                     {"--csv", csv_path});
+        QVERIFY2(r.plant.exit_code == 4, qPrintable(r.plant.err));
+        QVERIFY2(r.controller.exit_code == 4, qPrintable(r.controller.err));
+        QCOMPARE(r.p["status"].toString(), QString("safety_stop"));
+        QCOMPARE(r.c["status"].toString(), QString("safety_stop"));
+        QCOMPARE(r.p["ended"].toString(), QString("safety_stop"));
+        QCOMPARE(r.c["ended"].toString(), QString("safety_stop"));
+        const QJsonArray events = r.c["safety_events"].toArray();
+        QCOMPARE(events.size(), 1);
+        const double event_s = events[0].toObject()["t_s"].toDouble();
+        QCOMPARE(events[0].toObject()["reaction"].toString(), QString("stop"));
+        QVERIFY2(r.controller.err.contains("the safety monitor stopped the run at t = "),
+                 qPrintable(r.controller.err));
+        QVERIFY2(r.plant.err.contains("safety monitor stopped the run"), qPrintable(r.plant.err));
+        const double stop_s = r.p["controller_safety"].toObject()["stop_t_s"].toDouble();
+        const qint64 late_periods = std::llround((stop_s - event_s) / 1e-3);
+        QVERIFY2(late_periods >= 0 && late_periods <= 50,
+                 qPrintable(QString::number(late_periods)));
+        const Csv csv = read_csv(csv_path);
+        QCOMPARE(qint64(csv.rows.size()), r.p["csv_rows"].toInteger());
+        QCOMPARE(qint64(csv.rows.size()), r.p["periods"].toInteger());
+        QCOMPARE(csv.column("t_s").last(), stop_s);
+        QCOMPARE(csv.column("safety").last(), 1.0);
+        qInfo("stop: event at %.3f s, the plant's last row %.3f s (%lld periods later), %lld rows",
+              event_s, stop_s, late_periods, qint64(csv.rows.size()));
     }
 };
 

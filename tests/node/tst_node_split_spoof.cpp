@@ -60,9 +60,9 @@ class TestNodeSplitSpoof : public QObject {
         QVERIFY(session != 0);
         QThread::msleep(800);
 
-        const auto to_plant = attacks(session, 1);       // as if from the controller node
+        const auto to_plant = attacks(session, 2);       // as if from the controller node: u, flags
         const auto to_controller = attacks(session, 6);  // as if from the plant node
-        const auto forged = tagged(test_key(), session, 9, {0.5});
+        const auto forged = tagged(test_key(), session, 9, {0.5, 0.0});
         for (int round = 0; round < kRounds; ++round) {
             for (const Counted& a : to_plant)
                 QVERIFY(raw.send(controller_port, plant_port, a.bytes));

@@ -43,6 +43,51 @@ hil::RunConfig udp_config(int ports) {
     return c;
 }
 
+// Both nodes' setups from `config` over loopback, stepped in turn by the test (the plant does
+// not wait for the answer: it comes after the step).
+struct NodeSetups {
+    hil::rt::PlantNodeSetup plant;
+    hil::rt::ControllerNodeSetup controller;
+};
+
+NodeSetups loopback_setups(const hil::RunConfig& config, const NodePorts& ports) {
+    NodeSetups n;
+    hil::rt::PlantNodeSetup& ps = n.plant;
+    ps.simulation = hil::make_setup(config);
+    ps.cards = hil::daq::parse_card_set(config.daq.profile);
+    ps.card_options = hil::app::card_options(config);
+    ps.link.own_port = static_cast<std::uint16_t>(ports.plant);
+    ps.link.peer_port = static_cast<std::uint16_t>(ports.controller);
+    ps.link.key.fill(0x42);
+    ps.record = true;
+    ps.ring_capacity = 4096;
+    ps.t_ss_s = 0.5;
+    ps.command_wait_fraction = 0.0;
+    hil::rt::ControllerNodeSetup& cs = n.controller;
+    cs.simulation = hil::make_setup(config);
+    cs.cards = ps.cards;
+    cs.wiring = ps.card_options.wiring;
+    cs.link.own_port = static_cast<std::uint16_t>(ports.controller);
+    cs.link.peer_port = static_cast<std::uint16_t>(ports.plant);
+    cs.link.key.fill(0x42);
+    return n;
+}
+
+// Steps both nodes `periods` times (after 50 to warm up) and counts the allocations.
+std::uint64_t allocations_stepping(hil::rt::PlantNode& plant, hil::rt::ControllerNode& controller,
+                                   int periods) {
+    for (int k = 0; k < 50; ++k) {  // warm up: first calls, page faults, socket buffers
+        controller.step();
+        plant.step();
+    }
+    hil::test::AllocationCounter counter;
+    for (int k = 0; k < periods; ++k) {
+        controller.step();
+        plant.step();
+    }
+    return counter.count();
+}
+
 }  // namespace
 
 class TestNodeUnits : public QObject {
@@ -154,27 +199,9 @@ class TestNodeUnits : public QObject {
 
     void one_period_of_each_node_over_loopback_allocates_nothing() {
         const NodePorts ports;
-        const hil::RunConfig config = udp_config(ports.plant);
-        hil::rt::PlantNodeSetup ps;
-        ps.simulation = hil::make_setup(config);
-        ps.cards = hil::daq::parse_card_set(config.daq.profile);
-        ps.card_options = hil::app::card_options(config);
-        ps.link.own_port = static_cast<std::uint16_t>(ports.plant);
-        ps.link.peer_port = static_cast<std::uint16_t>(ports.controller);
-        ps.link.key.fill(0x42);
-        ps.record = true;
-        ps.ring_capacity = 4096;
-        ps.t_ss_s = 0.5;
-        ps.command_wait_fraction = 0.0;  // stepped in turn here: the answer comes after the step
-        hil::rt::ControllerNodeSetup cs;
-        cs.simulation = hil::make_setup(config);
-        cs.cards = ps.cards;
-        cs.wiring = ps.card_options.wiring;
-        cs.link.own_port = static_cast<std::uint16_t>(ports.controller);
-        cs.link.peer_port = static_cast<std::uint16_t>(ports.plant);
-        cs.link.key.fill(0x42);
-        hil::rt::PlantNode plant(std::move(ps));
-        hil::rt::ControllerNode controller(std::move(cs));
+        NodeSetups setups = loopback_setups(udp_config(ports.plant), ports);
+        hil::rt::PlantNode plant(std::move(setups.plant));
+        hil::rt::ControllerNode controller(std::move(setups.controller));
         // The plant holds its initial state until the controller's first answer: one step.
         QVERIFY(plant.step());
         QCOMPARE(plant.periods_done(), std::uint64_t{0});
@@ -212,6 +239,54 @@ class TestNodeUnits : public QObject {
         QVERIFY2(p.metrics.ss_max_error_deg < 0.05,
                  qPrintable(QString::number(p.metrics.ss_max_error_deg)));
         QCOMPARE(plant.ring().read_available(), std::size_t{1050});
+    }
+
+    // The same with the rig on: sensor, valve and torque terms in the plant node, the safety
+    // monitor in the controller node, its centre_valve reaching the plant through the command's
+    // flags (the valve then gets exactly 0 A). Still no allocation in either step.
+    void the_rig_and_the_safety_monitor_allocate_nothing_either() {
+        using hil::FaultKind;
+        using hil::FaultTarget;
+        const NodePorts ports;
+        hil::RunConfig config = udp_config(ports.plant);
+        config.faults.add({0.01, FaultTarget::Theta, FaultKind::Noise, 1e-4});
+        config.faults.add({0.02, FaultTarget::P1, FaultKind::Drift, 1e5});
+        config.faults.add({0.03, FaultTarget::XvDot, FaultKind::Stuck, 0.0});
+        config.faults.add({0.04, FaultTarget::Valve, FaultKind::Blockage, 0.9, 0.5});
+        config.disturbance.torque_on = true;
+        config.disturbance.torque.shape.kind = hil::WaveKind::Step;
+        config.disturbance.torque.shape.step_time_s = 0.05;
+        config.disturbance.torque.shape.amplitude = 2.0;
+        config.safety.enabled = true;
+        config.safety.theta_margin_rad = 51.0 * M_PI / 180.0;  // fires where θ passes 9°
+        config.safety.reaction = hil::SafetyReaction::CentreValve;
+        NodeSetups setups = loopback_setups(config, ports);
+        hil::rt::PlantNode plant(std::move(setups.plant));
+        hil::rt::ControllerNode controller(std::move(setups.controller));
+        QVERIFY(plant.step());  // held: the initial state until the first answer
+        QCOMPARE(allocations_stepping(plant, controller, 1000), std::uint64_t{0});
+        const hil::rt::PlantNodeReport p = plant.wait();
+        const hil::rt::ControllerNodeReport c = controller.wait();
+        QCOMPARE(p.faults.times[0].effective_s, 0.01);
+        QCOMPARE(p.faults.times[3].cleared_s, 0.5);
+        QVERIFY(c.safety.count >= 1);
+        const double event_s = c.safety.events[0].t_s;
+        QVERIFY2(event_s > 0.1 && event_s < 0.3, qPrintable(QString::number(event_s)));
+        // Stepped in turn, each answer is applied a period after its frame.
+        QVERIFY2(std::abs(p.valve_centred_t_s - (event_s + 1e-3)) < 1e-9,
+                 qPrintable(QString("%1 after %2").arg(p.valve_centred_t_s).arg(event_s)));
+        hil::Sample s;
+        std::uint64_t centred_rows = 0, rows = 0;
+        while (plant.ring().pop(s)) {
+            ++rows;
+            if (s.t_s >= p.valve_centred_t_s - 1e-9) {
+                QCOMPARE(s.u_a, 0.0);
+                ++centred_rows;
+            }
+            if (s.t_s >= 0.06) QCOMPARE(s.tau_ext_nm, 2.0);
+        }
+        QCOMPARE(rows, p.periods);
+        QVERIFY(centred_rows > 800);
     }
 };
 
