@@ -6,14 +6,13 @@
 
 #include "config_wave.h"
 #include "core/units.h"
+#include "rig_fields.h"
 
 namespace hil::app {
 
 namespace {
 
-constexpr Range kTorqueRange{-1e4, 1e4};         // N·m
 constexpr Range kSupplyRange{0.0, 1e8};          // Pa (the plant's sensors span 25 MPa)
-constexpr Range kFaultTimeRange{0.0, 86400.0};   // s
 constexpr Range kSensorValueRange{-1e9, 1e9};    // offset, drift: SI unit (per s)
 constexpr Range kGainErrorRange{-1.0, 10.0};     // relative
 constexpr Range kNoiseSigmaRange{0.0, 1e9};      // SI unit
@@ -75,8 +74,29 @@ QStringList kinds_for(FaultTarget target) {
     return out;
 }
 
-void read_fault(const QJsonValue& item, const QString& path, ConfigErrors& errors,
-                const RunConfig& c, FaultList& out) {
+void read_safety(ObjectReader& top, SafetyLimits& s) {
+    const QJsonObject object = top.object("safety");
+    if (!top.has("safety")) return;
+    ObjectReader r(object, "safety", top.errors());
+    s.enabled = true;
+    auto limit = [&](const QString& key, Range range, const QString& unit, double scale) {
+        if (!r.has(key)) return std::numeric_limits<double>::quiet_NaN();
+        return r.number(key, std::numeric_limits<double>::quiet_NaN(), range, unit) * scale;
+    };
+    s.theta_margin_rad = limit("theta_margin_deg", kAngleLimitRange, "deg", kRadPerDeg);
+    s.max_speed_rad_s = limit("max_speed_rad_s", kSpeedLimitRange, "rad/s", 1.0);
+    s.max_error_rad = limit("max_error_deg", kAngleLimitRange, "deg", kRadPerDeg);
+    s.arm_after_s = r.number("arm_after_s", 0.0, kFaultTimeRange, "s");
+    s.pressure_min_pa = limit("pressure_min_Pa", kPressureLimitRange, "Pa", 1.0);
+    s.pressure_max_pa = limit("pressure_max_Pa", kPressureLimitRange, "Pa", 1.0);
+    s.reaction = r.choice("reaction", SafetyReaction::Report);
+    r.finish("the safety monitor");
+}
+
+}  // namespace
+
+void read_fault(const QJsonValue& item, const QString& path, PlantKind plant_model,
+                ConfigErrors& errors, FaultList& out) {
     if (!item.isObject()) {
         errors.add(path, "expected an object {\"at_s\", \"target\", \"kind\", ...}, got " +
                              describe(item));
@@ -96,11 +116,11 @@ void read_fault(const QJsonValue& item, const QString& path, ConfigErrors& error
         errors.add(r.path_of("kind"), "missing: for " + target + " one of " + allowed.join(", "));
     const QString kind = target.isEmpty() ? QString() : r.choice("kind", {}, allowed);
     if (!kind.isEmpty()) f.kind = *value_of<FaultKind>(kind.toStdString());
-    const bool reduced = c.plant_model == PlantKind::Reduced;
+    const bool reduced = plant_model == PlantKind::Reduced;
     if ((reduced && (f.target == FaultTarget::P1 || f.target == FaultTarget::P2)) ||
         (!reduced && f.target == FaultTarget::PL)) {
         errors.add(r.path_of("target"),
-                   "\"" + target + "\" is not a sensor of the " + qt_name(c.plant_model) +
+                   "\"" + target + "\" is not a sensor of the " + qt_name(plant_model) +
                        " plant (its pressure sensors: " +
                        (reduced ? "sensor.p_L" : "sensor.p1, sensor.p2") + ")");
     }
@@ -133,26 +153,21 @@ void read_fault(const QJsonValue& item, const QString& path, ConfigErrors& error
     if (errors.lines().size() == errors_before) out.add(f);
 }
 
-void read_safety(ObjectReader& top, SafetyLimits& s) {
-    const QJsonObject object = top.object("safety");
-    if (!top.has("safety")) return;
-    ObjectReader r(object, "safety", top.errors());
-    s.enabled = true;
-    auto limit = [&](const QString& key, Range range, const QString& unit, double scale) {
-        if (!r.has(key)) return std::numeric_limits<double>::quiet_NaN();
-        return r.number(key, std::numeric_limits<double>::quiet_NaN(), range, unit) * scale;
-    };
-    s.theta_margin_rad = limit("theta_margin_deg", kAngleLimitRange, "deg", kRadPerDeg);
-    s.max_speed_rad_s = limit("max_speed_rad_s", kSpeedLimitRange, "rad/s", 1.0);
-    s.max_error_rad = limit("max_error_deg", kAngleLimitRange, "deg", kRadPerDeg);
-    s.arm_after_s = r.number("arm_after_s", 0.0, kFaultTimeRange, "s");
-    s.pressure_min_pa = limit("pressure_min_Pa", kPressureLimitRange, "Pa", 1.0);
-    s.pressure_max_pa = limit("pressure_max_Pa", kPressureLimitRange, "Pa", 1.0);
-    s.reaction = r.choice("reaction", SafetyReaction::Report);
-    r.finish("the safety monitor");
+bool fault_takes_value(FaultKind kind, FaultTarget target) {
+    return value_rule(kind, target).needed;
 }
 
-}  // namespace
+QString fault_value_text(FaultKind kind, FaultTarget target) {
+    const ValueRule rule = value_rule(kind, target);
+    return rule.needed ? range_text(rule.range, rule.unit) + " (" + rule.meaning + ")" : QString();
+}
+
+QJsonObject fault_json(const FaultSpec& f) {
+    QJsonObject o{{"at_s", f.at_s}, {"target", qt_name(f.target)}, {"kind", qt_name(f.kind)}};
+    if (fault_takes_value(f.kind, f.target)) o["value"] = f.value;
+    if (std::isfinite(f.until_s)) o["until_s"] = f.until_s;
+    return o;
+}
 
 void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
     if (top.has("disturbance")) {
@@ -197,11 +212,12 @@ void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
                 QString("%1 faults; at most %2 are allowed").arg(list.size()).arg(kMaxFaults));
         } else {
             for (int i = 0; i < list.size(); ++i)
-                read_fault(list[i], QString("faults[%1]").arg(i), top.errors(), c, c.faults);
+                read_fault(list[i], QString("faults[%1]").arg(i), c.plant_model, top.errors(),
+                           c.faults);
         }
     }
     c.faults_seed = static_cast<unsigned long long>(
-        top.integer("faults_seed", static_cast<int>(c.faults_seed), {0, 2147483647.0}));
+        top.integer("faults_seed", static_cast<int>(c.faults_seed), kFaultsSeedRange));
     read_safety(top, c.safety);
 }
 
@@ -214,14 +230,7 @@ void write_rig(const RunConfig& c, QJsonObject& top) {
     if (!disturbance.isEmpty()) top["disturbance"] = disturbance;
     if (c.faults.count) {
         QJsonArray list;
-        for (std::size_t i = 0; i < c.faults.count; ++i) {
-            const FaultSpec& f = c.faults.items[i];
-            QJsonObject o{
-                {"at_s", f.at_s}, {"target", qt_name(f.target)}, {"kind", qt_name(f.kind)}};
-            if (value_rule(f.kind, f.target).needed) o["value"] = f.value;
-            if (std::isfinite(f.until_s)) o["until_s"] = f.until_s;
-            list.append(o);
-        }
+        for (std::size_t i = 0; i < c.faults.count; ++i) list.append(fault_json(c.faults.items[i]));
         top["faults"] = list;
         top["faults_seed"] = static_cast<double>(c.faults_seed);
     }

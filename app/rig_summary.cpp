@@ -8,13 +8,12 @@
 
 namespace hil::app {
 
-namespace {
-
-// Rules on θ report degrees, as their config keys do.
 double in_rule_unit(SafetyRule rule, double value) {
     const bool angle = rule == SafetyRule::ThetaMargin || rule == SafetyRule::MaxError;
     return angle ? value * 180.0 / std::numbers::pi : value;
 }
+
+namespace {
 
 void time_or_null(JsonFields& j, const char* key, double t_s) {
     if (t_s < 0) {
@@ -73,7 +72,8 @@ std::string safety_stop_message(const SafetyReport& r) {
 
 void add_rig_fields(JsonFields& json, const RunConfig& config, const RunMetrics& m,
                     const FaultReport& faults, const SafetyReport& safety, RigParts parts) {
-    if (!uses_real_rig(config)) return;
+    // A fault injected from the window is reported even when the config had none.
+    if (!uses_real_rig(config) && faults.faults.count == 0) return;
     if (parts != RigParts::safety) add_fault_fields(json, config, m, faults);
     if (parts != RigParts::faults) add_safety_fields(json, safety);
 }

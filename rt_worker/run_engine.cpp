@@ -60,6 +60,11 @@ bool RunEngine::step() {
     }
     if (stop_requested_.load(std::memory_order_acquire)) return false;
     if (mailbox_.poll(incoming_)) simulation_.apply(incoming_);
+    FaultSpec fault;
+    while (injections_.pop(fault)) {  // takes effect in the period about to be stepped
+        fault.at_s = simulation_.time_s();
+        simulation_.plant_stage().inject(fault);
+    }
     if (paused_.load(std::memory_order_acquire)) {
         // Free-running has no deadline to sleep to: without this a paused run spins a core.
         if (!options_.rt.paced) std::this_thread::sleep_for(std::chrono::milliseconds(1));

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <boost/lockfree/spsc_queue.hpp>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -75,6 +76,11 @@ class RunEngine {
     double paused_s() const;
     void request_stop() { stop_requested_.store(true, std::memory_order_release); }
     void post(const LiveSettings& settings) { mailbox_.post(settings); }
+    // A fault to add now (MODEL.md section 6): the loop takes it at its next period boundary,
+    // with at_s set to that period's time (the rest of `fault` as given). The queue is a fixed
+    // array, so the RT side neither allocates nor waits; false when kMaxFaults are waiting.
+    // Called from one control thread.
+    bool inject(const FaultSpec& fault) { return injections_.push(fault); }
 
     // Waits for the loop to end (duration, failure or request_stop) and the recorder to drain.
     EngineResult wait();
@@ -101,6 +107,7 @@ class RunEngine {
     SampleRing record_ring_;
     std::unique_ptr<SampleRing> live_ring_;
     Mailbox<LiveSettings> mailbox_;
+    boost::lockfree::spsc_queue<FaultSpec, boost::lockfree::capacity<kMaxFaults>> injections_;
     std::unique_ptr<Recorder> recorder_;
     PeriodicThread thread_;
     std::atomic<bool> paused_{false};

@@ -34,6 +34,10 @@ add_library(hil_ui STATIC
   main_window_files.cpp
   main_window_runs.cpp
   main_window_compare.cpp
+  main_window_faults.cpp
+  fault_list_editor.cpp
+  safety_editor.cpp
+  faults_panel.cpp
   compare_table.cpp
   xy_plot.cpp
   screenshot.cpp

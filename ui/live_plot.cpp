@@ -183,7 +183,7 @@ void LivePlot::autoscale_values() {
     }
 }
 
-void LivePlot::add_marker(double t_s) {
+QList<QCPItemStraightLine*> LivePlot::vertical_lines(double t_s, const QPen& pen) {
     QList<QCPItemStraightLine*> lines;
     for (QCPAxisRect* axis_rect : rects_) {
         auto* line = new QCPItemStraightLine(this);
@@ -192,19 +192,32 @@ void LivePlot::add_marker(double t_s) {
         line->point2->setAxes(axis_rect->axis(QCPAxis::atBottom), axis_rect->axis(QCPAxis::atLeft));
         line->point1->setCoords(t_s, 0.0);
         line->point2->setCoords(t_s, 1.0);
-        line->setPen(QPen(QColor(230, 120, 0), 1.5, Qt::DashLine));
+        line->setPen(pen);
         lines.append(line);
     }
-    marker_items_.append(lines);
+    return lines;
+}
+
+void LivePlot::add_marker(double t_s) {
+    marker_items_.append(vertical_lines(t_s, QPen(QColor(230, 120, 0), 1.5, Qt::DashLine)));
     marker_times_.append(t_s);
 }
 
+void LivePlot::add_event_marker(double t_s, const QColor& color) {
+    event_items_.append(vertical_lines(t_s, QPen(color, 1.5, Qt::SolidLine)));
+    event_times_.append(t_s);
+}
+
 void LivePlot::trim_markers_before(double t_s) {
-    while (!marker_times_.isEmpty() && marker_times_.first() < t_s) {
-        for (QCPItemStraightLine* line : marker_items_.first()) removeItem(line);
-        marker_items_.removeFirst();
-        marker_times_.removeFirst();
-    }
+    auto trim = [this, t_s](QList<QList<QCPItemStraightLine*>>& items, QVector<double>& times) {
+        while (!times.isEmpty() && times.first() < t_s) {
+            for (QCPItemStraightLine* line : items.first()) removeItem(line);
+            items.removeFirst();
+            times.removeFirst();
+        }
+    };
+    trim(marker_items_, marker_times_);
+    trim(event_items_, event_times_);
 }
 
 void LivePlot::set_cursor(double t_s) {

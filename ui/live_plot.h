@@ -51,6 +51,10 @@ class LivePlot : public QCustomPlot {
     void add_marker(double t_s);
     void trim_markers_before(double t_s);
     QVector<double> markers() const { return marker_times_; }
+    // A run's event (a fault taking effect or clearing, a safety rule firing): a solid line in
+    // `color` across every row, kept and trimmed like the change markers but listed apart.
+    void add_event_marker(double t_s, const QColor& color);
+    QVector<double> event_markers() const { return event_times_; }
 
     // An earlier run drawn faded under series `index` (same axes, same colour, lighter), below
     // the current run's lines; not trimmed with the history. clear_overlay removes them all.
@@ -90,6 +94,9 @@ class LivePlot : public QCustomPlot {
     QList<QCPItemStraightLine*> cursors_;
     QList<QList<QCPItemStraightLine*>> marker_items_;  // per marker, one line per row
     QVector<double> marker_times_;
+    QList<QList<QCPItemStraightLine*>> event_items_;
+    QVector<double> event_times_;
+    QList<QCPItemStraightLine*> vertical_lines(double t_s, const QPen& pen);
     QMap<int, QCPGraph*> overlays_;
     QList<QCPItemStraightLine*> measure_lines_[2];  // per cursor, one line per row
     double measure_s_[2] = {std::numeric_limits<double>::quiet_NaN(),

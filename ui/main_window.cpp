@@ -19,6 +19,7 @@
 #include "ui/compare_table.h"
 #include "ui/controller_panel.h"
 #include "ui/dock_scroll.h"
+#include "ui/faults_panel.h"
 #include "ui/parameter_panel.h"
 #include "ui/plot_panel.h"
 #include "ui/recent_files.h"
@@ -43,7 +44,8 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
       banner_(new QLabel),
       compare_(new CompareTable),
       xy_(new XyPlot),
-      history_(new RunHistory(this)) {
+      history_(new RunHistory(this)),
+      faults_(new FaultsPanel) {
     runs_panel_ = new RunsPanel(*history_, this);
     setWindowTitle("HIL Bench");
     setDockNestingEnabled(true);
@@ -63,6 +65,7 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
     build_menus();
     connect_panels();
     connect_compare();
+    connect_faults();
     QString error;
     open_config(app::preset_path("paper_backstepping_2"), &error);  // the paper's Table 6 case
     fit_to_screen();
@@ -124,13 +127,15 @@ void MainWindow::build_docks() {
     QDockWidget* status = dock("Status", "dock_status", status_, Qt::RightDockWidgetArea);
     QDockWidget* runs = dock("Runs", "dock_runs", runs_panel_, Qt::RightDockWidgetArea);
     QDockWidget* xy = dock("XY", "dock_xy", xy_, Qt::RightDockWidgetArea);
+    QDockWidget* faults = dock("Faults", "dock_faults", faults_, Qt::RightDockWidgetArea);
     QDockWidget* parameters =
         dock("Parameters (MODEL.md §1)", "dock_parameters", parameters_, Qt::RightDockWidgetArea);
     splitDockWidget(run, controller, Qt::Vertical);
     splitDockWidget(controller, reference, Qt::Vertical);
     splitDockWidget(status, parameters, Qt::Vertical);
     tabifyDockWidget(status, runs);
-    tabifyDockWidget(runs, xy);  // more panels (faults, filters) can join these tabs
+    tabifyDockWidget(runs, xy);  // more panels (filters) can join these tabs
+    tabifyDockWidget(xy, faults);
     status->raise();
 }
 
@@ -175,6 +180,7 @@ RunConfig MainWindow::edited_config() const {
     config.reference.shape = reference.shape;
     config.reference.table_file = reference.table_file;
     run_panel_->write(config);
+    faults_->write(config);
     return config;
 }
 
@@ -194,6 +200,7 @@ void MainWindow::load(const RunConfig& config, const QString& source) {
     controller_->read(config);
     reference_->read(config.reference);
     run_panel_->read(config);
+    faults_->read(config);
     plots_->set_two_chamber(config.plant_model == PlantKind::TwoChamber);
     plots_->set_controller(config.controller);
     config_path_ = source.startsWith(":") ? QString() : source;

@@ -20,6 +20,7 @@ namespace hil::ui {
 
 class CompareTable;
 class ControllerPanel;
+class FaultsPanel;
 class ParameterPanel;
 class PlotPanel;
 class RecentFiles;
@@ -88,6 +89,11 @@ class MainWindow : public QMainWindow {
     StatusPanel* status() const { return status_; }
     RunHistory& history() { return *history_; }
     RunsPanel* runs_panel() const { return runs_panel_; }
+    FaultsPanel* faults_panel() const { return faults_; }
+    // "Inject now" (main_window_faults.cpp): `fault` into the running loop at its next period,
+    // logged in the CSV as a change, marked on the plots once it is in effect; false (with
+    // *error in words) when no run is going or the run has kMaxFaults faults already.
+    bool inject_fault(const FaultSpec& fault, QString* error);
     QAction* run_action(const QString& name) const;  // "start", "pause", "resume", "stop", "reset"
     bool unsaved() const;
     QLabel* banner() const { return banner_; }
@@ -105,6 +111,9 @@ class MainWindow : public QMainWindow {
     void build_menus();
     void connect_panels();
     void connect_compare();
+    void connect_faults();
+    void start_fault_events(const RunConfig& config);
+    void on_fault_samples(const std::vector<Sample>& batch);
     void show_current_figures(const QString& label, const app::RunSummary* summary);
     QDockWidget* dock(const QString& title, const QString& name, QWidget* content,
                       Qt::DockWidgetArea area);
@@ -144,7 +153,11 @@ class MainWindow : public QMainWindow {
     CompareTable* compare_;
     XyPlot* xy_;
     RunsPanel* runs_panel_ = nullptr;
+    FaultList run_faults_;           // the running loop's faults, injected ones included
+    std::uint32_t seen_faults_ = 0;  // faults_active of the last sample drawn
+    bool seen_safety_ = false;
     RunHistory* history_;
+    FaultsPanel* faults_;
     QList<QAction*> run_actions_;
     QString title_source_;
     QJsonObject live_json_;   // the config the running loop has now (for the change log)

@@ -13,6 +13,7 @@
 #include "ui/config_diff.h"
 #include "ui/controller_panel.h"
 #include "ui/exact_spin_box.h"
+#include "ui/faults_panel.h"
 #include "ui/main_window.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_table_model.h"
@@ -85,6 +86,7 @@ bool MainWindow::start_run() {
     plots_->clear();
     plots_->set_two_chamber(config->plant_model == PlantKind::TwoChamber);
     plots_->set_controller(config->controller);
+    start_fault_events(*config);
     show_current_figures(QString("Run %1 (running)").arg(run_number_), nullptr);
     warned_endstop_ = false;
     show_banner({}, Severity::Info);
@@ -156,6 +158,7 @@ void MainWindow::post_live() {
 
 void MainWindow::on_samples(const std::vector<Sample>& batch) {
     plots_->append(batch);
+    on_fault_samples(batch);
     plots_->refresh();
     status_->show_live(run_);
     for (const Sample& s : batch) {
@@ -184,6 +187,7 @@ void MainWindow::on_state(RunController::State state) {
     const bool active = run_.active();
     controller_->set_running(active);
     reference_->set_running(active);
+    faults_->set_running(active);
     if (state == RunController::State::Running || state == RunController::State::Paused)
         status_->show_live(run_);
 }
@@ -203,6 +207,7 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
     history_->add(record);
     runs_panel_->select(history_->size() - 1);
     show_current_figures(record.label, &summary);
+    faults_->show_report(summary.engine.faults, summary.engine.safety);
     plots_->refresh();
     status_->show_result(run_);
     const QString rows = QString("%1 rows").arg(summary.csv_rows);

@@ -22,6 +22,8 @@ inline const PlotChannel kPlotChannels[] = {
      1.0},
     {PlotPanel::kTheta, 1, [](const Sample& s) { return s.theta_ref_rad * kDegPerRad; },
      "theta_ref_deg", 1.0},
+    {PlotPanel::kTheta, PlotPanel::kMeasuredThetaSeries,
+     [](const Sample& s) { return s.theta_measured_rad * kDegPerRad; }, "theta_measured_deg", 1.0},
     {PlotPanel::kPressure, 0, [](const Sample& s) { return s.p_L_pa * kMpaPerPa; }, "p_L_Pa",
      kMpaPerPa},
     {PlotPanel::kPressure, 1, [](const Sample& s) { return s.p1_pa * kMpaPerPa; }, "p1_Pa",

@@ -49,7 +49,9 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
     using Series = LivePlot::Series;
     plots_ = {
         new LivePlot({Row{"θ [deg]", {}}},
-                     {Series{"θ", kBlue}, Series{"θ_d", kRed, 0, false, Qt::DashLine}}, area_),
+                     {Series{"θ", kBlue}, Series{"θ_d", kRed, 0, false, Qt::DashLine},
+                      Series{"θ measured", kGreen, 0, false, Qt::DotLine}},
+                     area_),
         new LivePlot({Row{"p [MPa]", {}}},
                      {Series{"p_L", kBlack}, Series{"p1", kGreen}, Series{"p2", kPurple}}, area_),
         new LivePlot({Row{"x_v [mm]", "u [mA]"}},
@@ -140,6 +142,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
     connect(internal_, &QCheckBox::toggled, this, &PlotPanel::set_internal_visible);
     connect(measure_, &QCheckBox::toggled, this, &PlotPanel::set_measuring);
     set_internal_visible(false);
+    set_measured_theta(false);
 }
 
 void PlotPanel::append(const std::vector<Sample>& batch) {
@@ -280,6 +283,22 @@ void PlotPanel::label_internal() {
 }
 
 QVector<double> PlotPanel::change_marks_s() const { return plots_[kTheta]->markers(); }
+
+void PlotPanel::add_event(double t_s, Event event) {
+    // Faults purple when they take effect, grey when they clear; a safety rule red.
+    const QColor color = event == Event::FaultOn    ? kPurple
+                         : event == Event::FaultOff ? QColor(140, 140, 140)
+                                                    : kRed;
+    for (LivePlot* p : plots_) p->add_event_marker(t_s, color);
+    dirty_ = true;
+}
+
+QVector<double> PlotPanel::event_marks_s() const { return plots_[kTheta]->event_markers(); }
+
+void PlotPanel::set_measured_theta(bool shown) {
+    plots_[kTheta]->set_series_visible(kMeasuredThetaSeries, shown);
+    dirty_ = true;
+}
 
 void PlotPanel::sync_time_range(double lower_s, double upper_s) {
     if (syncing_) return;

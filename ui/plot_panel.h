@@ -55,6 +55,13 @@ class PlotPanel : public QWidget {
 
     LivePlot* plot(PlotIndex index) const { return plots_[index]; }
     QVector<double> change_marks_s() const;
+    // A run's fault or safety event as a vertical line on every plot (MODEL.md section 6).
+    enum class Event { FaultOn, FaultOff, Safety };
+    void add_event(double t_s, Event event);
+    QVector<double> event_marks_s() const;
+    // θ as the controller measured it, beside the true θ (for a run with a sensor fault on θ).
+    void set_measured_theta(bool shown);
+    static constexpr int kMeasuredThetaSeries = 2;
     std::uint64_t replots() const { return replots_; }
     double last_time_s() const { return last_t_s_; }
     QLabel* readout() const { return readout_; }

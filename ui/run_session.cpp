@@ -9,7 +9,7 @@
 namespace hil::ui {
 
 RunSession::RunSession(const RunConfig& config, RunMode mode, const std::string& csv_path)
-    : config_(config), mode_(mode), csv_path_(csv_path) {
+    : config_(config), mode_(mode), csv_path_(csv_path), fault_count_(config.faults.count) {
     if (config.daq.backend == "udp") {
         throw std::invalid_argument(
             "the udp DAQ backend is the split HIL: it runs as two processes (hilbench plant-node "
@@ -39,7 +39,33 @@ void RunSession::post(LiveSettings settings, const std::vector<std::string>& des
     engine_->post(settings);
 }
 
+bool RunSession::inject(const FaultSpec& fault, const std::string& description) {
+    if (fault_count_ >= kMaxFaults) return false;
+    {
+        const std::lock_guard<std::mutex> lock(changes_mutex_);
+        injections_.emplace_back(fault_count_, description);
+    }
+    if (!engine_->inject(fault)) {
+        const std::lock_guard<std::mutex> lock(changes_mutex_);
+        injections_.pop_back();
+        return false;
+    }
+    ++fault_count_;
+    return true;
+}
+
 void RunSession::record(const Sample& sample) {
+    if (const std::uint32_t began = sample.faults_active & ~written_faults_; began) {
+        // An injected fault's first row: its bit comes on (a scheduled one's is no change).
+        char time[48];
+        std::snprintf(time, sizeof time, "# change: t=%.6g s: ", sample.t_s);
+        const std::lock_guard<std::mutex> lock(changes_mutex_);
+        while (!injections_.empty() && ((began >> injections_.front().first) & 1u)) {
+            csv_.comment(time + injections_.front().second);
+            injections_.pop_front();
+        }
+    }
+    written_faults_ = sample.faults_active;
     if (sample.settings_generation != written_gen_) {
         written_gen_ = sample.settings_generation;
         char time[48];

@@ -45,6 +45,11 @@ class RunSession {
     // 400"): the recorder writes them as "# change: t=... s ..." comment lines just before the
     // first row that ran with it, so the CSV alone tells what happened and when.
     void post(LiveSettings settings, const std::vector<std::string>& description);
+    // A fault added now (engine().inject: at the next period boundary), logged like a change
+    // ("# change: t=... s: faults[3] injected: ...") before the first row it was in effect in.
+    // False when the run already has kMaxFaults faults.
+    bool inject(const FaultSpec& fault, const std::string& description);
+    std::size_t fault_count() const { return fault_count_; }  // the config's and injected
 
     // The loop has ended by itself (duration reached, a failure) or after request_stop().
     bool ended() const { return !engine_->running(); }
@@ -80,6 +85,9 @@ class RunSession {
     std::uint32_t written_gen_ = 0;  // recorder thread
     std::mutex changes_mutex_;       // GUI thread ↔ recorder thread (neither is the RT loop)
     std::deque<std::pair<std::uint32_t, std::string>> changes_;
+    std::size_t fault_count_ = 0;                                 // GUI thread
+    std::deque<std::pair<std::size_t, std::string>> injections_;  // fault index, under the mutex
+    std::uint32_t written_faults_ = 0;                            // recorder thread
     app::RunSummary summary_;
     bool finished_ = false;
 };

@@ -6,6 +6,7 @@
 #include <QtTest>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "alloc_counter.h"
@@ -102,6 +103,37 @@ class TestFaultsNoAllocation : public QObject {
         QVERIFY(result.safety.count >= 2);
         QCOMPARE(result.faults.times[1].cleared_s, 0.5);
         QVERIFY(rows.load() >= 700);
+        QCOMPARE(allocations, std::uint64_t{0});
+    }
+
+    void injectedFaultAllocatesNothing() {
+        // The window's "Inject now": a fault posted while the loop runs is taken from the
+        // engine's fixed queue at a period boundary, inside the counted window.
+        hil::RunConfig config;  // the ideal rig: nothing of MODEL.md section 6 configured
+        config.duration_s = 60.0;
+        hil::rt::EngineOptions options;
+        options.rt = test_rt_config(1'000'000);
+        options.live_ring_capacity = 4096;
+        options.on_rt_thread_start = [] { counter::mark_rt_thread(true); };
+        hil::rt::RunEngine engine(hil::app::make_wired_setup(config), options);
+        engine.start();
+        while (engine.periods_done() < 50) std::this_thread::sleep_for(1ms);
+        counter::open_window();
+        while (engine.periods_done() < 200) std::this_thread::sleep_for(1ms);
+        QVERIFY(engine.inject(fault(0.0, hil::FaultTarget::Theta, hil::FaultKind::Noise, 1e-4)));
+        QVERIFY(engine.inject(fault(0.0, hil::FaultTarget::Valve, hil::FaultKind::Blockage, 0.5)));
+        while (engine.periods_done() < 500) std::this_thread::sleep_for(5ms);
+        counter::close_window();
+        const std::uint64_t allocations = counter::rt_allocations();
+        engine.request_stop();
+        const hil::rt::EngineResult result = engine.wait();
+        QCOMPARE(result.faults.faults.count, std::size_t{2});
+        for (std::size_t i = 0; i < 2; ++i) {
+            const double at = result.faults.faults.items[i].at_s;
+            QVERIFY2(at > 0.19 && at < 0.5, qPrintable(QString::number(at)));
+            QCOMPARE(std::round(at / 1e-3) * 1e-3, at);  // a period's time
+            QCOMPARE(result.faults.times[i].effective_s, at);
+        }
         QCOMPARE(allocations, std::uint64_t{0});
     }
 };

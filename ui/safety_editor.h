@@ -1,0 +1,61 @@
+#pragma once
+
+#include <QJsonObject>
+#include <QString>
+#include <QWidget>
+
+#include "core/safety_monitor.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+
+namespace hil::ui {
+
+// The config's `safety` monitor: on or off, each rule's limit (empty: the rule is off), when the
+// error rule arms, and the reaction. Every field is checked, when committed, by the config
+// reader itself (app::read_rig on {"safety": ...}): a value is taken as typed or refused with the
+// reader's message, and the fields go back to the text last accepted.
+class SafetyEditor : public QWidget {
+    Q_OBJECT
+  public:
+    enum Field {
+        kThetaMargin,
+        kMaxSpeed,
+        kMaxError,
+        kArmAfter,
+        kPressureMin,
+        kPressureMax,
+        kCount
+    };
+
+    explicit SafetyEditor(QWidget* parent = nullptr);
+
+    void read(const SafetyLimits& limits);
+    const SafetyLimits& limits() const { return limits_; }
+    void set_running(bool running);
+
+    QCheckBox* enabled() const { return enabled_; }
+    QLineEdit* field(Field f) const { return fields_[f]; }
+    QComboBox* reaction() const { return reaction_; }
+    QLabel* message() const { return message_; }
+
+  signals:
+    void changed();
+    void refused(const QString& message);
+
+  private:
+    void commit();
+    void show_limits();
+    QJsonObject typed() const;
+
+    SafetyLimits limits_;
+    QString accepted_[kCount];  // the fields' text as last accepted (what a refusal goes back to)
+    QCheckBox* enabled_;
+    QLineEdit* fields_[kCount];
+    QComboBox* reaction_;
+    QLabel* message_;
+};
+
+}  // namespace hil::ui
