@@ -55,7 +55,10 @@ FaultListEditor::FaultListEditor(QWidget* parent)
     table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
-    table_->setMinimumHeight(5 * (table_->fontMetrics().height() + 6));
+    // Room for five rows: the dock is short on a small screen, and the table scrolls beyond.
+    const int row_px = table_->fontMetrics().height() + 6;
+    table_->setMinimumHeight(4 * row_px);
+    table_->setMaximumHeight(7 * row_px);
     at_->setObjectName("fault_at");
     at_->setPlaceholderText("0 s");
     until_->setObjectName("fault_until");

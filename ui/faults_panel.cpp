@@ -83,18 +83,21 @@ FaultsPanel::FaultsPanel(QWidget* parent)
     auto* events_layout = new QVBoxLayout(events_box);
     events_layout->setContentsMargins(4, 4, 4, 4);
     events_->setObjectName("fault_events");
+    events_->setWordWrap(true);
     events_->setMinimumHeight(4 * (events_->fontMetrics().height() + 4));
+    events_->setMaximumHeight(8 * (events_->fontMetrics().height() + 4));
     events_layout->addWidget(events_);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(torque_box_);
+    // What a run needs at hand first (the list, Inject now, the events); the setup below.
     layout->addWidget(faults_box);
-    layout->addWidget(safety_box);
     layout->addWidget(events_box);
+    layout->addWidget(safety_box);
+    layout->addWidget(torque_box_);
     layout->addStretch();
 
-    auto torque_enabled = [this] { torque_->setEnabled(torque_on_->isChecked()); };
+    auto torque_enabled = [this] { torque_->setVisible(torque_on_->isChecked()); };
     connect(torque_on_, &QCheckBox::toggled, this, [this, torque_enabled] {
         torque_enabled();
         emit changed();
@@ -117,7 +120,7 @@ void FaultsPanel::read(const RunConfig& config) {
     WaveConfig torque = config.disturbance.torque;
     if (!config.disturbance.torque_on) torque.shape.amplitude = 0.0;  // as the reader starts one
     torque_->read(torque);
-    torque_->setEnabled(config.disturbance.torque_on);
+    torque_->setVisible(config.disturbance.torque_on);
     faults_->set_plant_model(config.plant_model);
     faults_->read(config.faults);
     seed_->set_si(static_cast<double>(config.faults_seed));
@@ -168,8 +171,8 @@ void FaultsPanel::show_report(const FaultReport& report, const SafetyReport& saf
         const QString unit = rule_unit(e.rule);
         rows.append({e.t_s, QString("safety %1: %2 %3 (limit %4 %3), %5")
                                 .arg(app::qt_name(e.rule),
-                                     app::number_text(app::in_rule_unit(e.rule, e.value)), unit,
-                                     app::number_text(app::in_rule_unit(e.rule, e.limit)),
+                                     QString::number(app::in_rule_unit(e.rule, e.value), 'g', 4),
+                                     unit, app::number_text(app::in_rule_unit(e.rule, e.limit)),
                                      app::qt_name(e.reaction))});
     }
     if (safety.total > safety.count)
