@@ -1,5 +1,6 @@
 #include "ui/live_plot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -204,8 +205,11 @@ void LivePlot::add_marker(double t_s) {
 }
 
 void LivePlot::add_event_marker(double t_s, const QColor& color) {
-    event_items_.append(vertical_lines(t_s, QPen(color, 1.5, Qt::SolidLine)));
-    event_times_.append(t_s);
+    // Kept in time order (one from a run's summary may come late), as trimming expects.
+    const auto at = std::upper_bound(event_times_.begin(), event_times_.end(), t_s);
+    const auto index = static_cast<qsizetype>(at - event_times_.begin());
+    event_items_.insert(index, vertical_lines(t_s, QPen(color, 1.5, Qt::SolidLine)));
+    event_times_.insert(index, t_s);
 }
 
 void LivePlot::trim_markers_before(double t_s) {

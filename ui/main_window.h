@@ -114,6 +114,7 @@ class MainWindow : public QMainWindow {
     void connect_faults();
     void start_fault_events(const RunConfig& config);
     void on_fault_samples(const std::vector<Sample>& batch);
+    void show_fault_report(const app::RunSummary& summary);
     void show_current_figures(const QString& label, const app::RunSummary* summary);
     QDockWidget* dock(const QString& title, const QString& name, QWidget* content,
                       Qt::DockWidgetArea area);

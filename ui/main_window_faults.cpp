@@ -1,6 +1,8 @@
 // MainWindow: the Faults dock — its edits, Inject now, and a run's fault and safety events on
 // the plots and in the dock's list.
 #include <QStatusBar>
+#include <algorithm>
+#include <cmath>
 
 #include "app/json_reader.h"
 #include "ui/fault_list_editor.h"
@@ -93,6 +95,22 @@ void MainWindow::on_fault_samples(const std::vector<Sample>& batch) {
             faults_->add_event(s.t_s, "safety: a rule is violated (named at the end of the run)");
         }
         seen_safety_ = s.safety;
+    }
+}
+
+void MainWindow::show_fault_report(const app::RunSummary& summary) {
+    faults_->show_report(summary.engine.faults, summary.engine.safety);
+    // A rule that fired while another was still violated left the samples' flag at 1: its
+    // marker comes from the summary (within the plots' kept history).
+    const QVector<double> marked = plots_->event_marks_s();
+    const double half_period = 0.5 * run_.session()->config().control_period_s;
+    const double kept_from = plots_->last_time_s() - PlotPanel::kHistoryS;
+    const SafetyReport& safety = summary.engine.safety;
+    for (std::size_t i = 0; i < safety.count; ++i) {
+        const double t = safety.events[i].t_s;
+        const bool known = std::any_of(marked.begin(), marked.end(),
+                                       [&](double m) { return std::abs(m - t) < half_period; });
+        if (!known && t >= kept_from) plots_->add_event(t, PlotPanel::Event::Safety);
     }
 }
 

@@ -207,7 +207,7 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
     history_->add(record);
     runs_panel_->select(history_->size() - 1);
     show_current_figures(record.label, &summary);
-    faults_->show_report(summary.engine.faults, summary.engine.safety);
+    show_fault_report(summary);
     plots_->refresh();
     status_->show_result(run_);
     const QString rows = QString("%1 rows").arg(summary.csv_rows);

@@ -223,6 +223,7 @@ class TestUiFaults : public QObject {
             QVERIFY2(contains_near(marks, effective) && contains_near(marks, fired),
                      qPrintable(QString("plot %1: %2 markers").arg(p).arg(marks.size())));
         }
+        QCOMPARE(w.plots()->event_marks_s().size(), 2);  // each once (live, not again at the end)
         QVERIFY(w.plots()->change_marks_s().isEmpty());  // not live changes
         const QListWidget* events = w.faults_panel()->events();
         QCOMPARE(events->count(), 2);
