@@ -25,6 +25,7 @@ add_library(hil_ui STATIC
   run_trace.cpp
   plot_panel.cpp
   plot_panel_compare.cpp
+  plot_panel_signals.cpp
   latency_chart.cpp
   status_panel.cpp
   recent_files.cpp

@@ -35,16 +35,17 @@ LivePlot::LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget*
         axis_rect->axis(QCPAxis::atLeft)->setLabel(rows[r].left_label);
         axis_rect->axis(QCPAxis::atBottom)->setTickLabelFont(tick_font);
         axis_rect->axis(QCPAxis::atLeft)->setTickLabelFont(tick_font);
-        if (!rows[r].right_label.isEmpty()) {
-            QCPAxis* right = axis_rect->axis(QCPAxis::atRight);
-            right->setVisible(true);
-            right->setLabel(rows[r].right_label);
-            right->setTickLabelFont(tick_font);
-            axis_rect->setRangeZoomAxes({axis_rect->axis(QCPAxis::atBottom)},
-                                        {axis_rect->axis(QCPAxis::atLeft), right});
-            axis_rect->setRangeDragAxes({axis_rect->axis(QCPAxis::atBottom)},
-                                        {axis_rect->axis(QCPAxis::atLeft), right});
-        }
+        // The right axis zooms and drags with the left one; shown when it has a label (a series
+        // added on the right later shows it too).
+        QCPAxis* right = axis_rect->axis(QCPAxis::atRight);
+        right->setVisible(!rows[r].right_label.isEmpty());
+        right->setLabel(rows[r].right_label);
+        right->setTickLabelFont(tick_font);
+        axis_rect->setRangeZoomAxes({axis_rect->axis(QCPAxis::atBottom)},
+                                    {axis_rect->axis(QCPAxis::atLeft), right});
+        axis_rect->setRangeDragAxes({axis_rect->axis(QCPAxis::atBottom)},
+                                    {axis_rect->axis(QCPAxis::atLeft), right});
+        right_labels_.append(rows[r].right_label);
         for (QCPAxis* axis : axis_rect->axes()) axis->grid()->setSubGridVisible(false);
         rects_.append(axis_rect);
         QCPAxis* time = axis_rect->axis(QCPAxis::atBottom);
@@ -65,46 +66,13 @@ LivePlot::LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget*
         cursor->setVisible(false);
         cursors_.append(cursor);
     }
-    for (const Series& s : series) {
-        QCPAxisRect* axis_rect = rects_[s.row];
-        QCPGraph* graph = addGraph(axis_rect->axis(QCPAxis::atBottom),
-                                   axis_rect->axis(s.right ? QCPAxis::atRight : QCPAxis::atLeft));
-        graph->setName(s.name);
-        graph->setPen(QPen(s.color, 1.4, s.style));
-        graph->setAdaptiveSampling(true);
-        graph->data()->setAutoSqueeze(false);  // see trim_before
-        graphs_.append(graph);
-        trimmed_.append(0);
-    }
+    for (const Series& s : series) new_graph(s);
     // The legend: one line above the plot (never over the data) when the first row has several
-    // series.
+    // series (or gets them: set_series_visible).
     int first_row_series = 0;
     for (const Series& s : series) first_row_series += s.row == 0;
-    if (first_row_series > 1) {
-        // [legend | empty]: the empty cell takes the spare width, so the items stay together.
-        auto* legend_row = new QCPLayoutGrid;
-        plotLayout()->insertRow(0);
-        plotLayout()->addElement(0, 0, legend_row);
-        plotLayout()->setRowStretchFactor(0, 0.001);
-        legend = new QCPLegend;
-        legend_row->addElement(0, 0, legend);  // gives it the parent plot: add items after this
-        legend_row->addElement(0, 1, new QCPLayoutElement(this));
-        legend_row->setColumnStretchFactor(0, 0.001);
-        legend_row->setColumnStretchFactor(1, 1.0);
-        legend->setLayer("legend");
-        legend->setFont(tick_font);
-        legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-        legend->setBorderPen(Qt::NoPen);
-        legend->setBrush(Qt::NoBrush);
-        legend->setMargins(QMargins(kLeftMarginPx, 0, 0, 0));
-        legend->setColumnSpacing(16);
-        for (int i = 0; i < graphs_.size(); ++i) {
-            if (specs_[i].row == 0) graphs_[i]->addToLegend(legend);
-        }
-        legend->setMaximumSize(QWIDGETSIZE_MAX, legend->minimumOuterSizeHint().height());
-    } else {
-        legend = nullptr;
-    }
+    legend = nullptr;
+    if (first_row_series > 1) create_legend();
     connect(this, &QCustomPlot::mousePress, this, &LivePlot::user_interacted);
     connect(this, &QCustomPlot::mouseWheel, this, &LivePlot::user_interacted);
     set_time_range(0.0, 10.0);
@@ -118,14 +86,83 @@ void LivePlot::set_time_label(bool shown) {
     rects_.last()->axis(QCPAxis::atBottom)->setLabel(shown ? "t [s]" : QString());
 }
 
+QCPGraph* LivePlot::new_graph(const Series& s) {
+    QCPAxisRect* axis_rect = rects_[s.row];
+    QCPGraph* graph = addGraph(axis_rect->axis(QCPAxis::atBottom),
+                               axis_rect->axis(s.right ? QCPAxis::atRight : QCPAxis::atLeft));
+    graph->setName(s.name);
+    graph->setPen(QPen(s.color, 1.4, s.style));
+    graph->setAdaptiveSampling(true);
+    graph->data()->setAutoSqueeze(false);  // see trim_before
+    if (legend) graph->removeFromLegend(legend);
+    graphs_.append(graph);
+    trimmed_.append(0);
+    return graph;
+}
+
+void LivePlot::create_legend() {
+    // [legend | empty]: the empty cell takes the spare width, so the items stay together.
+    auto* legend_row = new QCPLayoutGrid;
+    plotLayout()->insertRow(0);
+    plotLayout()->addElement(0, 0, legend_row);
+    plotLayout()->setRowStretchFactor(0, 0.001);
+    legend = new QCPLegend;
+    legend_row->addElement(0, 0, legend);  // gives it the parent plot: add items after this
+    legend_row->addElement(0, 1, new QCPLayoutElement(this));
+    legend_row->setColumnStretchFactor(0, 0.001);
+    legend_row->setColumnStretchFactor(1, 1.0);
+    QFont legend_font = font();
+    legend_font.setPointSizeF(legend_font.pointSizeF() * 0.9);
+    legend->setLayer("legend");
+    legend->setFont(legend_font);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    legend->setBorderPen(Qt::NoPen);
+    legend->setBrush(Qt::NoBrush);
+    legend->setMargins(QMargins(kLeftMarginPx, 0, 0, 0));
+    legend->setColumnSpacing(16);
+    for (int i = 0; i < graphs_.size(); ++i) {
+        if (specs_[i].row == 0 && graphs_[i]->visible()) graphs_[i]->addToLegend(legend);
+    }
+    legend->setMaximumSize(QWIDGETSIZE_MAX, legend->minimumOuterSizeHint().height());
+}
+
+int LivePlot::add_series(const Series& s) {
+    specs_.append(s);
+    new_graph(s)->setVisible(false);
+    return static_cast<int>(graphs_.size() - 1);
+}
+
 void LivePlot::set_series_visible(int index, bool visible) {
     graphs_[index]->setVisible(visible);
+    if (QCPGraph* overlay = overlays_.value(index, nullptr)) overlay->setVisible(visible);
+    if (specs_[index].right) update_right_axis(specs_[index].row);
+    if (!legend && visible && specs_[index].row == 0) {
+        int shown = 0;  // a second series in the first row: which is which needs a legend now
+        for (int i = 0; i < graphs_.size(); ++i)
+            shown += specs_[i].row == 0 && graphs_[i]->visible();
+        if (shown > 1) create_legend();
+        return;
+    }
     if (!legend) return;
     if (visible) {
         graphs_[index]->addToLegend(legend);
     } else {
         graphs_[index]->removeFromLegend(legend);
     }
+}
+
+void LivePlot::update_right_axis(int row) {
+    QStringList labels;
+    for (int i = 0; i < graphs_.size(); ++i) {
+        if (specs_[i].row != row || !specs_[i].right || !graphs_[i]->visible()) continue;
+        const QString label = specs_[i].unit.isEmpty()
+                                  ? right_labels_[row]
+                                  : specs_[i].name + " [" + specs_[i].unit + "]";
+        if (!labels.contains(label)) labels << label;
+    }
+    QCPAxis* right = rects_[row]->axis(QCPAxis::atRight);
+    right->setVisible(!labels.isEmpty());
+    right->setLabel(labels.join(", "));
 }
 
 void LivePlot::append(int index, const QVector<double>& t_s, const QVector<double>& values) {
@@ -235,8 +272,9 @@ void LivePlot::set_cursor(double t_s) {
 }
 
 QString LivePlot::unit(int index) const {
+    if (!specs_[index].unit.isEmpty()) return specs_[index].unit;
     const QString label = specs_[index].right
-                              ? rects_[specs_[index].row]->axis(QCPAxis::atRight)->label()
+                              ? right_labels_[specs_[index].row]
                               : rects_[specs_[index].row]->axis(QCPAxis::atLeft)->label();
     return label.contains('[') ? label.mid(label.indexOf('[') + 1).chopped(1) : QString();
 }

@@ -29,6 +29,9 @@ class LivePlot : public QCustomPlot {
         int row = 0;
         bool right = false;
         Qt::PenStyle style = Qt::SolidLine;
+        // Its unit when it differs from its axis label's (a signal added to another plot, see
+        // add_series); empty: the axis label's.
+        QString unit = {};
     };
 
     LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget* parent = nullptr);
@@ -36,6 +39,10 @@ class LivePlot : public QCustomPlot {
     int series_count() const { return static_cast<int>(graphs_.size()); }
     const Series& series(int index) const { return specs_[index]; }
     QCPGraph* series_graph(int index) const { return graphs_[index]; }
+    // A series added after construction (a signal chosen from another plot), hidden until
+    // set_series_visible; on the right axis when `s.right` (its label then lists the right
+    // axis's shown series). Returns its index.
+    int add_series(const Series& s);
     void set_series_visible(int index, bool visible);
     void set_time_label(bool shown);  // "t [s]" under the last row
     // Streaming: lines drawn without antialiasing (about twice as fast); inspecting: smooth.
@@ -87,7 +94,12 @@ class LivePlot : public QCustomPlot {
     void leaveEvent(QEvent* event) override;
 
   private:
+    QCPGraph* new_graph(const Series& s);
+    void create_legend();
+    void update_right_axis(int row);
+
     QList<QCPAxisRect*> rects_;
+    QStringList right_labels_;  // per row, as constructed (empty: no right axis then)
     QList<Series> specs_;
     QList<QCPGraph*> graphs_;
     QList<int> trimmed_;  // points removed since the last in-place compaction, per series

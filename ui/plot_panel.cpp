@@ -111,6 +111,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
     bar->addWidget(fit);
     bar->addWidget(internal_);
     bar->addWidget(measure_);
+    add_signal_choices();
+    bar->addWidget(signals_button_);
     bar->addStretch();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
@@ -150,9 +152,12 @@ void PlotPanel::append(const std::vector<Sample>& batch) {
     const auto n = static_cast<qsizetype>(batch.size());
     QVector<double> t(n), v(n);
     for (qsizetype i = 0; i < n; ++i) t[i] = batch[static_cast<std::size_t>(i)].t_s;
-    for (const PlotChannel& c : kPlotChannels) {
+    for (std::size_t channel = 0; channel < std::size(kPlotChannels); ++channel) {
+        const PlotChannel& c = kPlotChannels[channel];
         for (qsizetype i = 0; i < n; ++i) v[i] = c.value(batch[static_cast<std::size_t>(i)]);
-        plots_[c.plot]->append(c.series, t, v);
+        for (int p = 0; p < kFixedPlots; ++p) {  // its own plot always, others when chosen
+            if (p == c.plot || chosen_[p][channel]) plots_[p]->append(series_[p][channel], t, v);
+        }
     }
     if (const ControllerInfo* info = find_controller(controller_)) {
         int series = 0;
@@ -207,9 +212,8 @@ void PlotPanel::clear() {
 }
 
 void PlotPanel::set_two_chamber(bool two_chamber) {
-    plots_[kPressure]->set_series_visible(1, two_chamber);
-    plots_[kPressure]->set_series_visible(2, two_chamber);
-    dirty_ = true;
+    two_chamber_ = two_chamber;
+    apply_signal_visibility();
 }
 
 void PlotPanel::set_window_s(double seconds) { window_->setValue(seconds); }

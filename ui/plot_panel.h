@@ -9,6 +9,7 @@
 #include "core/controllers/controller_info.h"
 #include "core/sample.h"
 
+class QAction;
 class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -83,10 +84,26 @@ class PlotPanel : public QWidget {
     QLabel* measure_readout() const { return measure_readout_; }
     QCheckBox* measure_box() const { return measure_; }
 
+    // Which signals each of the four fixed plots shows (plot_panel_signals.cpp): any channel of
+    // kPlotChannels in any of them; a channel in another plot than its own goes on that plot's
+    // left axis when their units agree, else on its right axis. The default layout is the
+    // channels' own plots. The Signals button's menu sets it; a signal shown later draws the
+    // kept history too (every plot records every channel).
+    void set_signal_shown(PlotIndex plot, int channel, bool shown);
+    bool signal_shown(PlotIndex plot, int channel) const;
+    void default_signals();
+    // The series of `plot` that draws `channel` (-1: none, e.g. the internal plot).
+    int series_of(PlotIndex plot, int channel) const { return series_[plot][channel]; }
+    QToolButton* signals_button() const { return signals_button_; }
+
     bool export_png(const QString& path, QString* error) const;
     bool export_pdf(const QString& path, QString* error) const;
 
   private:
+    static constexpr int kFixedPlots = kInternal;  // θ, p, x_v, e_1: the ones signals can join
+    static constexpr int kMaxChannels = 16;
+    void add_signal_choices();
+    void apply_signal_visibility();
     void show_cursor(double t_s);
     void sync_time_range(double lower_s, double upper_s);
     void wire(LivePlot* plot);
@@ -105,6 +122,11 @@ class PlotPanel : public QWidget {
     QCheckBox* measure_ = nullptr;
     QLabel* measure_readout_ = nullptr;
     double measure_s_[2] = {0.0, 0.0};
+    QToolButton* signals_button_ = nullptr;
+    QAction* signal_actions_[kPlotCount][kMaxChannels] = {};
+    int series_[kPlotCount][kMaxChannels];  // see series_of
+    bool chosen_[kPlotCount][kMaxChannels] = {};
+    bool two_chamber_ = true;  // p1, p2 exist
     QString overlay_label_;
     std::shared_ptr<const RunTrace> overlay_;  // re-applied when the internal plot is rebuilt
     void apply_overlay(PlotIndex plot);

@@ -33,9 +33,11 @@ void PlotPanel::set_overlay(const RunTrace& trace) {
 void PlotPanel::apply_overlay(PlotIndex plot) {
     if (!overlay_) return;
     const QVector<double>& t = *overlay_->values("t_s");
-    for (const PlotChannel& c : kPlotChannels) {
+    for (std::size_t channel = 0; channel < std::size(kPlotChannels); ++channel) {
+        const PlotChannel& c = kPlotChannels[channel];
         const QVector<double>* v = overlay_->values(c.column);
-        if (c.plot == plot && v) plots_[plot]->set_overlay(c.series, t, scaled(*v, c.csv_scale));
+        const int series = plot < kFixedPlots ? series_[plot][channel] : -1;
+        if (series >= 0 && v) plots_[plot]->set_overlay(series, t, scaled(*v, c.csv_scale));
     }
     if (plot != kInternal) return;
     const ControllerInfo* info = find_controller(controller_);

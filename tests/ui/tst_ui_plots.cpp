@@ -1,8 +1,12 @@
 // The live plots: bounded history, Live vs inspect, the cursor readout, markers, what is shown.
 #include <QCheckBox>
 #include <QLabel>
+#include <QMenu>
+#include <QToolButton>
+#include <string_view>
 
 #include "ui/live_plot.h"
+#include "ui/plot_channels.h"
 #include "ui/plot_panel.h"
 #include "ui_test_support.h"
 
@@ -20,12 +24,30 @@ std::vector<hil::Sample> batch(double t0_s, int n, std::uint32_t generation = 0)
         hil::Sample& s = out[static_cast<std::size_t>(i)];
         s.t_s = t0_s + i * 1e-3;
         s.theta_rad = s.t_s;
+        s.u_a = 1e-3 * s.t_s;  // 1 mA per second
         s.settings_generation = generation;
     }
     return out;
 }
 
 QCPGraph* theta(PlotPanel& p) { return p.plot(PlotPanel::kTheta)->series_graph(0); }
+
+int channel(std::string_view column) {
+    for (std::size_t c = 0; c < std::size(hil::ui::kPlotChannels); ++c)
+        if (hil::ui::kPlotChannels[c].column == column) return static_cast<int>(c);
+    return -1;
+}
+
+// The Signals button's entry for `column` in the submenu of `plot`.
+QAction* signal_action(PlotPanel& p, PlotPanel::PlotIndex plot, std::string_view column) {
+    auto* submenu =
+        p.signals_button()->menu()->findChild<QMenu*>(QString("signals_menu_%1").arg(plot));
+    return submenu ? submenu->actions().value(channel(column)) : nullptr;
+}
+
+QCPGraph* signal_graph(PlotPanel& p, PlotPanel::PlotIndex plot, std::string_view column) {
+    return p.plot(plot)->series_graph(p.series_of(plot, channel(column)));
+}
 
 }  // namespace
 
@@ -112,6 +134,56 @@ class TestUiPlots : public QObject {
         QCOMPARE(theta(panel)->dataCount(), 0);
     }
 
+    void any_signal_can_join_any_plot_through_the_signals_menu() {
+        PlotPanel panel;
+        panel.resize(800, 900);
+        panel.show();
+        panel.append(batch(0.0, 2000));
+        panel.refresh();
+        // θ into the e_1 plot: its kept history at once, on the left axis (both in deg).
+        LivePlot* error = panel.plot(PlotPanel::kError);
+        QAction* theta_in_error = signal_action(panel, PlotPanel::kError, "theta_deg");
+        QVERIFY(theta_in_error && !theta_in_error->isChecked());
+        theta_in_error->trigger();
+        QVERIFY(panel.signal_shown(PlotPanel::kError, channel("theta_deg")));
+        QCPGraph* joined = signal_graph(panel, PlotPanel::kError, "theta_deg");
+        QVERIFY(joined->visible());
+        QCOMPARE(joined->dataCount(), 2000);
+        QCOMPARE(joined->valueAxis(), error->axisRect()->axis(QCPAxis::atLeft));
+        QVERIFY(error->legend);  // two series now: which is which
+        // u into the θ plot: another unit, so its right axis, labelled, in mA.
+        LivePlot* theta_plot = panel.plot(PlotPanel::kTheta);
+        QVERIFY(!theta_plot->axisRect()->axis(QCPAxis::atRight)->visible());
+        signal_action(panel, PlotPanel::kTheta, "u_A")->trigger();
+        QCPGraph* u = signal_graph(panel, PlotPanel::kTheta, "u_A");
+        QCPAxis* right = theta_plot->axisRect()->axis(QCPAxis::atRight);
+        QCOMPARE(u->valueAxis(), right);
+        QVERIFY(right->visible());
+        QCOMPARE(right->label(), QString("u [mA]"));
+        // Both keep recording: the next samples reach them, in display units.
+        panel.append(batch(2.0, 500));
+        panel.refresh();
+        QCOMPARE(joined->dataCount(), 2500);
+        QCOMPARE((u->data()->constEnd() - 1)->value, 2.499);  // 1 mA/s at t = 2.499 s
+        QCOMPARE((joined->data()->constEnd() - 1)->value, 2.499 * 180.0 / M_PI);
+        // θ_d out of its own plot; the readout names what is shown, with units.
+        signal_action(panel, PlotPanel::kTheta, "theta_ref_deg")->trigger();
+        QVERIFY(!theta_plot->series_graph(1)->visible());
+        QVERIFY(theta_plot->readout(1.0).contains("u 1 mA"));
+        // The default layout again: e_1 alone, no right axis on θ, θ_d back; the joined copies
+        // are dropped (an unchosen signal costs no memory).
+        QAction* reset = nullptr;
+        for (QAction* a : panel.signals_button()->menu()->actions())
+            if (a->text() == "Default layout") reset = a;
+        QVERIFY(reset);
+        reset->trigger();
+        QVERIFY(!joined->visible() && !u->visible());
+        QCOMPARE(joined->dataCount(), 0);
+        QVERIFY(!right->visible());
+        QVERIFY(theta_plot->series_graph(1)->visible());
+        QVERIFY(!signal_action(panel, PlotPanel::kError, "theta_deg")->isChecked());
+    }
+
     void reduced_model_hides_p1_p2_and_e2_e5_come_on_request() {
         MainWindow w(false);
         w.show();
@@ -122,6 +194,8 @@ class TestUiPlots : public QObject {
         QVERIFY(run_to_end(w));
         QVERIFY(!pressure->series_graph(1)->visible() && !pressure->series_graph(2)->visible());
         QVERIFY(pressure->series_graph(0)->visible());
+        // Nor can they join another plot: their Signals entries are disabled.
+        QVERIFY(!signal_action(*w.plots(), PlotPanel::kTheta, "p1_Pa")->isEnabled());
         QVERIFY(!w.plots()->plot(PlotPanel::kInternal)->isVisible());
         w.plots()->set_internal_visible(true);
         QVERIFY(w.plots()->plot(PlotPanel::kInternal)->isVisible());
