@@ -111,13 +111,16 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), area_(new QWidget(this)
     bar->addWidget(fit);
     bar->addWidget(internal_);
     bar->addWidget(measure_);
-    add_signal_choices();
-    bar->addWidget(signals_button_);
     bar->addStretch();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addLayout(bar);
-    layout->addWidget(readout_);
+    // Signals beside the readout, not in the bar: the bar is what sets the window's minimum width.
+    add_signal_choices();
+    auto* readout_row = new QHBoxLayout;
+    readout_row->addWidget(readout_, 1);
+    readout_row->addWidget(signals_button_);
+    layout->addLayout(readout_row);
     layout->addWidget(measure_readout_);
     // The plots scroll when the window is too short for all of them at their minimum heights.
     auto* scroll = new DockScroll(area_, this);
