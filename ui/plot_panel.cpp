@@ -303,8 +303,8 @@ void PlotPanel::add_event(double t_s, Event event) {
 QVector<double> PlotPanel::event_marks_s() const { return plots_[kTheta]->event_markers(); }
 
 void PlotPanel::set_measured_theta(bool shown) {
-    plots_[kTheta]->set_series_visible(kMeasuredThetaSeries, shown);
-    dirty_ = true;
+    measured_theta_ = shown;
+    apply_signal_visibility();
 }
 
 void PlotPanel::sync_time_range(double lower_s, double upper_s) {

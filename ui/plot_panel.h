@@ -126,7 +126,8 @@ class PlotPanel : public QWidget {
     QAction* signal_actions_[kPlotCount][kMaxChannels] = {};
     int series_[kPlotCount][kMaxChannels];  // see series_of
     bool chosen_[kPlotCount][kMaxChannels] = {};
-    bool two_chamber_ = true;  // p1, p2 exist
+    bool two_chamber_ = true;      // p1, p2 exist
+    bool measured_theta_ = false;  // the measured θ differs from the true one (set_measured_theta)
     QString overlay_label_;
     std::shared_ptr<const RunTrace> overlay_;  // re-applied when the internal plot is rebuilt
     void apply_overlay(PlotIndex plot);

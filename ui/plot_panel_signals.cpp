@@ -25,6 +25,10 @@ bool is_chamber_pressure(std::size_t channel) {
     return column == "p1_Pa" || column == "p2_Pa";
 }
 
+bool is_measured_theta(std::size_t channel) {
+    return std::string_view(kPlotChannels[channel].column) == "theta_measured_deg";
+}
+
 }  // namespace
 
 void PlotPanel::add_signal_choices() {
@@ -80,12 +84,15 @@ void PlotPanel::add_signal_choices() {
 void PlotPanel::apply_signal_visibility() {
     for (int p = 0; p < kFixedPlots; ++p) {
         for (std::size_t ch = 0; ch < kChannels; ++ch) {
-            const bool exists = two_chamber_ || !is_chamber_pressure(ch);
+            // The reduced model has no chamber pressures; the measured θ is the true one unless
+            // a sensor fault makes them differ.
+            const bool exists = (two_chamber_ || !is_chamber_pressure(ch)) &&
+                                (measured_theta_ || !is_measured_theta(ch));
             plots_[p]->set_series_visible(series_[p][ch], chosen_[p][ch] && exists);
             QAction* action = signal_actions_[p][ch];
             const QSignalBlocker quiet(action);
             action->setChecked(chosen_[p][ch]);
-            action->setEnabled(exists);  // the reduced model has no chamber pressures
+            action->setEnabled(exists);
         }
     }
     dirty_ = true;
