@@ -49,7 +49,7 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
     rt::RunEngine engine(make_wired_setup(config), options);
     CsvWriter csv;
     StepMetricsAccumulator step;
-    if (uses_real_rig(config)) csv.add_rig_columns(has_sensor_fault(config));
+    csv.add_columns_for(config);
     if (want_csv) {
         // Created before the run, so a bad path fails before any work; the status line says
         // whether the run was real-time (known once the RT thread exists).

@@ -8,6 +8,8 @@
 #include <QJsonDocument>
 #include <QSaveFile>
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "config_overrides.h"
 #include "config_sensing.h"
@@ -209,6 +211,45 @@ WaveBounds wave_bounds(const WaveConfig& wave) {
     return {*low, *high, "file"};
 }
 
+// controller.command_filter (ω_n, ζ, compensation), read once T is known: a filter faster than the
+// Nyquist frequency π/T cannot filter anything sampled at T. Only with controller.derivatives =
+// "command_filter".
+void read_command_filter(const std::optional<QJsonObject>& filter, ConfigErrors& errors,
+                         RunConfig& c) {
+    const QString path = "controller.command_filter";
+    DerivativeOptions& d = c.derivatives;
+    if (filter && d.kind != DerivativeKind::CommandFilter) {
+        errors.add(path, "applies to controller.derivatives \"command_filter\" only (it is \"" +
+                             qt_name(d.kind) + "\")");
+        return;
+    }
+    if (d.kind != DerivativeKind::CommandFilter) return;
+    CommandFilterConfig& cf = d.command_filter;
+    const double nyquist = kPi / c.control_period_s;
+    const Range omega_range{kCommandFilterOmegaRange.min, nyquist};
+    const auto above = [&](double omega, const QString& what) {
+        errors.add(path + ".omega_rad_s",
+                   what + number_text(omega) + " rad/s is above the Nyquist frequency pi/T = " +
+                       number_text(nyquist) + " rad/s (T = " + number_text(c.control_period_s) +
+                       " s); allowed " + range_text(omega_range, "rad/s"));
+    };
+    if (filter) {
+        ObjectReader f(*filter, path, errors);
+        const QJsonValue omega = filter->value("omega_rad_s");
+        if (omega.isDouble() && std::isfinite(omega.toDouble()) && omega.toDouble() > nyquist) {
+            f.has("omega_rad_s");
+            above(omega.toDouble(), "value ");
+            cf.omega_rad_s = 0.0;  // reported: not checked again below
+        } else {
+            cf.omega_rad_s = f.number("omega_rad_s", cf.omega_rad_s, omega_range, "rad/s");
+        }
+        cf.zeta = f.number("zeta", cf.zeta, kCommandFilterZetaRange, "");
+        cf.compensation = f.boolean("compensation", cf.compensation);
+        f.finish("a command filter");
+    }
+    if (cf.omega_rad_s > nyquist) above(cf.omega_rad_s, "the default ");  // with a slower loop
+}
+
 // The reference must stay between the end stops: the arm cannot follow it past them.
 void check_reference_reach(const RunConfig& c, ConfigErrors& errors) {
     const WaveBounds b = wave_bounds(c.reference);
@@ -234,6 +275,7 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
     RunConfig c;
     ObjectReader top(json, {}, errors);
     QJsonObject filters;
+    std::optional<QJsonObject> command_filter;  // read once T is known
     c.description = top.string("description", {}).toStdString();
 
     {
@@ -262,6 +304,10 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
                 read_wave(r, "stimulus", c.stimulus, {"_A", "A", 1.0, kStimulusRange}, base_dir);
         }
         if (info.uses_model) read_overrides(r, "model_overrides", c);
+        if (info.uses_derivatives) {
+            c.derivatives.kind = r.choice("derivatives", c.derivatives.kind);
+            if (r.has("command_filter")) command_filter = r.object("command_filter");
+        }
         filters = r.object("filters");  // read once T is known
         r.finish("a " + type + " controller");
     }
@@ -300,6 +346,7 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
         r.finish();
     }
     top.finish();
+    read_command_filter(command_filter, errors, c);
     read_filters(filters, errors, c);
     read_observer(observer, errors, c);
 

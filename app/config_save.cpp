@@ -83,6 +83,13 @@ QJsonObject config_to_json(const RunConfig& c) {
         controller["gains"] = gains;
     }
     if (info.uses_stimulus) controller["stimulus"] = wave_json(c.stimulus, "_A", 1.0);
+    if (info.uses_derivatives && c.derivatives.kind != DerivativeKind::BackwardDifference) {
+        controller["derivatives"] = qt_name(c.derivatives.kind);  // only when not the default
+        controller["command_filter"] =
+            QJsonObject{{"omega_rad_s", c.derivatives.command_filter.omega_rad_s},
+                        {"zeta", c.derivatives.command_filter.zeta},
+                        {"compensation", c.derivatives.command_filter.compensation}};
+    }
     if (info.uses_model) {
         QJsonObject overrides;
         for (const auto& [key, value] : c.controller_model_overrides)

@@ -83,11 +83,22 @@ void CsvWriter::write_header(const ControllerInfo* active) {
         }
         internal_slots_.push_back(slot);
     }
-    line_.resize(33 * (internal_slots_.size() + 21));  // <= 33 chars a field, 18 fixed fields
+    line_.resize(33 * (internal_slots_.size() + 28));  // <= 33 chars a field, 25 fixed fields
     std::string text = header();
     if (rig_columns_) text += ",tau_ext_Nm,p_s_plant_Pa,faults_active,safety";
     if (measured_theta_) text += ",theta_measured_deg";
+    if (estimate_columns_) {
+        text += reduced_
+                    ? ",theta_hat_deg,theta_dot_hat_rad_s,p_L_hat_Pa,x_v_hat_m,x_v_dot_hat_m_s,nees"
+                    : ",theta_hat_deg,theta_dot_hat_rad_s,p1_hat_Pa,p2_hat_Pa,x_v_hat_m,"
+                      "x_v_dot_hat_m_s,nees";
+    }
     append_line(text.data(), text.size(), false);
+}
+
+void CsvWriter::add_columns_for(const RunConfig& config) {
+    if (uses_real_rig(config)) add_rig_columns(has_sensor_fault(config));
+    if (config.observer.kind != ObserverKind::None) add_estimate_columns(config.plant_model);
 }
 
 void CsvWriter::write(const Sample& s) {
@@ -120,6 +131,12 @@ void CsvWriter::write(const Sample& s) {
         *out++ = s.safety ? '1' : '0';
     }
     if (measured_theta_) out = put(out, s.theta_measured_rad * kDegPerRad);
+    if (estimate_columns_) {
+        const std::size_t states = reduced_ ? 5 : 6;
+        out = put(out, s.estimate[0] * kDegPerRad);
+        for (std::size_t i = 1; i < states; ++i) out = put(out, s.estimate[i]);
+        out = put(out, s.estimate_nees);
+    }
     append_line(line, static_cast<std::size_t>(out - line), true);
 }
 

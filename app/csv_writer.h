@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/run_config.h"
 #include "core/controllers/controller_info.h"
 #include "core/sample.h"
 
@@ -40,6 +41,17 @@ class CsvWriter {
         rig_columns_ = true;
         measured_theta_ = measured_theta;
     }
+    // With an observer (observer.type != none), appended after every other column: its
+    // estimate of each state (theta_hat_deg, theta_dot_hat_rad_s, p1_hat_Pa, p2_hat_Pa or, for
+    // the reduced model, p_L_hat_Pa, x_v_hat_m, x_v_dot_hat_m_s) and nees, the normalised
+    // estimation error squared against the true state. Call before write_header.
+    void add_estimate_columns(PlantKind kind) {
+        estimate_columns_ = true;
+        reduced_ = kind == PlantKind::Reduced;
+    }
+    // The optional columns a config asks for (rig, measured θ, estimates): what both the batch
+    // run and the window's run call.
+    void add_columns_for(const RunConfig& config);
     void write(const Sample& sample);
     // Flushes and closes; false (with *error: the path, the errno's text, the rows kept and
     // lost) if anything failed to reach the file.
@@ -74,6 +86,8 @@ class CsvWriter {
         internal_slots_;  // per internal-signal column: its Sample::internal index or -1
     bool rig_columns_ = false;
     bool measured_theta_ = false;
+    bool estimate_columns_ = false;
+    bool reduced_ = false;
 };
 
 }  // namespace hil::app

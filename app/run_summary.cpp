@@ -69,6 +69,25 @@ void settle_csv(RunSummary& s, CsvWriter& csv) {
     s.message = why;
 }
 
+namespace {
+
+// With an observer: the rms of its estimation error per state against the true state over the
+// run, and its mean NEES (about the state's dimension for a consistent filter).
+void add_estimation_fields(JsonFields& json, const RunConfig& config, const RunMetrics& m) {
+    if (config.observer.kind == ObserverKind::None || !m.estimated) return;
+    static constexpr const char* kTwoChamber[] = {"theta_deg", "theta_dot_rad_s", "p1_Pa",
+                                                  "p2_Pa",     "x_v_m",           "x_v_dot_m_s"};
+    static constexpr const char* kReduced[] = {"theta_deg", "theta_dot_rad_s", "p_L_Pa", "x_v_m",
+                                               "x_v_dot_m_s"};
+    const bool reduced = config.plant_model == PlantKind::Reduced;
+    JsonFields rms;
+    for (std::size_t i = 0; i < (reduced ? 5u : 6u); ++i)
+        rms.number(reduced ? kReduced[i] : kTwoChamber[i], m.estimate_rms[i]);
+    json.raw("estimation_rms_error", rms.object()).number("estimation_nees_mean", m.nees_mean);
+}
+
+}  // namespace
+
 JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
     const RunMetrics& m = s.metrics();
     const bool realtime = s.paced && s.engine.rt.realtime;
@@ -94,6 +113,7 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
         .flag("realtime", realtime)
         .text("realtime_status", s.paced ? s.engine.rt.text() : "not real-time: free-running");
     add_rig_fields(j, config, m, s.engine.faults, s.engine.safety, s.rig_parts);
+    add_estimation_fields(j, config, m);
     if (s.paced) j.fields(rt::to_json_fields(s.engine.timing));
     j.count("ring_overruns", s.engine.recorder.ring_overruns);
     if (s.csv) {

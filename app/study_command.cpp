@@ -23,6 +23,10 @@ const QList<StudyOption>& study_options() {
         // θ's noise dominates: k_1 k_2 θ reaches x_3d and three differences amplify it.
         {"low-pass filter on theta",
          {R"(controller.filters={"theta":{"type":"lowpass1","cutoff_hz":200}})"}},
+        // Its defaults (no compensation: README "Command-filtered backstepping").
+        {"command filter",
+         {"controller.derivatives=command_filter",
+          R"(controller.command_filter={"omega_rad_s":2500,"zeta":0.7})"}},
         {"EKF (6 sensors)", {R"(observer={"type":"ekf"})"}},
         {"EKF (theta,p1,p2,x_v)",
          {R"(observer={"type":"ekf","sensors":["theta","p1","p2","x_v"]})"}},

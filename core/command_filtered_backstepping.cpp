@@ -20,7 +20,7 @@ double decay(double xi, double k, double w, double T) {
 
 CommandFilteredBackstepping::CommandFilteredBackstepping(const CommandFilterConfig& config,
                                                          double period_s)
-    : period_s_(period_s) {
+    : period_s_(period_s), compensation_(config.compensation) {
     for (CommandFilter& f : filters_) f = CommandFilter(config.omega_rad_s, config.zeta, period_s);
 }
 
@@ -82,7 +82,9 @@ double CommandFilteredBackstepping::update(const Measurement& y, const Reference
     s.errors = {e1, e2, e3, e4, e5};
     for (std::size_t i = 0; i < 5; ++i) s.compensated[i] = s.errors[i] - xi_[i];
 
-    // The compensating signals, ξ̇_i = −k_i ξ_i + g_i (x_{i+1,c} − x⁰_{i+1,c}), to the next sample.
+    // The compensating signals, ξ̇_i = −k_i ξ_i + g_i (x_{i+1,c} − x⁰_{i+1,c}), to the next sample
+    // (without compensation ξ stays 0: dynamic surface control, v = ẽ).
+    if (!compensation_) return u0;
     xi_[1] = decay(xi_[1], k[1], g2 * (x3.value - s.raw[0]), T);
     xi_[2] = decay(xi_[2], k[2], g3 * (x4.value - s.raw[1]), T);
     xi_[3] = decay(xi_[3], k[3], x5.value - s.raw[2], T);

@@ -3,16 +3,11 @@
 #include <array>
 
 #include "command_filter.h"
+#include "derivative_options.h"
 #include "measurement.h"
 #include "parameters.h"
 
 namespace hil {
-
-// controller.command_filter: one ω_n and ζ for the three filters.
-struct CommandFilterConfig {
-    double omega_rad_s = 300.0;
-    double zeta = 1.0;
-};
 
 // The five steps of MODEL.md section 4 with x_3d, x_4d, x_5d through command filters instead of
 // backward differences, and Farrell et al.'s (IEEE TAC 54(6), 2009) compensating signals ξ_i,
@@ -38,10 +33,11 @@ class CommandFilteredBackstepping {
     double update(const Measurement& y, const ReferenceSample& r, const std::array<double, 5>& k,
                   const PlantParameters& p, const DerivedParameters& q) noexcept;
     void reset() noexcept;
-    const Signals& signals() const noexcept { return signals_; }
+    const Signals& last_signals() const noexcept { return signals_; }
 
   private:
     double period_s_;
+    bool compensation_;
     std::array<CommandFilter, 3> filters_;
     std::array<double, 5> xi_{};
     Signals signals_;

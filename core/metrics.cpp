@@ -7,6 +7,22 @@
 
 namespace hil {
 
+void MetricsAccumulator::add_estimate(const Sample& s) {
+    // The true state in the observer's order; the reduced model's p1 is NaN, its p_L a state.
+    const bool reduced = std::isnan(s.p1_pa);
+    const std::array<double, 6> truth =
+        reduced ? std::array<double, 6>{s.theta_rad, s.theta_dot_rad_s, s.p_L_pa,
+                                        s.x_v_m,     s.x_v_dot_m_s,     0.0}
+                : std::array<double, 6>{s.theta_rad, s.theta_dot_rad_s, s.p1_pa,
+                                        s.p2_pa,     s.x_v_m,           s.x_v_dot_m_s};
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+        const double e = (s.estimate[i] - truth[i]) * (i == 0 ? 180.0 / kPi : 1.0);
+        estimate_sum_squared_[i] += e * e;
+    }
+    nees_sum_ += s.estimate_nees;
+    ++estimated_samples_;
+}
+
 void MetricsAccumulator::add(const Sample& sample) {
     // This arithmetic rather than * kDegPerRad: the summaries keep their last digit.
     const double error_deg = std::abs(sample.error_rad) * 180.0 / kPi;
@@ -24,6 +40,7 @@ void MetricsAccumulator::add(const Sample& sample) {
         metrics_.measured_ss_max_error_deg =
             std::max(metrics_.measured_ss_max_error_deg, measured_deg);
     }
+    if (sample.estimated) add_estimate(sample);
     if (sample.endstop_hit) ++metrics_.endstop_hits;
     if (sample.command_clipped) metrics_.clipped_time_s += period_s_;
     ++metrics_.samples;
@@ -34,6 +51,13 @@ RunMetrics MetricsAccumulator::result() const {
     out.rms_error_deg = out.samples ? std::sqrt(sum_squared_deg_ / out.samples) : 0.0;
     out.measured_rms_error_deg =
         out.samples ? std::sqrt(measured_sum_squared_deg_ / out.samples) : 0.0;
+    if (estimated_samples_ > 0) {
+        const auto n = static_cast<double>(estimated_samples_);
+        out.estimated = true;
+        for (std::size_t i = 0; i < out.estimate_rms.size(); ++i)
+            out.estimate_rms[i] = std::sqrt(estimate_sum_squared_[i] / n);
+        out.nees_mean = nees_sum_ / n;
+    }
     return out;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "sample.h"
@@ -19,6 +20,12 @@ struct RunMetrics {
     // true ones when a sensor fault is on, never in their place).
     double measured_rms_error_deg = 0.0;
     double measured_ss_max_error_deg = 0.0;
+    // With an observer: the rms of its estimation error per state against the true state
+    // (two-chamber θ, θ̇, p1, p2, x_v, ẋ_v; reduced θ, θ̇, p_L, x_v, ẋ_v; SI, θ in degrees) and
+    // the mean NEES over the run (the state's dimension for a consistent filter).
+    bool estimated = false;
+    std::array<double, 6> estimate_rms{};
+    double nees_mean = 0.0;
 };
 
 // Accumulates MODEL.md section 5's figures one sample at a time (no allocation).
@@ -29,10 +36,15 @@ class MetricsAccumulator {
     RunMetrics result() const;
 
   private:
+    void add_estimate(const Sample& sample);
+
     double period_s_;
     double t_ss_s_;
     double sum_squared_deg_ = 0.0;
     double measured_sum_squared_deg_ = 0.0;
+    std::array<double, 6> estimate_sum_squared_{};
+    double nees_sum_ = 0.0;
+    std::uint64_t estimated_samples_ = 0;
     RunMetrics metrics_;
 };
 

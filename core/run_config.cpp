@@ -49,6 +49,7 @@ std::unique_ptr<Controller> make_controller(const SimConfig& config) {
     setup.model = controller_model(config);
     setup.period_s = config.control_period_s;
     if (info.uses_stimulus) setup.stimulus = make_waveform(config.stimulus);
+    if (info.uses_derivatives) setup.derivatives = config.derivatives;
     return info.make(std::move(setup));
 }
 

@@ -50,6 +50,7 @@ struct SimConfig {
     // The controller's own model: the plant's parameters with these replaced.
     std::vector<std::pair<std::string, double>> controller_model_overrides;
     WaveConfig stimulus;                       // open loop only, in A
+    DerivativeOptions derivatives;             // backstepping: controller.derivatives
     WaveConfig reference = paper_reference();  // in rad
     FilterConfigs filters{};  // controller.filters: per sensor channel, none by default
     ObserverConfig observer;  // observer: none by default

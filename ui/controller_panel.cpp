@@ -1,5 +1,6 @@
 #include "ui/controller_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -54,6 +55,39 @@ ControllerPanel::ControllerPanel(QWidget* parent)
     form_->addRow(stimulus_);
     connect(stimulus_, &WaveEditor::changed, this, &ControllerPanel::changed);
 
+    // controller.derivatives: a controller row that uses_derivatives shows these.
+    derivatives_ = new QComboBox(this);
+    derivatives_->setObjectName("controller.derivatives");
+    add_enum_items<DerivativeKind>(derivatives_);
+    derivatives_->setToolTip(
+        "how backstepping gets the derivatives of x_3d, x_4d, x_5d: backward differences "
+        "(MODEL.md section 4) or command filters with compensating signals (Farrell et al. 2009)");
+    form_->addRow("Derivatives", derivatives_);
+    const auto filter_box = [this](const char* key, const char* unit, const Range& range) {
+        auto* box = new ExactSpinBox(1.0, this);
+        box->setRange(range.min, range.max);
+        box->setSuffix(unit);
+        box->setObjectName(QString("controller.command_filter.") + key);
+        box->set_label(key);
+        connect(box, &ExactSpinBox::edited, this, &ControllerPanel::changed);
+        return box;
+    };
+    cf_omega_ = filter_box("omega_rad_s", " rad/s", kCommandFilterOmegaRange);
+    cf_zeta_ = filter_box("zeta", "", kCommandFilterZetaRange);
+    form_->addRow("Filter ω_n", cf_omega_);
+    form_->addRow("Filter ζ", cf_zeta_);
+    cf_compensation_ = new QCheckBox("Compensating signals ξ", this);
+    cf_compensation_->setObjectName("controller.command_filter.compensation");
+    cf_compensation_->setToolTip(
+        "feed Farrell's compensating signals back (README: with Table 6 at T = 1 ms they hold "
+        "the valve current in saturation; off is dynamic surface control)");
+    form_->addRow(cf_compensation_);
+    connect(cf_compensation_, &QCheckBox::toggled, this, &ControllerPanel::changed);
+    connect(derivatives_, &QComboBox::currentIndexChanged, this, [this] {
+        show_rows();
+        emit changed();
+    });
+
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addLayout(buttons);
@@ -92,6 +126,12 @@ void ControllerPanel::show_rows() {
     for (const GainField& field : gains_) form_->setRowVisible(field.box, field.kind == kind);
     const ControllerInfo* info = find_controller(kind);
     form_->setRowVisible(stimulus_, info && info->uses_stimulus);
+    const bool derivatives = info && info->uses_derivatives;
+    const bool filtered = enum_value<DerivativeKind>(derivatives_) == DerivativeKind::CommandFilter;
+    form_->setRowVisible(derivatives_, derivatives);
+    form_->setRowVisible(cf_omega_, derivatives && filtered);
+    form_->setRowVisible(cf_zeta_, derivatives && filtered);
+    form_->setRowVisible(cf_compensation_, derivatives && filtered);
     set_running(running_);
 }
 
@@ -102,6 +142,16 @@ void ControllerPanel::read(const RunConfig& config) {
         field.box->set_si(config.gains.get(field.kind)[field.member]);
     }
     stimulus_->read(config.stimulus);
+    {
+        const QSignalBlocker block_derivatives(derivatives_);
+        set_enum_value(derivatives_, config.derivatives.kind);
+    }
+    cf_omega_->set_si(config.derivatives.command_filter.omega_rad_s);
+    cf_zeta_->set_si(config.derivatives.command_filter.zeta);
+    {
+        const QSignalBlocker block_compensation(cf_compensation_);
+        cf_compensation_->setChecked(config.derivatives.command_filter.compensation);
+    }
     show_rows();
 }
 
@@ -110,6 +160,9 @@ void ControllerPanel::write(RunConfig& config) const {
     for (const GainField& field : gains_)
         config.gains.edit(field.kind)[field.member] = field.box->si();
     config.stimulus = stimulus_->wave();
+    config.derivatives.kind = enum_value<DerivativeKind>(derivatives_);
+    config.derivatives.command_filter = {cf_omega_->si(), cf_zeta_->si(),
+                                         cf_compensation_->isChecked()};
 }
 
 void ControllerPanel::set_running(bool running) {
@@ -120,6 +173,9 @@ void ControllerPanel::set_running(bool running) {
         preset.button->setEnabled(!running || kind == preset.kind);
     }
     stimulus_->setEnabled(!running);  // the open-loop stimulus is not a live setting
+    for (QWidget* w : {static_cast<QWidget*>(derivatives_), static_cast<QWidget*>(cf_omega_),
+                       static_cast<QWidget*>(cf_zeta_), static_cast<QWidget*>(cf_compensation_)})
+        w->setEnabled(!running);  // the controller is built with them: not live either
 }
 
 }  // namespace hil::ui

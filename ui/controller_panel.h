@@ -6,6 +6,7 @@
 
 #include "app/run_config.h"
 
+class QCheckBox;
 class QComboBox;
 class QFormLayout;
 class QPushButton;
@@ -19,7 +20,8 @@ class WaveEditor;
 // (shown for the chosen kind) with its presets one click away (the paper's Table 4: PID,
 // Tables 5 and 6: backstepping); the open-loop stimulus. While a run goes on the gains stay
 // editable (the window posts them to the loop's mailbox, taking effect at the next period);
-// the kind, and presets of another kind, wait for the next run.
+// the kind, presets of another kind and backstepping's derivatives option (with its command
+// filter's ω_n and ζ) wait for the next run.
 class ControllerPanel : public QWidget {
     Q_OBJECT
   public:
@@ -34,6 +36,11 @@ class ControllerPanel : public QWidget {
     ExactSpinBox* gain(ControllerKind kind, std::string_view key) const;
     QPushButton* table_button(int table) const;  // the paper's Table 4, 5 or 6
     WaveEditor* stimulus() const { return stimulus_; }
+    // Backstepping's derivatives (controller.derivatives) and its command filter's ω_n, ζ.
+    QComboBox* derivatives() const { return derivatives_; }
+    ExactSpinBox* command_filter_omega() const { return cf_omega_; }
+    ExactSpinBox* command_filter_zeta() const { return cf_zeta_; }
+    QCheckBox* command_filter_compensation() const { return cf_compensation_; }
 
   signals:
     void changed();        // anything (kind, stimulus, gains)
@@ -60,6 +67,10 @@ class ControllerPanel : public QWidget {
     std::vector<GainField> gains_;
     std::vector<PresetButton> presets_;
     WaveEditor* stimulus_;
+    QComboBox* derivatives_;
+    ExactSpinBox* cf_omega_;
+    ExactSpinBox* cf_zeta_;
+    QCheckBox* cf_compensation_;
     bool running_ = false;
 };
 

@@ -20,7 +20,7 @@ RunSession::RunSession(const RunConfig& config, RunMode mode, const std::string&
     options.record = true;
     options.live_ring_capacity = kLiveRingCapacity;
     engine_ = std::make_unique<rt::RunEngine>(app::make_wired_setup(config), options);
-    if (uses_real_rig(config)) csv_.add_rig_columns(has_sensor_fault(config));
+    csv_.add_columns_for(config);
     std::string error;
     if (!csv_.open(csv_path, &error)) throw std::runtime_error("the run's CSV: " + error);
     engine_->start();

@@ -9,8 +9,14 @@
 namespace hil {
 
 BacksteppingController::BacksteppingController(const GainValues& gains,
-                                               const PlantParameters& model, double period_s)
-    : gains_(gains), model_(model), derived_(derive(model)), period_s_(period_s) {}
+                                               const PlantParameters& model, double period_s,
+                                               const DerivativeOptions& derivatives)
+    : gains_(gains),
+      model_(model),
+      derived_(derive(model)),
+      period_s_(period_s),
+      command_filter_(derivatives.kind == DerivativeKind::CommandFilter),
+      filtered_(derivatives.command_filter, period_s) {}
 
 void BacksteppingController::apply(const ControllerSettings& settings) {
     gains_ = settings.gains;
@@ -22,6 +28,7 @@ void BacksteppingController::reset() {
     previous_x3d_ = previous_x4d_ = previous_x5d_ = 0.0;
     first_ = true;
     errors_ = {};
+    filtered_.reset();
 }
 
 double BacksteppingController::update(const Measurement& y, const ReferenceSample& r, double) {
@@ -31,6 +38,11 @@ double BacksteppingController::update(const Measurement& y, const ReferenceSampl
     const double k_1 = gains_[G::k_1], k_2 = gains_[G::k_2], k_3 = gains_[G::k_3],
                  k_4 = gains_[G::k_4], k_5 = gains_[G::k_5];
     const double theta = y.theta_rad, theta_dot = y.theta_dot_rad_s;
+    if (command_filter_) {
+        const double u = filtered_.update(y, r, {k_1, k_2, k_3, k_4, k_5}, p, q);
+        errors_ = filtered_.last_signals().errors;
+        return u;
+    }
     const double h = moment_arm(p, theta);
 
     // Steps 1-2: angle and velocity.
@@ -98,7 +110,7 @@ constexpr GainPreset kPresets[] = {
 };
 
 std::unique_ptr<Controller> make(ControllerSetup s) {
-    return std::make_unique<BacksteppingController>(s.gains, s.model, s.period_s);
+    return std::make_unique<BacksteppingController>(s.gains, s.model, s.period_s, s.derivatives);
 }
 
 }  // namespace
@@ -110,7 +122,10 @@ const ControllerInfo& backstepping_controller() {
                                      kGains,
                                      kSignals,
                                      make,
-                                     kPresets};
+                                     kPresets,
+                                     /*uses_model=*/true,
+                                     /*uses_stimulus=*/false,
+                                     /*uses_derivatives=*/true};
     return info;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/command_filtered_backstepping.h"
 #include "core/controllers/controller_info.h"
 
 namespace hil {
@@ -12,17 +13,24 @@ inline constexpr GainValues kTable5Gains{200.0, 80.0, 100.0, 280.0, 80.0};
 inline constexpr GainValues kTable6Gains{200.0, 200.0, 400.0, 400.0, 40.0};  // the good set
 
 // MODEL.md section 4: the five-step backstepping design of section 2.3, using its own model
-// parameters; ẋ_3d, ẋ_4d, ẋ_5d by backward differences over T (0 at the first sample).
-// Internal signals: the errors e_1..e_5 of the last update.
+// parameters; ẋ_3d, ẋ_4d, ẋ_5d by backward differences over T (0 at the first sample), or,
+// with controller.derivatives = command_filter, through command filters with Farrell's
+// compensating signals (CommandFilteredBackstepping; README "Command-filtered backstepping").
+// Internal signals: the errors e_1..e_5 of the last update (command filter: e_1, ẽ_2..ẽ_5).
 class BacksteppingController final : public Controller {
   public:
-    BacksteppingController(const GainValues& gains, const PlantParameters& model, double period_s);
+    BacksteppingController(const GainValues& gains, const PlantParameters& model, double period_s,
+                           const DerivativeOptions& derivatives = {});
     ControllerKind kind() const override { return ControllerKind::Backstepping; }
     double update(const Measurement& y, const ReferenceSample& reference, double t_s) override;
     void reset() override;
     void apply(const ControllerSettings& settings) override;
     std::span<const double> internal() const override { return errors_; }
     const std::array<double, 5>& errors() const { return errors_; }
+    // The command-filtered design's signals (filters, ξ, v) when it runs, else null.
+    const CommandFilteredBackstepping::Signals* command_filtered() const {
+        return command_filter_ ? &filtered_.last_signals() : nullptr;
+    }
 
   private:
     GainValues gains_;
@@ -32,6 +40,8 @@ class BacksteppingController final : public Controller {
     double previous_x3d_ = 0.0, previous_x4d_ = 0.0, previous_x5d_ = 0.0;
     bool first_ = true;
     std::array<double, 5> errors_{};
+    bool command_filter_;
+    CommandFilteredBackstepping filtered_;
 };
 
 const ControllerInfo& backstepping_controller();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/controller.h"
+#include "core/derivative_options.h"
 #include "core/range.h"
 
 namespace hil {
@@ -44,6 +45,7 @@ struct ControllerSetup {
     PlantParameters model;  // the controller's own model of the plant
     double period_s = 1e-3;
     std::unique_ptr<Waveform> stimulus;  // uses_stimulus only
+    DerivativeOptions derivatives;       // uses_derivatives only
 };
 
 // One row of the controller table: everything the config, the window, the CSV, the summary
@@ -59,6 +61,8 @@ struct ControllerInfo {
     std::span<const GainPreset> presets = {};
     bool uses_model = true;      // reads controller.model_overrides
     bool uses_stimulus = false;  // reads controller.stimulus (the open loop's u)
+    // reads controller.derivatives and controller.command_filter
+    bool uses_derivatives = false;
 };
 
 // The table: the built-in controllers, then any registered.

@@ -101,6 +101,56 @@ class TestCliEstimation : public QObject {
         }
         QCOMPARE(late, 10);
     }
+    void badCommandFilterSettingsAreRefused() {
+        expect_bad({"controller.derivatives=central"}, {"controller.derivatives", "\"central\"",
+                                                        "backward_difference, command_filter"});
+        expect_bad({"controller.derivatives=command_filter",
+                    R"(controller.command_filter={"omega_rad_s":0.5,"zeta":1})"},
+                   {"controller.command_filter.omega_rad_s", "0.5", "outside the allowed range"});
+        expect_bad({"controller.derivatives=command_filter",
+                    R"(controller.command_filter={"omega_rad_s":300,"zeta":-1})"},
+                   {"controller.command_filter.zeta", "-1"});
+        expect_bad(
+            {"controller.derivatives=command_filter", R"(controller.command_filter={"omega":300})"},
+            {"controller.command_filter.omega", "unknown key"});
+        expect_bad({R"(controller.command_filter={"omega_rad_s":300,"zeta":1})"},
+                   {"controller.command_filter", "backward_difference"});
+        // Above what a 1 ms period can filter: π/T = 3141.59 rad/s.
+        expect_bad({"controller.derivatives=command_filter",
+                    R"(controller.command_filter={"omega_rad_s":5000})"},
+                   {"controller.command_filter.omega_rad_s", "5000", "Nyquist", "3141.59"});
+        expect_bad(
+            {"controller.derivatives=command_filter", R"(controller.command_filter={"zeta":0})"},
+            {"controller.command_filter.zeta", "0", "[0.1, 10]"});
+        expect_bad({"controller.derivatives=command_filter",
+                    R"(controller.command_filter={"compensation":"yes"})"},
+                   {"controller.command_filter.compensation", "\"yes\""});
+        // The default 2500 rad/s is above π/T for T = 2 ms: the message says to set one.
+        expect_bad({"controller.derivatives=command_filter", "simulation.control_period_s=0.002"},
+                   {"controller.command_filter.omega_rad_s", "2500", "Nyquist", "1570.79"});
+        const CliResult pid = run_hilbench({"--batch", ":/presets/paper_pid.json", "--set",
+                                            "controller.derivatives=command_filter"});
+        QCOMPARE(pid.exit_code, 2);
+        QVERIFY2(pid.err.contains("controller.derivatives"), qPrintable(pid.err));
+    }
+
+    // Through the 16-bit cards at 3 mV of AI noise the backward differences lose the tracking
+    // (about 2.9 deg); the command filter (its defaults, ω_n = 2500 rad/s, ζ = 0.7) runs end to
+    // end from --set and meets the issue's target, ss max <= 0.2 deg.
+    void commandFilterRunsFromTheCommandLine() {
+        const QStringList sets{"--set", "controller.derivatives=command_filter",
+                               "--set", R"(controller.command_filter={"omega_rad_s":2500})",
+                               "--set", "daq.ai_noise_V=0.003"};
+        const CliResult r = run_hilbench(QStringList{"--batch", kUsbDaq} + sets);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        const double ss = summary_of(r)["ss_max_error_deg"].toDouble();
+        const CliResult plain = run_hilbench({"--batch", kUsbDaq, "--set", "daq.ai_noise_V=0.003"});
+        QVERIFY2(plain.exit_code == 0, qPrintable(plain.err));
+        const double ss_plain = summary_of(plain)["ss_max_error_deg"].toDouble();
+        qInfo("3 mV: ss max %.4f deg with the command filter, %.4f deg without", ss, ss_plain);
+        QVERIFY(ss < ss_plain);
+        QVERIFY(ss <= 0.2);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEstimation)

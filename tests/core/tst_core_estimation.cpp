@@ -9,6 +9,7 @@
 
 #include "core/command_filter.h"
 #include "core/controller.h"
+#include "core/controllers/backstepping.h"
 #include "core/ekf_observer.h"
 #include "core/integrator.h"
 #include "core/lowpass_filter.h"
@@ -282,6 +283,116 @@ class TestEstimation : public QObject {
             kRuns, sum / n, lo, hi, 100.0 * inside / n, n, below, above);
         QVERIFY(inside >= 0.90 * n);
         QVERIFY(std::abs(sum / n - 6.0) < 0.6);
+    }
+    // Command-filtered backstepping (README "Command-filtered backstepping"), noise-free, Table 6
+    // on ideal wires, the default ω_n = 2500 rad/s, ζ = 0.7, no compensation.
+    // (1) The bound. The filter is exact for its input the ramp x̃⁰ through the samples (first-order
+    // hold), whose slope on [t_{k−1}, t_k] is the backward difference d_k = (x⁰_k − x⁰_{k−1})/T.
+    // ẋ_c = s H x̃⁰, so ẋ_c − dx̃⁰/dt = (H − 1)/s · d²x̃⁰/dt² = −G · d²x̃⁰/dt², G = (s + 2ζω)/(s² +
+    // 2ζωs + ω²); d²x̃⁰/dt² is a train of impulses d_j − d_{j−1} at t_{j−1} (the filter starts at
+    // rest: d_0 = 0). At t_k, with g the impulse response of G:
+    //     |ẋ_c(t_k) − d_k| = |Σ_j g((k − j + 1) T) (d_j − d_{j−1})| ≤ Σ_{m≥1} |g(mT)| · max_j |d_j
+    //     − d_{j−1}|
+    // exactly (no small-T approximation), g(t) = e^{−ζωt} (cos ω_d t + ζω/ω_d sin ω_d t), ω_d =
+    // ω √(1 − ζ²). As the commands settle to a smooth periodic orbit, max |Δd| ≈ T max|ẍ⁰| and the
+    // bound ≈ ‖g‖₁ max|ẍ⁰| ≈ (2ζ/ω) max|ẍ⁰|: the estimates converge to the differences as T and
+    // 1/ω shrink. Checked at every period of the run.
+    // (2) Without compensation v = ẽ (ξ ≡ 0): each error stays bounded and e_1 within 2× the
+    // default design's 0.003° over t ≥ 2 s.
+    void commandFilteredBacksteppingFollowsTheBackwardDifferences() {
+        SimConfig config;
+        config.derivatives.kind = DerivativeKind::CommandFilter;
+        const double omega = config.derivatives.command_filter.omega_rad_s;
+        const double zeta = config.derivatives.command_filter.zeta;
+        QVERIFY(zeta < 1.0);  // the closed form of g below
+        const double T = config.control_period_s;
+        // Σ|g(mT)| over m = 1..50 (head) and beyond (tail: e^{−ζω 50 T} ≈ 1e-38 of it).
+        double g_head = 0.0, g_tail = 0.0;
+        const double wd = omega * std::sqrt(1.0 - zeta * zeta);
+        for (int m = 1; m < 100000; ++m) {
+            const double t = m * T;
+            const double g = std::abs(std::exp(-zeta * omega * t) *
+                                      (std::cos(wd * t) + zeta * omega / wd * std::sin(wd * t)));
+            (m <= 50 ? g_head : g_tail) += g;
+        }
+        const double g_sum = g_head + g_tail;
+        Simulation simulation(make_setup(config));
+        const auto* controller =
+            dynamic_cast<const BacksteppingController*>(&simulation.control().controller());
+        QVERIFY(controller && controller->command_filtered());
+        const CommandFilteredBackstepping::Signals& s = *controller->command_filtered();
+        std::vector<std::array<double, 3>> raw, derivative;
+        std::array<double, 5> worst_late{};
+        Sample sample;
+        for (int k = 0; k < 5000; ++k) {
+            QCOMPARE(simulation.step(sample), StepStatus::Ok);
+            raw.push_back(s.raw);
+            derivative.push_back(s.derivative);
+            for (std::size_t i = 0; i < 5; ++i) {
+                QVERIFY(std::isfinite(s.compensated[i]));
+                QCOMPARE(s.xi[i], 0.0);
+                QCOMPARE(s.compensated[i], s.errors[i]);
+                if (k >= 2000) worst_late[i] = std::max(worst_late[i], std::abs(s.errors[i]));
+            }
+        }
+        // Over the whole run against the largest jump of d; after 1 s (the start's transient
+        // gone) against the largest jump since 0.95 s plus the tail's share of the earlier ones:
+        // the estimates converge as the commands settle.
+        const char* names[] = {"x_3c", "x_4c", "x_5c"};
+        const std::size_t late = 1000, window = 50;
+        for (std::size_t i = 0; i < 3; ++i) {
+            std::vector<double> d(raw.size(), 0.0), jump(raw.size(), 0.0);
+            for (std::size_t k = 1; k < raw.size(); ++k) {
+                d[k] = (raw[k][i] - raw[k - 1][i]) / T;
+                jump[k] = std::abs(d[k] - d[k - 1]);
+            }
+            const double jump_all = *std::max_element(jump.begin(), jump.end());
+            const double jump_late =
+                *std::max_element(jump.begin() + static_cast<long>(late - window), jump.end());
+            const double bound_late = g_head * jump_late + g_tail * jump_all;
+            double worst = 0.0, worst_late = 0.0;
+            for (std::size_t k = 1; k < raw.size(); ++k) {
+                const double gap = std::abs(derivative[k][i] - d[k]);
+                worst = std::max(worst, gap / (g_sum * jump_all));
+                if (k >= late) worst_late = std::max(worst_late, gap / bound_late);
+            }
+            qInfo(
+                "%s: |filter derivative - backward difference| / bound <= %.4f over the run "
+                "(bound %.4g), <= %.4f after 1 s (bound %.4g)",
+                names[i], worst, g_sum * jump_all, worst_late, bound_late);
+            QVERIFY(worst <= 1.0 + 1e-9);
+            QVERIFY(worst_late <= 1.0 + 1e-9);
+            QVERIFY(bound_late < 0.1 * g_sum * jump_all);  // and the late bound is far tighter
+        }
+        qInfo("command filter, noise-free: |e_1| <= %.4g deg over t >= 2 s",
+              worst_late[0] * 180.0 / kPi);
+        QVERIFY(worst_late[0] * 180.0 / kPi <= 2 * 0.003);
+    }
+
+    // With controller.command_filter.compensation the compensating signals run: ξ_1 ≡ 0 (x_2c =
+    // α_1 exactly), the others move, v = ẽ − ξ, and everything stays finite. (How well it tracks
+    // is the README's measured figure, not a test: with Table 6 at T = 1 ms ξ_5 winds up.)
+    void commandFilterCompensationRuns() {
+        SimConfig config;
+        config.derivatives.kind = DerivativeKind::CommandFilter;
+        config.derivatives.command_filter.compensation = true;
+        Simulation simulation(make_setup(config));
+        const auto* controller =
+            dynamic_cast<const BacksteppingController*>(&simulation.control().controller());
+        QVERIFY(controller && controller->command_filtered());
+        const CommandFilteredBackstepping::Signals& s = *controller->command_filtered();
+        std::array<double, 5> largest{};
+        Sample sample;
+        for (int k = 0; k < 2000; ++k) {
+            QCOMPARE(simulation.step(sample), StepStatus::Ok);
+            QCOMPARE(s.xi[0], 0.0);
+            for (std::size_t i = 0; i < 5; ++i) {
+                QVERIFY(std::isfinite(s.xi[i]) && std::isfinite(s.compensated[i]));
+                QCOMPARE(s.compensated[i], s.errors[i] - s.xi[i]);
+                largest[i] = std::max(largest[i], std::abs(s.xi[i]));
+            }
+        }
+        for (std::size_t i = 1; i < 5; ++i) QVERIFY(largest[i] > 0.0);
     }
 };
 

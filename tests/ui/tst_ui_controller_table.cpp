@@ -7,6 +7,8 @@
 
 #include "core/controllers/controller_info.h"
 #include "ui/controller_panel.h"
+#include "ui/enum_combo.h"
+#include "ui/exact_spin_box.h"
 #include "ui/live_plot.h"
 #include "ui/plot_panel.h"
 #include "ui_test_support.h"
@@ -156,6 +158,79 @@ class TestUiControllerTable : public QObject {
         QCOMPARE(internal->series_count(), 1);
         QCOMPARE(internal->series(0).name, QString("z"));
         QCOMPARE(internal->series_graph(0)->dataCount(), 200);
+    }
+
+    // Backstepping's derivatives option (controller.derivatives) is in the controller panel:
+    // shown for the controller that uses it, its filter's ω_n and ζ only with command_filter;
+    // what is chosen there is what the run uses and what a saved config says.
+    void window_offers_the_command_filter() {
+        MainWindow w(false);
+        w.show();
+        hil::ui::ControllerPanel* panel = w.controller();
+        QComboBox* derivatives = panel->derivatives();
+        hil::ui::set_enum_value(panel->kind(), ControllerKind::Pid);
+        QVERIFY(!derivatives->isVisible());
+        hil::ui::set_enum_value(panel->kind(), ControllerKind::Backstepping);
+        QVERIFY(derivatives->isVisible());
+        QVERIFY(!panel->command_filter_omega()->isVisible());
+        QCOMPARE(w.edited_config().derivatives.kind, hil::DerivativeKind::BackwardDifference);
+        QVERIFY(hil::ui::set_enum_value(derivatives, hil::DerivativeKind::CommandFilter));
+        QVERIFY(panel->command_filter_omega()->isVisible());
+        QVERIFY(panel->command_filter_zeta()->isVisible());
+        QVERIFY(panel->command_filter_compensation()->isVisible());
+        // Above π/T (3141.59 rad/s at 1 ms) the widget takes it but the run is refused, naming
+        // the key, as --batch would.
+        type_into(panel->command_filter_omega(), "5000");
+        QStringList problems;
+        QVERIFY(!w.checked_config(&problems));
+        QVERIFY2(problems.join('\n').contains("controller.command_filter.omega_rad_s"),
+                 qPrintable(problems.join('\n')));
+        type_into(panel->command_filter_omega(), "2800");
+        type_into(panel->command_filter_zeta(), "0.8");
+        QTest::keyClick(panel->command_filter_compensation(), Qt::Key_Space);  // on
+        QVERIFY(panel->command_filter_compensation()->isChecked());
+        QVERIFY(w.edited_config().derivatives.command_filter.compensation);
+        QTest::keyClick(panel->command_filter_compensation(), Qt::Key_Space);  // and off again
+        const hil::RunConfig edited = w.edited_config();
+        QCOMPARE(edited.derivatives.kind, hil::DerivativeKind::CommandFilter);
+        QCOMPARE(edited.derivatives.command_filter.omega_rad_s, 2800.0);
+        QCOMPARE(edited.derivatives.command_filter.zeta, 0.8);
+        QCOMPARE(edited.derivatives.command_filter.compensation, false);
+        QVERIFY2(w.checked_config(&problems), qPrintable(problems.join('\n')));
+        type_into(panel->command_filter_omega(), "0.5");  // below 1 rad/s: refused, kept
+        QCOMPARE(w.edited_config().derivatives.command_filter.omega_rad_s, 2800.0);
+
+        const QString saved = dir_.filePath("cf.json");
+        QString error;
+        QVERIFY2(hil::app::save_config(edited, saved, &error), qPrintable(error));
+        QStringList errors;
+        const auto again = hil::app::load_config(saved, {}, &errors);
+        QVERIFY2(again, qPrintable(errors.join('\n')));
+        QCOMPARE(again->derivatives.kind, hil::DerivativeKind::CommandFilter);
+        QCOMPARE(again->derivatives.command_filter.omega_rad_s, 2800.0);
+        QCOMPARE(again->derivatives.command_filter.zeta, 0.8);
+        QCOMPARE(again->derivatives.command_filter.compensation, false);
+
+        // The run is the command-filtered design's: it tracks the sine (Table 6 on ideal wires).
+        panel->set_running(true);
+        QVERIFY(!derivatives->isEnabled());  // the controller is built with it: not live
+        QVERIFY(!panel->command_filter_omega()->isEnabled());
+        panel->set_running(false);
+        free_running(w, 1.0);
+        QVERIFY(run_to_end(w));
+        QCOMPARE(w.run().summary()->outcome, hil::app::RunOutcome::Completed);
+        QVERIFY2(w.run().summary()->metrics().max_error_deg < 1.0,
+                 qPrintable(QString::number(w.run().summary()->metrics().max_error_deg)));
+
+        w.load(hil::RunConfig{}, "defaults");  // the defaults: backward differences, hidden rows
+        QCOMPARE(hil::ui::enum_value<hil::DerivativeKind>(derivatives),
+                 hil::DerivativeKind::BackwardDifference);
+        QVERIFY(!panel->command_filter_omega()->isVisible());
+        w.load(*again, saved);  // and a loaded config shows in the panel
+        QCOMPARE(hil::ui::enum_value<hil::DerivativeKind>(derivatives),
+                 hil::DerivativeKind::CommandFilter);
+        QCOMPARE(panel->command_filter_zeta()->si(), 0.8);
+        QCOMPARE(panel->command_filter_omega()->si(), 2800.0);
     }
 };
 
