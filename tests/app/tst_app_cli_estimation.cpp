@@ -5,8 +5,10 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 
 #include "cli_runner.h"
+#include "test_files.h"
 
 namespace {
 
@@ -150,6 +152,67 @@ class TestCliEstimation : public QObject {
         qInfo("3 mV: ss max %.4f deg with the command filter, %.4f deg without", ss, ss_plain);
         QVERIFY(ss < ss_plain);
         QVERIFY(ss <= 0.2);
+    }
+
+    // The observer's estimates in the CSV (appended after every other column) and its
+    // estimation error in the summary: the summary's rms per state and mean NEES are what the
+    // CSV's columns give against the true state, to rounding; without an observer neither is
+    // there.
+    void estimatesAreInTheCsvAndTheSummary() {
+        const QString csv_path = dir_.filePath("estimates.csv");
+        const CliResult r =
+            run_hilbench({"--batch", kUsbDaq, "--csv", csv_path, "--set", "daq.ai_noise_V=0.001",
+                          "--set", R"(observer={"type":"ekf"})"});
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        const Csv csv = read_csv(csv_path);
+        const QStringList estimates{"theta_hat_deg", "theta_dot_hat_rad_s", "p1_hat_Pa",
+                                    "p2_hat_Pa",     "x_v_hat_m",           "x_v_dot_hat_m_s",
+                                    "nees"};
+        QCOMPARE(csv.header.mid(csv.header.size() - 7), estimates);
+        QCOMPARE(csv.header.indexOf("theta_hat_deg"), csv.header.indexOf("endstop_hit") + 1);
+        QCOMPARE(csv.rows.size(), 5000);
+        const QJsonObject s = summary_of(r);
+        const QJsonObject rms = s["estimation_rms_error"].toObject();
+        const QStringList truth{"theta_deg", "theta_dot_rad_s", "p1_Pa",
+                                "p2_Pa",     "x_v_m",           "x_v_dot_m_s"};
+        for (qsizetype i = 0; i < truth.size(); ++i) {
+            const QList<double> hat = csv.column(estimates[i]), real = csv.column(truth[i]);
+            double sum = 0.0;
+            for (qsizetype k = 0; k < hat.size(); ++k)
+                sum += (hat[k] - real[k]) * (hat[k] - real[k]);
+            const double from_csv = std::sqrt(sum / static_cast<double>(hat.size()));
+            const double reported = rms[truth[i]].toDouble();
+            qInfo("%s: estimation rms %.4g (summary %.4g)", qPrintable(truth[i]), from_csv,
+                  reported);
+            QVERIFY(reported > 0.0);
+            QVERIFY2(std::abs(from_csv - reported) <= 1e-6 * reported, qPrintable(r.out));
+        }
+        QVERIFY(rms["theta_deg"].toDouble() < 0.01);  // 1 mV on the ±90° channel: 0.009° σ
+        const QList<double> nees = csv.column("nees");
+        double nees_sum = 0.0;
+        for (double v : nees) nees_sum += v;
+        const double nees_mean = s["estimation_nees_mean"].toDouble();
+        QVERIFY(std::isfinite(nees_mean) && nees_mean > 0.0);
+        QVERIFY(std::abs(nees_sum / nees.size() - nees_mean) <= 1e-6 * nees_mean);
+
+        // The reduced model's observer has p_L in place of p1, p2.
+        const QString reduced_path = dir_.filePath("reduced.csv");
+        const CliResult reduced =
+            run_hilbench({"--batch", kUsbDaq, "--csv", reduced_path, "--set", "plant.model=reduced",
+                          "--set", R"(observer={"type":"ekf"})"});
+        QVERIFY2(reduced.exit_code == 0, qPrintable(reduced.err));
+        const QStringList reduced_header = read_csv(reduced_path).header;
+        QCOMPARE(reduced_header.mid(reduced_header.size() - 6),
+                 (QStringList{"theta_hat_deg", "theta_dot_hat_rad_s", "p_L_hat_Pa", "x_v_hat_m",
+                              "x_v_dot_hat_m_s", "nees"}));
+        QVERIFY(summary_of(reduced)["estimation_rms_error"].toObject().contains("p_L_Pa"));
+
+        const QString plain_path = dir_.filePath("plain.csv");
+        const CliResult plain = run_hilbench({"--batch", kUsbDaq, "--csv", plain_path});
+        QVERIFY2(plain.exit_code == 0, qPrintable(plain.err));
+        QVERIFY(!read_csv(plain_path).header.contains("theta_hat_deg"));
+        QVERIFY(!summary_of(plain).contains("estimation_rms_error"));
+        QVERIFY(!summary_of(plain).contains("estimation_nees_mean"));
     }
 };
 
