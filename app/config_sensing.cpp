@@ -10,9 +10,6 @@ namespace hil::app {
 
 namespace {
 
-const QStringList kFilterTypes{"none", "lowpass1", "lowpass2"};  // LowPassKind
-const QStringList kObserverTypes{"none", "ekf"};                 // ObserverKind
-
 // SI units of each sensor / state name, for messages.
 QString unit_of(const QString& name) {
     if (name == "theta") return "rad";
@@ -26,9 +23,7 @@ QStringList channel_names(const RunConfig& c) {
     QStringList names;
     for (int i = 0; i < kSensorCount; ++i) {
         const auto s = static_cast<Sensor>(i);
-        const bool chambers = c.plant_model == PlantKind::TwoChamber;
-        const bool wired = chambers ? s != Sensor::p_L : (s != Sensor::p1 && s != Sensor::p2);
-        if (wired) names.append(QString::fromUtf8(to_string(s).data(), to_string(s).size()));
+        if (sensor_of_plant(c.plant_model, s)) names.append(qt_text(to_string(s)));
     }
     return names;
 }
@@ -39,6 +34,14 @@ std::size_t index_of(const QString& sensor_name) {
 
 }  // namespace
 
+bool sensor_of_plant(PlantKind plant, Sensor s) {
+    return plant == PlantKind::TwoChamber ? s != Sensor::p_L : (s != Sensor::p1 && s != Sensor::p2);
+}
+
+std::array<double, 6> default_process_noise(PlantKind plant) {
+    return plant == PlantKind::Reduced ? kReducedProcessNoise : ObserverConfig{}.process_noise;
+}
+
 void read_filters(const QJsonObject& filters, ConfigErrors& errors, RunConfig& c) {
     const QStringList channels = channel_names(c);
     const double nyquist = 0.5 / c.control_period_s;
@@ -48,16 +51,19 @@ void read_filters(const QJsonObject& filters, ConfigErrors& errors, RunConfig& c
         const QJsonObject spec = top.object(channel);
         ObjectReader r(spec, top.path_of(channel), errors);
         FilterConfig& f = c.filters[index_of(channel)];
-        f.kind =
-            static_cast<LowPassKind>(kFilterTypes.indexOf(r.choice("type", "none", kFilterTypes)));
+        f.kind = r.choice("type", LowPassKind::None);
         if (f.kind != LowPassKind::None) {
             if (!r.has("cutoff_hz")) {
-                errors.add(r.path_of("cutoff_hz"), "a " + kFilterTypes[static_cast<int>(f.kind)] +
+                errors.add(r.path_of("cutoff_hz"), "a " + qt_name(f.kind) +
                                                        " filter needs its cutoff in Hz, in (0, " +
                                                        number_text(nyquist) + ")");
             }
-            const double cutoff = r.number("cutoff_hz", 0.0, {0.0, 1e12}, "Hz");
-            if (r.has("cutoff_hz") && (cutoff <= 0.0 || cutoff >= nyquist)) {
+            const double cutoff = r.number("cutoff_hz", 0.0, kCutoffRange, "Hz");
+            if (r.has("cutoff_hz") && cutoff <= 0.0) {
+                errors.add(r.path_of("cutoff_hz"), "value " + number_text(cutoff) +
+                                                       " Hz is not above 0; allowed (0, " +
+                                                       number_text(nyquist) + ") Hz");
+            } else if (r.has("cutoff_hz") && cutoff >= nyquist) {
                 errors.add(r.path_of("cutoff_hz"),
                            "value " + number_text(cutoff) +
                                " Hz is not below the Nyquist frequency " + number_text(nyquist) +
@@ -76,8 +82,7 @@ void read_filters(const QJsonObject& filters, ConfigErrors& errors, RunConfig& c
 void read_observer(const QJsonObject& observer, ConfigErrors& errors, RunConfig& c) {
     ObjectReader r(observer, "observer", errors);
     ObserverConfig& o = c.observer;
-    o.kind =
-        static_cast<ObserverKind>(kObserverTypes.indexOf(r.choice("type", "none", kObserverTypes)));
+    o.kind = r.choice("type", ObserverKind::None);
     if (o.kind == ObserverKind::None) {
         r.finish("observer type none");
         return;
@@ -116,10 +121,11 @@ void read_observer(const QJsonObject& observer, ConfigErrors& errors, RunConfig&
         ObjectReader q(noise, "observer.process_noise", errors);
         const std::unique_ptr<PlantModel> model = make_plant(c.plant_model, c.plant);
         const auto names = model->state_names();
+        const std::array<double, 6> defaults = default_process_noise(c.plant_model);
         for (std::size_t i = 0; i < names.size(); ++i) {
             const QString name = QString::fromUtf8(names[i].data(), names[i].size());
             o.process_noise[i] =
-                q.number(name, o.process_noise[i], {0.0, 1e12}, unit_of(name) + " per period (σ)");
+                q.number(name, defaults[i], kNoiseSigmaRange, unit_of(name) + " per period (σ)");
         }
         q.finish("the observer's process noise (one σ per state)");
     }
@@ -129,12 +135,13 @@ void read_observer(const QJsonObject& observer, ConfigErrors& errors, RunConfig&
         ObjectReader m(noise, "observer.measurement_noise", errors);
         for (const QString& name : channels) {
             if (!o.sensed[index_of(name)]) continue;
-            o.measurement_noise[index_of(name)] = m.number(
-                name, o.measurement_noise[index_of(name)], {0.0, 1e12}, unit_of(name) + " (σ)");
+            o.measurement_noise[index_of(name)] =
+                m.number(name, o.measurement_noise[index_of(name)], kNoiseSigmaRange,
+                         unit_of(name) + " (σ)");
         }
         m.finish("the observer's measurement noise (one σ per sensor in observer.sensors)");
     }
-    o.substeps = r.integer("substeps", o.substeps, {1, 100});
+    o.substeps = r.integer("substeps", o.substeps, kObserverSubstepsRange);
     r.finish("an ekf observer");
 }
 
@@ -166,8 +173,8 @@ QJsonObject filters_json(const RunConfig& c) {
     for (int i = 0; i < kSensorCount; ++i) {
         const FilterConfig& f = c.filters[static_cast<std::size_t>(i)];
         if (f.kind == LowPassKind::None) continue;
-        out[QString::fromUtf8(to_string(static_cast<Sensor>(i)).data())] = QJsonObject{
-            {"type", kFilterTypes[static_cast<int>(f.kind)]}, {"cutoff_hz", f.cutoff_hz}};
+        out[QString::fromUtf8(to_string(static_cast<Sensor>(i)).data())] =
+            QJsonObject{{"type", qt_name(f.kind)}, {"cutoff_hz", f.cutoff_hz}};
     }
     return out;
 }
@@ -189,7 +196,7 @@ QJsonObject observer_json(const RunConfig& c) {
     const auto names = model->state_names();
     for (std::size_t i = 0; i < names.size(); ++i)
         process[QString::fromUtf8(names[i].data(), names[i].size())] = o.process_noise[i];
-    return QJsonObject{{"type", kObserverTypes[static_cast<int>(o.kind)]},
+    return QJsonObject{{"type", qt_name(o.kind)},
                        {"sensors", sensors},
                        {"process_noise", process},
                        {"measurement_noise", measurement},

@@ -8,6 +8,18 @@ namespace hil::app {
 
 class ConfigErrors;
 
+// The reader's ranges, which the window's fields share: noise σ (process and measurement),
+// a filter's cutoff before the Nyquist check, the observer's RK4 sub-steps.
+inline constexpr Range kNoiseSigmaRange{0.0, 1e12};
+inline constexpr Range kCutoffRange{0.0, 1e12};
+inline constexpr Range kObserverSubstepsRange{1, 100};
+
+// Whether the plant's model has this sensor channel (two_chamber: all but p_L; reduced: all but
+// p1, p2): the channels filters and the observer may name.
+bool sensor_of_plant(PlantKind plant, Sensor sensor);
+// The observer's process noise σ per state (the model's state order) unless the config says.
+std::array<double, 6> default_process_noise(PlantKind plant);
+
 // controller.filters.CHANNEL = {"type": "lowpass1"|"lowpass2", "cutoff_hz": f}: read once the
 // control period is known (the cutoff must stay below the Nyquist frequency 1/(2T)).
 void read_filters(const QJsonObject& filters, ConfigErrors& errors, RunConfig& config);

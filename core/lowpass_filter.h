@@ -1,8 +1,16 @@
 #pragma once
 
+#include "enum_names.h"
+
 namespace hil {
 
 enum class LowPassKind { None, FirstOrder, SecondOrder };
+inline constexpr EnumName<LowPassKind> kLowPassKindNames[] = {
+    {LowPassKind::None, "none", "None"},
+    {LowPassKind::FirstOrder, "lowpass1", "1st order"},
+    {LowPassKind::SecondOrder, "lowpass2", "2nd order"},
+};
+constexpr EnumNames<LowPassKind> enum_names(LowPassKind) { return kLowPassKindNames; }
 
 // A low-pass filter of one channel, sampled at T. Both orders are the bilinear (Tustin)
 // discretisation of their analog prototype, pre-warped at the cutoff (Ω = (2/T)·tan(π f_c T)),

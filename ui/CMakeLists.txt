@@ -36,9 +36,11 @@ add_library(hil_ui STATIC
   main_window_runs.cpp
   main_window_compare.cpp
   main_window_faults.cpp
+  main_window_sensing.cpp
   fault_list_editor.cpp
   safety_editor.cpp
   faults_panel.cpp
+  sensing_panel.cpp
   compare_table.cpp
   xy_plot.cpp
   screenshot.cpp

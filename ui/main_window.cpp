@@ -26,6 +26,7 @@
 #include "ui/run_history.h"
 #include "ui/run_panel.h"
 #include "ui/runs_panel.h"
+#include "ui/sensing_panel.h"
 #include "ui/status_panel.h"
 #include "ui/units.h"
 #include "ui/wave_editor.h"
@@ -45,7 +46,8 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
       compare_(new CompareTable),
       xy_(new XyPlot),
       history_(new RunHistory(this)),
-      faults_(new FaultsPanel) {
+      faults_(new FaultsPanel),
+      sensing_(new SensingPanel) {
     runs_panel_ = new RunsPanel(*history_, this);
     setWindowTitle("HIL Bench");
     setDockNestingEnabled(true);
@@ -66,6 +68,7 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
     connect_panels();
     connect_compare();
     connect_faults();
+    connect_sensing();
     QString error;
     open_config(app::preset_path("paper_backstepping_2"), &error);  // the paper's Table 6 case
     fit_to_screen();
@@ -128,14 +131,16 @@ void MainWindow::build_docks() {
     QDockWidget* runs = dock("Runs", "dock_runs", runs_panel_, Qt::RightDockWidgetArea);
     QDockWidget* xy = dock("XY", "dock_xy", xy_, Qt::RightDockWidgetArea);
     QDockWidget* faults = dock("Faults", "dock_faults", faults_, Qt::RightDockWidgetArea);
+    QDockWidget* sensing = dock("Sensing", "dock_sensing", sensing_, Qt::RightDockWidgetArea);
     QDockWidget* parameters =
         dock("Parameters (MODEL.md §1)", "dock_parameters", parameters_, Qt::RightDockWidgetArea);
     splitDockWidget(run, controller, Qt::Vertical);
     splitDockWidget(controller, reference, Qt::Vertical);
     splitDockWidget(status, parameters, Qt::Vertical);
     tabifyDockWidget(status, runs);
-    tabifyDockWidget(runs, xy);  // more panels (filters) can join these tabs
+    tabifyDockWidget(runs, xy);
     tabifyDockWidget(xy, faults);
+    tabifyDockWidget(faults, sensing);
     status->raise();
 }
 
@@ -181,6 +186,7 @@ RunConfig MainWindow::edited_config() const {
     config.reference.table_file = reference.table_file;
     run_panel_->write(config);
     faults_->write(config);
+    sensing_->write(config);  // after run_panel_: it needs the plant model
     return config;
 }
 
@@ -201,6 +207,8 @@ void MainWindow::load(const RunConfig& config, const QString& source) {
     reference_->read(config.reference);
     run_panel_->read(config);
     faults_->read(config);
+    sensing_->read(config);
+    refresh_sensing();
     plots_->set_two_chamber(config.plant_model == PlantKind::TwoChamber);
     plots_->set_controller(config.controller);
     config_path_ = source.startsWith(":") ? QString() : source;

@@ -27,6 +27,7 @@ class RecentFiles;
 class RunHistory;
 class RunPanel;
 class RunsPanel;
+class SensingPanel;
 class StatusPanel;
 class TuneDialog;
 class WaveEditor;
@@ -90,6 +91,7 @@ class MainWindow : public QMainWindow {
     RunHistory& history() { return *history_; }
     RunsPanel* runs_panel() const { return runs_panel_; }
     FaultsPanel* faults_panel() const { return faults_; }
+    SensingPanel* sensing_panel() const { return sensing_; }
     // "Inject now" (main_window_faults.cpp): `fault` into the running loop at its next period,
     // logged in the CSV as a change, marked on the plots once it is in effect; false (with
     // *error in words) when no run is going or the run has kMaxFaults faults already.
@@ -112,6 +114,8 @@ class MainWindow : public QMainWindow {
     void connect_panels();
     void connect_compare();
     void connect_faults();
+    void connect_sensing();
+    void refresh_sensing();
     void start_fault_events(const RunConfig& config);
     void on_fault_samples(const std::vector<Sample>& batch);
     void show_fault_report(const app::RunSummary& summary);
@@ -159,6 +163,7 @@ class MainWindow : public QMainWindow {
     bool seen_safety_ = false;
     RunHistory* history_;
     FaultsPanel* faults_;
+    SensingPanel* sensing_;
     QList<QAction*> run_actions_;
     QString title_source_;
     QJsonObject live_json_;   // the config the running loop has now (for the change log)

@@ -14,6 +14,7 @@
 #include "ui/controller_panel.h"
 #include "ui/exact_spin_box.h"
 #include "ui/faults_panel.h"
+#include "ui/sensing_panel.h"
 #include "ui/main_window.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_table_model.h"
@@ -188,6 +189,7 @@ void MainWindow::on_state(RunController::State state) {
     controller_->set_running(active);
     reference_->set_running(active);
     faults_->set_running(active);
+    sensing_->set_running(active);
     if (state == RunController::State::Running || state == RunController::State::Paused)
         status_->show_live(run_);
 }

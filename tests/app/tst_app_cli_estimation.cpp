@@ -40,6 +40,9 @@ class TestCliEstimation : public QObject {
     void cutoffAboveNyquistIsRefused() {
         expect_bad({R"(controller.filters={"theta":{"type":"lowpass1","cutoff_hz":600}})"},
                    {"controller.filters.theta.cutoff_hz", "600", "Nyquist", "500"});
+        expect_bad(
+            {R"(controller.filters={"theta":{"type":"lowpass1","cutoff_hz":0}})"},
+            {"controller.filters.theta.cutoff_hz", "value 0 Hz is not above 0", "(0, 500) Hz"});
         expect_bad({R"(controller.filters={"theta":{"type":"lowpass2"}})"},
                    {"controller.filters.theta.cutoff_hz", "needs its cutoff"});
         expect_bad({R"(controller.filters={"p_L":{"type":"lowpass2","cutoff_hz":50}})"},

@@ -132,6 +132,27 @@ class TestConfig : public QObject {
     }
 
     // MODEL.md section 6's keys: saved and read back, the same run to the last digit.
+    // The observer's default process noise follows the model's states: the reduced model's
+    // x_v and x_v_dot took the two-chamber p2's and x_v's (2e3 m, 1e-8 m/s) before.
+    void the_reduced_observer_has_its_own_states_default_noise() {
+        QStringList errors;
+        const auto reduced =
+            load_config(preset_path("paper_backstepping_2"),
+                        {"plant.model=reduced", R"(observer={"type":"ekf"})"}, &errors);
+        QVERIFY2(reduced, qPrintable(errors.join('\n')));
+        const std::array<double, 6> expected{1e-7, 1e-4, 2e3, 1e-8, 1e-5, 0.0};
+        for (std::size_t i = 0; i < 5; ++i)
+            QCOMPARE(reduced->observer.process_noise[i], expected[i]);
+        const QJsonObject saved = config_to_json(*reduced)["observer"].toObject();
+        QCOMPARE(saved["process_noise"].toObject()["x_v"].toDouble(), 1e-8);
+        QCOMPARE(saved["process_noise"].toObject()["x_v_dot"].toDouble(), 1e-5);
+        const auto chambers = load_config(preset_path("paper_backstepping_2"),
+                                          {R"(observer={"type":"ekf"})"}, &errors);
+        QVERIFY2(chambers, qPrintable(errors.join('\n')));
+        QCOMPARE(chambers->observer.process_noise[3], 2e3);   // p2
+        QCOMPARE(chambers->observer.process_noise[4], 1e-8);  // x_v
+    }
+
     void rig_keys_save_and_load_give_the_same_run() {
         QStringList errors;
         auto config = load_config(
