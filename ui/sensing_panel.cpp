@@ -29,7 +29,7 @@ struct ChannelText {
 };
 constexpr std::array<ChannelText, kSensorCount> kChannels{{
     {"θ", "rad"},
-    {"θ̇", "rad/s"},
+    {"dθ/dt", "rad/s"},
     {"p1", "Pa"},
     {"p2", "Pa"},
     {"p_L", "Pa"},
@@ -83,7 +83,7 @@ SensingPanel::SensingPanel(QWidget* parent)
     auto* grid = new QGridLayout(observer_details_);
     grid->setContentsMargins(0, 0, 0, 0);
     grid->addWidget(new QLabel("Sensed"), 0, 0);
-    grid->addWidget(new QLabel("σ typed"), 0, 1);
+    grid->addWidget(new QLabel("Own σ"), 0, 1);
     grid->addWidget(new QLabel("Measurement σ"), 0, 2);
     grid->addWidget(new QLabel("Process σ / period"), 0, 3);
     for (int i = 0; i < kSensorCount; ++i) {
@@ -244,8 +244,11 @@ void SensingPanel::set_setup(PlantKind plant, double control_period_s,
 }
 
 void SensingPanel::show_daq_sigma(Sensor s) {
+    // Three digits: it is shown, not written (the config keeps "the DAQ's"); checking "own σ"
+    // starts from the figure shown.
     const double sigma = daq_sigma_[static_cast<std::size_t>(s)];
-    row(s).measurement->set_si(std::isfinite(sigma) ? sigma : 0.0);
+    row(s).measurement->set_si(std::isfinite(sigma) ? QString::number(sigma, 'g', 3).toDouble()
+                                                    : 0.0);
 }
 
 void SensingPanel::set_running(bool running) {
