@@ -14,7 +14,6 @@
 #include "ui/controller_panel.h"
 #include "ui/exact_spin_box.h"
 #include "ui/faults_panel.h"
-#include "ui/sensing_panel.h"
 #include "ui/main_window.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_table_model.h"
@@ -22,6 +21,7 @@
 #include "ui/run_history.h"
 #include "ui/run_panel.h"
 #include "ui/runs_panel.h"
+#include "ui/sensing_panel.h"
 #include "ui/status_panel.h"
 #include "ui/wave_editor.h"
 
