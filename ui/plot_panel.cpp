@@ -246,7 +246,7 @@ void PlotPanel::set_controller(ControllerKind kind) {
     LivePlot* old = plots_[kInternal];
     LivePlot* fresh = internal_plot(find_controller(kind), area_);
     fresh->setObjectName(old->objectName());
-    plots_layout_->replaceWidget(old, fresh);
+    delete plots_layout_->replaceWidget(old, fresh);  // the old widget's layout item is ours
     plots_[kInternal] = fresh;
     delete old;
     wire(fresh);
