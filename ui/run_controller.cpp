@@ -1,11 +1,12 @@
 #include "ui/run_controller.h"
 
+#include <sys/statvfs.h>
+
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QStandardPaths>
-#include <QStorageInfo>
 #include <exception>
 
 namespace hil::ui {
@@ -32,8 +33,12 @@ QString RunController::default_folder() {
 }
 
 qint64 RunController::free_bytes() const {
-    QStorageInfo storage(folder_);
-    return storage.isValid() ? storage.bytesAvailable() : -1;
+    // statvfs(3), not QStorageInfo: that looks the folder up in /proc/mounts, which in a chroot
+    // or a container lists the host's paths; it then says "invalid" and the disk was never
+    // checked (found by ui_runs on a fresh Debian 12 in a chroot).
+    struct statvfs fs {};
+    if (::statvfs(QFile::encodeName(folder_).constData(), &fs) != 0) return -1;
+    return static_cast<qint64>(fs.f_bavail) * static_cast<qint64>(fs.f_frsize);
 }
 
 qint64 RunController::csv_bytes() const { return session_ ? QFileInfo(csv_path()).size() : 0; }
