@@ -10,13 +10,9 @@ namespace hil::app {
 
 namespace {
 
-// SI units of each sensor / state name, for messages.
+// SI unit of a sensor / state name (state names are sensor names), for messages.
 QString unit_of(const QString& name) {
-    if (name == "theta") return "rad";
-    if (name == "theta_dot") return "rad/s";
-    if (name == "x_v") return "m";
-    if (name == "x_v_dot") return "m/s";
-    return "Pa";
+    return qt_text(si_unit(*sensor_from_name(name.toStdString())));
 }
 
 QStringList channel_names(const RunConfig& c) {

@@ -9,6 +9,9 @@ namespace {
 constexpr std::array<std::string_view, kSensorCount> kNames{"theta", "theta_dot", "p1",     "p2",
                                                             "p_L",   "x_v",       "x_v_dot"};
 
+constexpr std::array<std::string_view, kSensorCount> kUnits{"rad", "rad/s", "Pa", "Pa",
+                                                            "Pa",  "m",     "m/s"};
+
 // One member pointer per sensor, in enum order.
 constexpr std::array<double Measurement::*, kSensorCount> kFields{
     &Measurement::theta_rad,  &Measurement::theta_dot_rad_s, &Measurement::p1_pa,
@@ -26,6 +29,11 @@ std::optional<Sensor> sensor_from_name(std::string_view name) noexcept {
     for (std::size_t i = 0; i < kNames.size(); ++i)
         if (kNames[i] == name) return static_cast<Sensor>(i);
     return std::nullopt;
+}
+
+std::string_view si_unit(Sensor sensor) noexcept {
+    const auto i = static_cast<std::size_t>(sensor);
+    return i < kUnits.size() ? kUnits[i] : "?";
 }
 
 double sensor_value(const Measurement& m, Sensor sensor) noexcept {

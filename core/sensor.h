@@ -15,6 +15,8 @@ inline constexpr int kSensorCount = 7;
 
 std::string_view to_string(Sensor sensor) noexcept;
 std::optional<Sensor> sensor_from_name(std::string_view name) noexcept;
+// Its SI unit as configs give its values ("rad", "rad/s", "Pa", "m", "m/s").
+std::string_view si_unit(Sensor sensor) noexcept;
 
 // Read/write the Measurement field a sensor stands for.
 double sensor_value(const Measurement& m, Sensor sensor) noexcept;

@@ -23,19 +23,9 @@ namespace {
 // 1/(5T) on a slower loop): a value that runs, for the user to tune.
 constexpr double kProposedCutoffHz = 200.0;
 
-struct ChannelText {
-    const char* symbol;
-    const char* unit;  // SI, as the config keys take them
-};
-constexpr std::array<ChannelText, kSensorCount> kChannels{{
-    {"θ", "rad"},
-    {"dθ/dt", "rad/s"},
-    {"p1", "Pa"},
-    {"p2", "Pa"},
-    {"p_L", "Pa"},
-    {"x_v", "m"},
-    {"ẋ_v", "m/s"},
-}};
+// The channel's symbol in the window (θ̇'s combining dot does not render in every font).
+constexpr std::array<const char*, kSensorCount> kSymbols{"θ",   "dθ/dt", "p1", "p2",
+                                                         "p_L", "x_v",   "ẋ_v"};
 
 QString key_of(Sensor s) { return app::qt_text(to_string(s)); }
 
@@ -121,7 +111,7 @@ void SensingPanel::build_filter_row(QGridLayout* grid, Sensor s) {
     Row& r = row(s);
     const QString key = key_of(s);
     const int line = static_cast<int>(s) + 1;
-    r.filter_label = new QLabel(kChannels[static_cast<std::size_t>(s)].symbol, this);
+    r.filter_label = new QLabel(kSymbols[static_cast<std::size_t>(s)], this);
     r.filter = new QComboBox(this);
     r.filter->setObjectName("controller.filters." + key + ".type");
     add_enum_items<LowPassKind>(r.filter);
@@ -143,19 +133,18 @@ void SensingPanel::build_filter_row(QGridLayout* grid, Sensor s) {
 void SensingPanel::build_observer_row(QGridLayout* grid, Sensor s) {
     Row& r = row(s);
     const QString key = key_of(s);
-    const ChannelText& text = kChannels[static_cast<std::size_t>(s)];
+    const QString unit = app::qt_text(si_unit(s));
     const int line = static_cast<int>(s) + 1;
-    r.sensed = new QCheckBox(text.symbol, this);
+    r.sensed = new QCheckBox(kSymbols[static_cast<std::size_t>(s)], this);
     r.sensed->setObjectName("observer.sensors." + key);
     r.sensed->setToolTip("the rig senses " + key + " (the DAQ wires only the sensed channels)");
     r.own = new QCheckBox(this);
     r.own->setObjectName("observer.measurement_noise." + key + ".typed");
     r.own->setToolTip("unchecked: the DAQ channel's σ (its quantisation and daq.ai_noise_V)");
-    r.measurement =
-        number_box("observer.measurement_noise." + key, "observer.measurement_noise." + key,
-                   app::kNoiseSigmaRange, text.unit);
+    r.measurement = number_box("observer.measurement_noise." + key,
+                               "observer.measurement_noise." + key, app::kNoiseSigmaRange, unit);
     r.process = number_box("observer.process_noise." + key, "observer.process_noise." + key,
-                           app::kNoiseSigmaRange, text.unit);
+                           app::kNoiseSigmaRange, unit);
     grid->addWidget(r.sensed, line, 0);
     grid->addWidget(r.own, line, 1, Qt::AlignCenter);
     grid->addWidget(r.measurement, line, 2);
