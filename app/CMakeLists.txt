@@ -3,6 +3,8 @@
 # The config/JSON layer and the batch runner, shared by the command line, the GUI and tests.
 add_library(hil_app STATIC
   input_file.cpp
+  output_file.cpp
+  csv_reader.cpp
   cli_args.cpp
   json_reader.cpp
   json_strict.cpp

@@ -39,7 +39,9 @@ Timing time_sweep(const SweepSpec& spec, const SweepPlan& plan, int jobs) {
     ResultsTable preamble;
     preamble.spec_hash = spec.hash;
     preamble.points = spec.points();
-    const std::vector<std::string> metrics = summary_metric_names(plan.configs.front());
+    QStringList errors;
+    const std::vector<std::string> metrics =
+        summary_metric_names(*point_config(spec, plan.index(0), &errors));
     preamble.columns = QStringList{"index"} + spec.varied_keys() + QStringList{"status"};
     for (const std::string& m : metrics) preamble.columns.append(QString::fromStdString(m));
     ResultsWriter writer;
@@ -50,7 +52,7 @@ Timing time_sweep(const SweepSpec& spec, const SweepPlan& plan, int jobs) {
     SweepRunOptions options;
     options.jobs = jobs;
     options.on_result = [&](std::size_t k, const PointResult& r) {
-        writer.add(k, result_row(plan.indexes[k], plan.values[k], r, metrics));
+        writer.add(k, result_row(plan.index(k), point_values(spec, plan.index(k)), r, metrics));
         const std::lock_guard lock(mutex);
         t.loop_s += r.loop_wall_s;
         if (r.status == "ok") ++t.ok;
@@ -104,9 +106,13 @@ int bench_sweep(const QStringList& args) {
     SweepAxis axis{"description", {}};
     for (long k = 0; k < runs; ++k) axis.values.append(QString("bench run %1").arg(k));
     spec.grid.append(axis);
+    spec.grid_count = spec.point_count = static_cast<std::uint64_t>(runs);
     spec.hash = "bench";
     QStringList errors;
-    const auto plan = plan_sweep(spec, Shard{}, &errors);
+    auto base = ConfigTemplate::load(spec.base_path, &errors);
+    if (base) spec.base = std::move(*base);
+    const auto plan =
+        base ? plan_sweep(spec, Shard{}, all_cores(), nullptr, &errors) : std::nullopt;
     if (!plan) {
         for (const QString& e : errors) error_line(e);
         return kExitFailure;
@@ -124,7 +130,7 @@ int bench_sweep(const QStringList& args) {
     const double speedup = one.wall_s / all.wall_s;
     const double loop = one.loop_s / double(runs);
     const double per_run = one.wall_s / double(runs);
-    const double bare = bare_loop_seconds(plan->configs.front());
+    const double bare = bare_loop_seconds(*point_config(spec, 0, &errors));
     std::printf("\nspeed-up jobs all / jobs 1: %.2fx (target >= 1.7x on 2 cores: %s)\n", speedup,
                 cores < 2        ? "n/a, one CPU"
                 : speedup >= 1.7 ? "met"

@@ -9,6 +9,7 @@
 #include <QSaveFile>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "config_overrides.h"
@@ -31,13 +32,40 @@ namespace hil::app {
 
 namespace {
 
+// A table row's key and unit as Qt strings, made once: a sweep's check reads millions of
+// configs, and converting the names each time was a tenth of its time.
+struct KeyTexts {
+    QString key, unit;
+};
+
+const std::vector<KeyTexts>& parameter_texts() {
+    static const std::vector<KeyTexts> texts = [] {
+        std::vector<KeyTexts> out;
+        for (const ParameterInfo& info : parameter_table())
+            out.push_back({qt_text(info.key), qt_text(info.unit)});
+        return out;
+    }();
+    return texts;
+}
+
+const KeyTexts& gain_texts(const GainInfo& gain) {
+    static const std::map<const GainInfo*, KeyTexts> texts = [] {
+        std::map<const GainInfo*, KeyTexts> out;
+        for (const ControllerInfo& row : controller_table())
+            for (const GainInfo& g : row.gains) out[&g] = {qt_text(g.key), qt_text(g.unit)};
+        return out;
+    }();
+    return texts.at(&gain);
+}
+
 void read_parameters(ObjectReader& parent, const QString& key, PlantParameters& p) {
     const QJsonObject object = parent.object(key);
     ObjectReader reader(object, parent.path_of(key), parent.errors());
+    const std::vector<KeyTexts>& texts = parameter_texts();
+    std::size_t row = 0;
     for (const ParameterInfo& info : parameter_table()) {
-        const QString name = QString::fromUtf8(info.key.data(), info.key.size());
-        p.*info.member = reader.number(name, p.*info.member, {info.min, info.max},
-                                       QString::fromUtf8(info.unit.data(), info.unit.size()));
+        const KeyTexts& t = texts[row++];
+        p.*info.member = reader.number(t.key, p.*info.member, {info.min, info.max}, t.unit);
     }
     reader.finish("the plant parameters");
 }
@@ -46,11 +74,13 @@ void read_overrides(ObjectReader& parent, const QString& key, RunConfig& config)
     const QJsonObject object = parent.object(key);
     ObjectReader reader(object, parent.path_of(key), parent.errors());
     const PlantParameters& scratch = config.plant;
+    const std::vector<KeyTexts>& texts = parameter_texts();
+    std::size_t row = 0;
     for (const ParameterInfo& info : parameter_table()) {
-        const QString name = QString::fromUtf8(info.key.data(), info.key.size());
-        if (!reader.has(name)) continue;
-        const double value = reader.number(name, scratch.*info.member, {info.min, info.max},
-                                           QString::fromUtf8(info.unit.data(), info.unit.size()));
+        const KeyTexts& t = texts[row++];
+        if (!reader.has(t.key)) continue;
+        const double value =
+            reader.number(t.key, scratch.*info.member, {info.min, info.max}, t.unit);
         config.controller_model_overrides.emplace_back(std::string(info.key), value);
     }
     reader.finish("the controller model");
@@ -171,8 +201,10 @@ WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig&
             }
             const QString resolved = QDir(base_dir).filePath(file);
             QString error;
-            const double limit = units.amplitude.max * units.scale;
-            const TrajectoryUnits file_units{units.scale, units.unit, {-limit, limit}};
+            const Range values =
+                units.values.value_or(Range{-units.amplitude.max, units.amplitude.max});
+            const TrajectoryUnits file_units{
+                units.scale, units.unit, {values.min * units.scale, values.max * units.scale}};
             if (!load_trajectory(resolved, file_units, out.table, &error)) {
                 parent.errors().add(r.path_of("file"), error);
             }
@@ -291,8 +323,8 @@ void read_controller_section(ObjectReader& top, ConfigErrors& errors, const QStr
     const ControllerInfo& info = controller_info(c.controller);
     GainValues& values = c.gains.edit(c.controller);
     for (const GainInfo& gain : info.gains) {
-        values[gain.member] =
-            g.number(qt_text(gain.key), values[gain.member], gain.range, qt_text(gain.unit));
+        const KeyTexts& t = gain_texts(gain);
+        values[gain.member] = g.number(t.key, values[gain.member], gain.range, t.unit);
     }
     g.finish("a " + type + " controller");
     if (info.uses_stimulus) {
@@ -313,7 +345,7 @@ void read_realtime_section(ObjectReader& top, ConfigErrors& errors, RunConfig& c
     ObjectReader r(realtime, "realtime", errors);
     c.realtime.priority = r.integer("priority", c.realtime.priority, {1, 99});
     c.realtime.cpu = r.integer("cpu", c.realtime.cpu, {-1, 1023});
-    const std::vector<int> cpus = rt::usable_cpus();
+    const std::vector<int> cpus = c.realtime.cpu >= 0 ? rt::usable_cpus() : std::vector<int>{};
     if (c.realtime.cpu >= 0 && std::find(cpus.begin(), cpus.end(), c.realtime.cpu) == cpus.end()) {
         errors.add("realtime.cpu",
                    QString("value %1 is not a CPU this machine lets the run use: the CPUs "
@@ -427,53 +459,60 @@ QStringList preset_names() {
 
 QString preset_path(const QString& name) { return ":/presets/" + name + ".json"; }
 
+std::optional<ConfigTemplate> ConfigTemplate::load(const QString& path, QStringList* errors) {
+    const auto json = read_json_file(path, kMaxConfigBytes, "the config file", errors);
+    if (!json) return std::nullopt;
+    ConfigTemplate t;
+    t.path_ = path;
+    t.base_dir_ = path.startsWith(":") ? QDir::currentPath() : QFileInfo(path).absolutePath();
+    t.json_ = *json;
+    return t;
+}
+
+std::optional<ConfigTemplate> ConfigTemplate::from_text(const QByteArray& bytes,
+                                                        const QString& path,
+                                                        const QString& base_dir,
+                                                        QStringList* errors) {
+    const auto json = parse_json_object(bytes, path, errors);
+    if (!json) return std::nullopt;
+    ConfigTemplate t;
+    t.path_ = path;
+    t.base_dir_ = base_dir;
+    t.json_ = *json;
+    return t;
+}
+
+std::optional<RunConfig> ConfigTemplate::with(const QStringList& set_lines, QStringList* errors,
+                                              const QStringList* sources) const {
+    ConfigErrors collected(path_);
+    QJsonObject json = json_;
+    for (qsizetype i = 0; i < set_lines.size(); ++i) {
+        const QString& line = set_lines[i];
+        const QString source = sources ? sources->at(i) : "--set " + line;
+        QString error;
+        const QString key = apply_override(json, line, &error);
+        if (!error.isEmpty()) {
+            errors->append(source + ": " + error);
+            return std::nullopt;
+        }
+        collected.add_override(key, source);
+    }
+    auto config = parse_config(json, base_dir_, collected);
+    if (!config) *errors = collected.lines();
+    return config;
+}
+
 std::optional<RunConfig> load_config(const QString& path, const QStringList& set_lines,
                                      QStringList* errors) {
-    QString read_error;
-    const std::optional<QByteArray> contents = read_input_file(path, kMaxConfigBytes, &read_error);
-    if (!contents) {
-        errors->append("cannot read the config file " + read_error);
-        return std::nullopt;
-    }
-    const QString base_dir =
-        path.startsWith(":") ? QDir::currentPath() : QFileInfo(path).absolutePath();
-    return parse_config_text(*contents, path, set_lines, base_dir, errors);
+    const auto config = ConfigTemplate::load(path, errors);
+    return config ? config->with(set_lines, errors) : std::nullopt;
 }
 
 std::optional<RunConfig> parse_config_text(const QByteArray& bytes, const QString& path,
                                            const QStringList& set_lines, const QString& base_dir,
                                            QStringList* errors) {
-    ConfigErrors collected(path);
-    QJsonParseError parse_error;
-    const QJsonDocument document = QJsonDocument::fromJson(bytes, &parse_error);
-    if (parse_error.error != QJsonParseError::NoError || !document.isObject()) {
-        const QByteArray before = bytes.left(parse_error.offset);
-        const int line = before.count('\n') + 1;
-        const int column = parse_error.offset - (before.lastIndexOf('\n') + 1) + 1;
-        const QString why = parse_error.error != QJsonParseError::NoError
-                                ? parse_error.errorString()
-                                : QString("the top level must be an object {...}");
-        errors->append(
-            QString("%1:%2:%3: malformed JSON: %4").arg(path).arg(line).arg(column).arg(why));
-        return std::nullopt;
-    }
-    if (const QString problem = strict_json_problem(bytes); !problem.isEmpty()) {
-        errors->append(path + ":" + problem);
-        return std::nullopt;
-    }
-    QJsonObject json = document.object();
-    for (const QString& line : set_lines) {
-        QString error;
-        const QString key = apply_override(json, line, &error);
-        if (!error.isEmpty()) {
-            errors->append("--set " + line + ": " + error);
-            return std::nullopt;
-        }
-        collected.add_override(key, line);
-    }
-    auto config = parse_config(json, base_dir, collected);
-    if (!config) *errors = collected.lines();
-    return config;
+    const auto config = ConfigTemplate::from_text(bytes, path, base_dir, errors);
+    return config ? config->with(set_lines, errors) : std::nullopt;
 }
 
 }  // namespace hil::app

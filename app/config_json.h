@@ -25,7 +25,29 @@ std::optional<RunConfig> load_config(const QString& path, const QStringList& set
 std::optional<RunConfig> parse_config_text(const QByteArray& bytes, const QString& path,
                                            const QStringList& set_lines, const QString& base_dir,
                                            QStringList* errors);
-bool save_config(const RunConfig& config, const QString& path, QString* error);
+// Through the checked writer (output_file.h), whole or not at all; *status (if given) is the
+// exit status to give: 0, 1 (writing failed) or 2 (the path is refused, e.g. a directory).
+// A config read and checked as JSON once, to be completed by many sets of `--set` lines (a
+// sweep's points, a tuner's evaluations): with(lines) gives what load_config(path, lines)
+// gives, without reading and parsing the file again.
+class ConfigTemplate {
+  public:
+    static std::optional<ConfigTemplate> load(const QString& path, QStringList* errors);
+    static std::optional<ConfigTemplate> from_text(const QByteArray& bytes, const QString& path,
+                                                   const QString& base_dir, QStringList* errors);
+    // `sources` (optional, one per line) is what each line is called in messages, where the
+    // user typed it (a sweep spec's key); by default "--set LINE".
+    std::optional<RunConfig> with(const QStringList& set_lines, QStringList* errors,
+                                  const QStringList* sources = nullptr) const;
+    const QString& path() const { return path_; }
+
+  private:
+    QString path_, base_dir_;
+    QJsonObject json_;
+};
+
+bool save_config(const RunConfig& config, const QString& path, QString* error,
+                 int* status = nullptr);
 
 // The built-in presets (resources/presets), by name without ".json".
 QStringList preset_names();

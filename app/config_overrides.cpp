@@ -84,7 +84,8 @@ QJsonValue with_value(const QJsonValue& node, const QStringList& keys, int index
 
 QString apply_override(QJsonObject& config, const QString& line, QString* error) {
     const int equals = line.indexOf('=');
-    static const QRegularExpression path_pattern("^[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)*$");
+    static const QRegularExpression path_pattern(
+        QRegularExpression::anchoredPattern("[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)*"));
     if (equals <= 0) {
         *error = "expected key.path=value (for example controller.gains.k_1=250)";
         return {};

@@ -12,15 +12,13 @@ namespace hil::app {
 
 namespace {
 
-constexpr Range kSupplyRange{0.0, 1e8};          // Pa (the plant's sensors span 25 MPa)
-constexpr Range kSensorValueRange{-1e9, 1e9};    // offset, drift: SI unit (per s)
-constexpr Range kGainErrorRange{-1.0, 10.0};     // relative
-constexpr Range kNoiseSigmaRange{0.0, 1e9};      // SI unit
-constexpr Range kBlockageRange{0.0, 1.0};        // f
-constexpr Range kLossRampRange{0.0, 86400.0};    // s
-constexpr Range kAngleLimitRange{0.0, 180.0};    // deg
-constexpr Range kSpeedLimitRange{0.0, 1e4};      // rad/s
-constexpr Range kPressureLimitRange{-1e9, 1e9};  // Pa
+constexpr Range kSensorValueRange{-1e9, 1e9};  // offset, drift: SI unit (per s)
+constexpr Range kGainErrorRange{-1.0, 10.0};   // relative
+constexpr Range kNoiseSigmaRange{0.0, 1e9};    // SI unit
+constexpr Range kBlockageRange{0.0, 1.0};      // f
+constexpr Range kLossRampRange{0.0, 86400.0};  // s
+constexpr Range kAngleLimitRange{0.0, 180.0};  // deg
+constexpr Range kSpeedLimitRange{1e-6, 1e4};   // rad/s: a limit of 0 would trip at rest
 const QStringList kSupplyKinds{"step", "csv"};
 
 // What `value` means for each kind: its range, its unit (the channel's SI unit for a sensor)
@@ -34,15 +32,19 @@ struct ValueRule {
 
 ValueRule value_rule(FaultKind kind, FaultTarget target) {
     const QString unit = target.is_sensor() ? qt_text(si_unit(target.sensor)) : QString();
+    const bool pressure = unit == "Pa";  // a pressure's offset or drift: the one pressure rule
     switch (kind) {
         case FaultKind::Offset:
-            return {true, kSensorValueRange, unit, "the offset added to the reading"};
+            return {true, pressure ? kPressureChangeRange : kSensorValueRange, unit,
+                    "the offset added to the reading"};
         case FaultKind::Gain:
             return {true, kGainErrorRange, {}, "the relative gain error: 0.1 = +10%"};
         case FaultKind::Drift:
-            return {true, kSensorValueRange, unit + "/s", "the reading's drift rate"};
+            return {true, pressure ? kPressureChangeRange : kSensorValueRange, unit + "/s",
+                    "the reading's drift rate"};
         case FaultKind::Noise:
-            return {true, kNoiseSigmaRange, unit, "σ of the noise added each period"};
+            return {true, pressure ? kPressureRange : kNoiseSigmaRange, unit,
+                    "σ of the noise added each period"};
         case FaultKind::Blockage:
             return {true, kBlockageRange, {}, "f: the valve's flow gain becomes k_q × f"};
         case FaultKind::Loss:
@@ -59,7 +61,7 @@ QStringList kinds_for(FaultTarget target) {
     return out;
 }
 
-void read_safety(ObjectReader& top, SafetyLimits& s) {
+void read_safety(ObjectReader& top, PlantKind plant_model, SafetyLimits& s) {
     const QJsonObject object = top.object("safety");
     if (!top.has("safety")) return;
     ObjectReader r(object, "safety", top.errors());
@@ -72,9 +74,19 @@ void read_safety(ObjectReader& top, SafetyLimits& s) {
     s.max_speed_rad_s = limit("max_speed_rad_s", kSpeedLimitRange, "rad/s", 1.0);
     s.max_error_rad = limit("max_error_deg", kAngleLimitRange, "deg", kRadPerDeg);
     s.arm_after_s = r.number("arm_after_s", 0.0, kFaultTimeRange, "s");
-    s.pressure_min_pa = limit("pressure_min_Pa", kPressureLimitRange, "Pa", 1.0);
-    s.pressure_max_pa = limit("pressure_max_Pa", kPressureLimitRange, "Pa", 1.0);
+    // The limits bound p1 and p2 (absolute pressures) or, for the reduced model, p_L (a
+    // difference): the same rule as every other pressure of that kind.
+    const Range pressures =
+        plant_model == PlantKind::Reduced ? kPressureChangeRange : kPressureRange;
+    s.pressure_min_pa = limit("pressure_min_Pa", pressures, "Pa", 1.0);
+    s.pressure_max_pa = limit("pressure_max_Pa", pressures, "Pa", 1.0);
     s.reaction = r.choice("reaction", SafetyReaction::Report);
+    if (!(s.pressure_min_pa < s.pressure_max_pa) && !std::isnan(s.pressure_min_pa) &&
+        !std::isnan(s.pressure_max_pa))
+        r.errors().add("safety",
+                       "pressure_min_Pa = " + number_text(s.pressure_min_pa) +
+                           " Pa is not below pressure_max_Pa = " + number_text(s.pressure_max_pa) +
+                           " Pa: every pressure would trip the monitor");
     r.finish("the safety monitor");
 }
 
@@ -170,8 +182,10 @@ void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
             w.shape.kind = WaveKind::Step;
             w.shape.initial = c.plant.p_s;  // a step from the parameter p_s unless told
             const int errors_before = top.errors().lines().size();
+            // A step's amplitude is a change (it may be negative); a CSV's values are the
+            // supply itself, an absolute pressure.
             w = read_wave(r, "supply_pressure", w,
-                          {"_Pa", "Pa", 1.0, {-kSupplyRange.max, kSupplyRange.max}}, base_dir);
+                          {"_Pa", "Pa", 1.0, kPressureChangeRange, kPressureRange}, base_dir);
             const bool read_ok = top.errors().lines().size() == errors_before;
             if (read_ok && w.shape.kind != WaveKind::Step && w.shape.kind != WaveKind::Table) {
                 top.errors().add(
@@ -179,7 +193,7 @@ void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
                     "\"" + qt_name(w.shape.kind) + "\" is not one of: " + kSupplyKinds.join(", "));
             } else if (read_ok && w.shape.kind == WaveKind::Step) {
                 for (double p : {w.shape.initial, w.shape.initial + w.shape.amplitude}) {
-                    if (!kSupplyRange.contains(p))
+                    if (!kPressureRange.contains(p))
                         top.errors().add(
                             "disturbance.supply_pressure",
                             "the supply would be " + number_text(p) +
@@ -203,7 +217,7 @@ void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
     }
     c.faults_seed = static_cast<unsigned long long>(
         top.integer("faults_seed", static_cast<int>(c.faults_seed), kFaultsSeedRange));
-    read_safety(top, c.safety);
+    read_safety(top, c.plant_model, c.safety);
 }
 
 void write_rig(const RunConfig& c, QJsonObject& top) {

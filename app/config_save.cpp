@@ -1,12 +1,13 @@
 // RunConfig → JSON: the inverse of parse_config, so a saved config reads back the same run.
 #include <QJsonDocument>
-#include <QSaveFile>
 
 #include "config_json.h"
 #include "config_sensing.h"
 #include "config_wave.h"
 #include "core/units.h"
+#include "exit_status.h"
 #include "json_reader.h"
+#include "output_file.h"
 
 namespace hil::app {
 
@@ -120,18 +121,11 @@ QJsonObject config_to_json(const RunConfig& c) {
     return top;
 }
 
-bool save_config(const RunConfig& config, const QString& path, QString* error) {
-    QSaveFile file(path);  // written whole or not at all
-    if (!file.open(QIODevice::WriteOnly)) {
-        *error = "cannot write " + path + ": " + file.errorString();
-        return false;
-    }
-    file.write(QJsonDocument(config_to_json(config)).toJson(QJsonDocument::Indented));
-    if (!file.commit()) {
-        *error = "cannot write " + path + ": " + file.errorString();
-        return false;
-    }
-    return true;
+bool save_config(const RunConfig& config, const QString& path, QString* error, int* status) {
+    const int written = write_whole_file(
+        path, QJsonDocument(config_to_json(config)).toJson(QJsonDocument::Indented), error);
+    if (status) *status = written;
+    return written == kExitOk;
 }
 
 }  // namespace hil::app

@@ -2,6 +2,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <optional>
 
 #include "app/run_config.h"
 #include "json_reader.h"
@@ -15,6 +16,9 @@ struct WaveUnits {
     QString unit;
     double scale;  // stored value = JSON value × scale
     Range amplitude;
+    // A csv file's values, in the JSON unit; unset: ±amplitude.max (a reference swings both
+    // ways). The supply's are absolute pressures.
+    std::optional<Range> values = std::nullopt;
 };
 
 // Reads the waveform object at `key` of `parent` (config_json.cpp); a csv file resolves

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/format.h"
+#include "json_strict.h"
 
 namespace hil::app {
 
@@ -17,7 +18,7 @@ void ConfigErrors::add(const QString& path, const QString& message) {
     for (const auto& [set_path, text] : overrides_) {
         if (dotted == set_path || dotted.startsWith(set_path + ".") ||
             set_path.startsWith(dotted + ".")) {
-            source = "--set " + text;
+            source = text;
         }
     }
     lines_.append(path.isEmpty() ? source + ": " + message : source + ": " + path + ": " + message);
@@ -57,24 +58,21 @@ bool ObjectReader::present(const QString& key) {
 double ObjectReader::number(const QString& key, double fallback, Range range, const QString& unit) {
     if (!present(key)) return fallback;
     const QJsonValue value = object_.value(key);
-    const QString suffix = unit.isEmpty() ? QString() : " " + unit;
+    const double v = value.toDouble();
+    if (value.isDouble() && std::isfinite(v) && range.contains(v)) return v;
+    // The messages are built only when needed: a sweep's check reads millions of good values.
     const QString allowed = range_text(range, unit);
     if (!value.isDouble()) {
         errors_.add(path_of(key), "expected a number in " + allowed + ", got " + describe(value));
-        return fallback;
-    }
-    const double v = value.toDouble();
-    if (!std::isfinite(v)) {
+    } else if (!std::isfinite(v)) {
         errors_.add(path_of(key),
                     "value " + number_text(v) + " is not finite (allowed: " + allowed + ")");
-        return fallback;
-    }
-    if (!range.contains(v)) {
+    } else {
+        const QString suffix = unit.isEmpty() ? QString() : " " + unit;
         errors_.add(path_of(key), "value " + number_text(v) + suffix +
                                       " is outside the allowed range " + allowed);
-        return fallback;
     }
-    return v;
+    return fallback;
 }
 
 int ObjectReader::integer(const QString& key, int fallback, Range range) {
@@ -96,7 +94,12 @@ QString ObjectReader::string(const QString& key, const QString& fallback) {
         errors_.add(path_of(key), "expected a string, got " + describe(value));
         return fallback;
     }
-    return value.toString();
+    const QString text = value.toString();
+    if (const qsizetype at = control_character_at(text); at >= 0) {
+        errors_.add(path_of(key), "the string holds " + control_character_problem(text, at));
+        return fallback;
+    }
+    return text;
 }
 
 bool ObjectReader::boolean(const QString& key, bool fallback) {

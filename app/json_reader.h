@@ -33,8 +33,11 @@ QStringList qt_names() {
 class ConfigErrors {
   public:
     explicit ConfigErrors(QString source) : source_(std::move(source)) {}
-    // Paths set from the command line are reported as coming from --set, not from the file.
-    void add_override(const QString& path, const QString& text) { overrides_.append({path, text}); }
+    // Paths set from the command line are reported as coming from there, not from the file:
+    // `source` is what the user typed, e.g. "--set k=1" or a sweep spec's key.
+    void add_override(const QString& path, const QString& source) {
+        overrides_.append({path, source});
+    }
     void add(const QString& path, const QString& message);
     bool empty() const { return lines_.isEmpty(); }
     const QStringList& lines() const { return lines_; }
@@ -71,6 +74,8 @@ class ObjectReader {
     bool has(const QString& key) { return present(key); }
     // Every key of the object, for maps whose keys are data (e.g. parameter overrides).
     QStringList keys() const { return object_.keys(); }
+    // The raw value at key, for a decision before the key is read (nothing is checked).
+    QJsonValue peek(const QString& key) const { return object_.value(key); }
     void finish(const QString& what = {});
 
     QString path_of(const QString& key) const { return path_.isEmpty() ? key : path_ + "." + key; }

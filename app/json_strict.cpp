@@ -5,6 +5,8 @@
 #include <QJsonDocument>
 #include <QList>
 
+#include "input_file.h"
+
 namespace hil::app {
 
 namespace {
@@ -49,8 +51,8 @@ QString strict_json_problem(const QByteArray& bytes) {
                             ? QString("a NUL byte")
                             : QString("a raw control character 0x%1").arg(byte, 2, 16, QChar('0'));
                     return QString(
-                               "%1:%2: %3 inside a string (write it escaped, e.g. \\n, if "
-                               "it is meant)")
+                               "%1:%2: %3 inside a string (text may not hold control "
+                               "characters)")
                         .arg(line)
                         .arg(i - line_start + 1)
                         .arg(what);
@@ -81,6 +83,55 @@ QString strict_json_problem(const QByteArray& bytes) {
         }
     }
     return {};
+}
+
+std::optional<QJsonObject> parse_json_object(const QByteArray& bytes, const QString& path,
+                                             QStringList* errors) {
+    QJsonParseError parse_error;
+    const QJsonDocument document = QJsonDocument::fromJson(bytes, &parse_error);
+    if (parse_error.error != QJsonParseError::NoError || !document.isObject()) {
+        const QByteArray before = bytes.left(parse_error.offset);
+        const int line = before.count('\n') + 1;
+        const int column = parse_error.offset - (before.lastIndexOf('\n') + 1) + 1;
+        const QString why = parse_error.error != QJsonParseError::NoError
+                                ? parse_error.errorString()
+                                : QString("the top level must be an object {...}");
+        errors->append(
+            QString("%1:%2:%3: malformed JSON: %4").arg(path).arg(line).arg(column).arg(why));
+        return std::nullopt;
+    }
+    if (const QString problem = strict_json_problem(bytes); !problem.isEmpty()) {
+        errors->append(path + ":" + problem);
+        return std::nullopt;
+    }
+    return document.object();
+}
+
+std::optional<QJsonObject> read_json_file(const QString& path, qint64 max_bytes,
+                                          const QString& what, QStringList* errors) {
+    QString read_error;
+    const std::optional<QByteArray> bytes = read_input_file(path, max_bytes, &read_error);
+    if (!bytes) {
+        errors->append("cannot read " + what + " " + read_error);
+        return std::nullopt;
+    }
+    return parse_json_object(*bytes, path, errors);
+}
+
+qsizetype control_character_at(const QString& text) {
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const char16_t c = text[i].unicode();
+        if (c < 0x20 || c == 0x7f) return i;
+    }
+    return -1;
+}
+
+QString control_character_problem(const QString& text, qsizetype at) {
+    return QString(
+               "the control character U+%1 at character %2; text may not hold control "
+               "characters")
+        .arg(QString::number(text[at].unicode(), 16).toUpper().rightJustified(4, '0'))
+        .arg(at + 1);
 }
 
 }  // namespace hil::app

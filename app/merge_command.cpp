@@ -6,6 +6,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "stop_signals.h"
 #include "sweep_results.h"
 
 namespace hil::app {
@@ -40,7 +41,7 @@ std::optional<std::vector<ResultsTable>> read_shards(const QStringList& paths) {
     std::vector<ResultsTable> shards;
     for (const QString& path : paths) {
         QString error;
-        auto table = read_results(path, &error);
+        auto table = read_results(path, &error, &stop_signal_received());
         if (!table) {
             error_line(error);
             return std::nullopt;
@@ -90,7 +91,7 @@ struct RowsByIndex {
 
 RowsByIndex rows_by_index(const std::vector<ResultsTable>& shards, const QStringList& paths,
                           std::uint64_t points) {
-    static const QRegularExpression digits("^[0-9]{1,12}$");
+    static const QRegularExpression digits(QRegularExpression::anchoredPattern("[0-9]{1,12}"));
     RowsByIndex by_index;
     by_index.rows.assign(points, nullptr);
     std::vector<QString> source(points, QString());  // the file each index's row came from
@@ -133,10 +134,15 @@ void say_problems(const QStringList& problems, const QString& out_path) {
 }  // namespace
 
 int merge_command(const QStringList& args) {
+    install_stop_signals();  // a SIGTERM while reading large shards ends it with nothing written
     if (!check_args(args)) return kExitBadInput;
     const QString out_path = args.first();
     const QStringList paths = args.mid(1);
     const auto shards = read_shards(paths);
+    if (stop_signal_received()) {
+        error_line("interrupted while reading the shards: nothing written to " + out_path);
+        return kExitFailure;
+    }
     if (!shards) return kExitBadInput;
     ResultsTable merged = merged_preamble(shards->front());
     const RowsByIndex by_index = rows_by_index(*shards, paths, merged.points);
@@ -147,9 +153,9 @@ int merge_command(const QStringList& args) {
     merged.rows.reserve(merged.points);
     for (const QStringList* row : by_index.rows) merged.rows.push_back(*row);
     QString error;
-    if (!write_results(merged, out_path, &error)) {
-        error_line(error);
-        return kExitFailure;
+    if (const int status = write_results(merged, out_path, &error); status != kExitOk) {
+        error_line(error + ": the merged results were not written");
+        return status;
     }
     std::printf("{\"status\":\"ok\",\"rows\":%llu,\"shards\":%zu,\"out\":\"%s\"}\n",
                 static_cast<unsigned long long>(merged.points), shards->size(),

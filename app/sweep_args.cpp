@@ -11,7 +11,7 @@ namespace hil::app {
 namespace {
 
 std::optional<std::uint64_t> whole(const QString& text, std::uint64_t max) {
-    static const QRegularExpression digits("^[0-9]{1,9}$");
+    static const QRegularExpression digits(QRegularExpression::anchoredPattern("[0-9]{1,9}"));
     if (!digits.match(text).hasMatch()) return std::nullopt;
     const std::uint64_t v = text.toULongLong();
     if (v > max) return std::nullopt;
@@ -22,7 +22,15 @@ std::optional<std::uint64_t> whole(const QString& text, std::uint64_t max) {
 std::optional<Shard> slurm_shard(bool* bad) {
     const QByteArray id = qgetenv("SLURM_ARRAY_TASK_ID");
     const QByteArray count = qgetenv("SLURM_ARRAY_TASK_COUNT");
-    if (id.isEmpty() || count.isEmpty()) return std::nullopt;
+    if (id.isEmpty() && count.isEmpty()) return std::nullopt;
+    if (id.isEmpty() != count.isEmpty()) {  // half an array job: which shard is this?
+        error_line(QString("SLURM_ARRAY_TASK_ID=%1, SLURM_ARRAY_TASK_COUNT=%2: both or neither "
+                           "must be set (Slurm sets both for an array job; else give --shard I/N)")
+                       .arg(QString::fromLatin1(id.isEmpty() ? "unset" : id),
+                            QString::fromLatin1(count.isEmpty() ? "unset" : count)));
+        *bad = true;
+        return std::nullopt;
+    }
     const QByteArray min_text = qgetenv("SLURM_ARRAY_TASK_MIN");
     const auto i = whole(QString::fromLatin1(id), 1000000);
     const auto n = whole(QString::fromLatin1(count), 1000000);
@@ -122,9 +130,15 @@ std::optional<SweepArgs> parse_sweep_args(const QStringList& args) {
         if (bad) return std::nullopt;
     }
     out.shard = shard.value_or(Shard{});
-    if (!jobs) {
-        const QByteArray cpus = qgetenv("SLURM_CPUS_PER_TASK");
-        jobs = cpus.isEmpty() ? std::nullopt : parse_jobs(QString::fromLatin1(cpus));
+    if (!jobs && qEnvironmentVariableIsSet("SLURM_CPUS_PER_TASK")) {
+        const QString cpus = qEnvironmentVariable("SLURM_CPUS_PER_TASK");
+        const auto v = whole(cpus, 1024);
+        if (!v || *v < 1) {
+            error_line("SLURM_CPUS_PER_TASK=" + cpus +
+                       ": expected a whole number in [1, 1024] (or give --jobs N)");
+            return std::nullopt;
+        }
+        jobs = static_cast<int>(*v);
     }
     out.jobs = jobs.value_or(all_cores());
     return out;

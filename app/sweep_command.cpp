@@ -42,11 +42,15 @@ struct Counts {
     }
 };
 
-// --check: every point was planned (its config checked); nothing runs.
-void print_check(const SweepSpec& spec, const SweepPlan& plan) {
-    std::printf("{\"status\":\"ok\",\"points\":%llu,\"shard_points\":%zu,\"spec_hash\":\"%s\"}\n",
-                static_cast<unsigned long long>(spec.points()), plan.configs.size(),
-                qPrintable(spec.hash));
+// --check: every point's config was checked; nothing runs. The rate is the check's own.
+void print_check(const SweepSpec& spec, const SweepPlan& plan, const SweepCheck& check) {
+    std::printf(
+        "{\"status\":\"ok\",\"points\":%llu,\"shard_points\":%llu,\"checked\":%llu,"
+        "\"check_time_s\":%.6g,\"points_per_s\":%.6g,\"spec_hash\":\"%s\"}\n",
+        static_cast<unsigned long long>(spec.points()),
+        static_cast<unsigned long long>(plan.size()),
+        static_cast<unsigned long long>(check.checked), check.seconds,
+        check.seconds > 0 ? double(check.checked) / check.seconds : 0.0, qPrintable(spec.hash));
 }
 
 // The results file's preamble: the spec it comes from, the grid and shard, and the columns
@@ -96,12 +100,13 @@ void run_points(const SweepPlan& plan, const SweepArgs& options,
                 const std::vector<std::string>& metrics, ResultsWriter& writer, Counts& counts,
                 double start) {
     const bool tty = isatty(STDERR_FILENO);
-    ProgressLine progress{options.progress || tty, tty, start, plan.configs.size()};
+    ProgressLine progress{options.progress || tty, tty, start, plan.size()};
     SweepRunOptions run;
     run.jobs = options.jobs;
     run.stop = &stop_signal_received();
     run.on_result = [&](std::size_t k, const PointResult& result) {
-        writer.add(k, result_row(plan.indexes[k], plan.values[k], result, metrics));
+        const std::uint64_t index = plan.index(k);
+        writer.add(k, result_row(index, point_values(*plan.spec, index), result, metrics));
         counts.count(result);
     };
     run.monitor = [&] { progress.update(counts); };
@@ -111,20 +116,23 @@ void run_points(const SweepPlan& plan, const SweepArgs& options,
 
 // The sweep's JSON summary line: on stdout when the rows go to --out, else on stderr.
 void print_summary(const SweepArgs& options, const SweepSpec& spec, std::size_t total,
-                   const Counts& counts, double wall, bool interrupted, bool written) {
+                   const Counts& counts, double wall, bool interrupted, bool written,
+                   std::uint64_t rows_on_disk) {
     std::FILE* summary_out = options.out.isEmpty() ? stderr : stdout;
-    std::fprintf(summary_out,
-                 "{\"status\":\"%s\",\"points\":%llu,\"shard\":\"%llu/%llu\",\"shard_points\":%zu,"
-                 "\"done\":%zu,\"ok\":%zu,\"non_finite\":%zu,\"failed\":%zu,\"jobs\":%d,"
-                 "\"wall_time_s\":%.6g,\"runs_per_s\":%.6g,\"loop_time_s\":%.6g}\n",
-                 interrupted ? "interrupted"
-                 : written   ? "ok"
-                             : "write_failed",
-                 static_cast<unsigned long long>(spec.points()),
-                 static_cast<unsigned long long>(options.shard.index),
-                 static_cast<unsigned long long>(options.shard.count), total, counts.done,
-                 counts.ok, counts.non_finite, counts.other, options.jobs, wall,
-                 wall > 0 ? double(counts.done) / wall : 0.0, counts.loop_s);
+    std::fprintf(
+        summary_out,
+        "{\"status\":\"%s\",\"points\":%llu,\"shard\":\"%llu/%llu\",\"shard_points\":%zu,"
+        "\"done\":%zu,\"ok\":%zu,\"non_finite\":%zu,\"failed\":%zu,\"jobs\":%d,"
+        "\"rows_written\":%llu,\"wall_time_s\":%.6g,\"runs_per_s\":%.6g,\"loop_time_s\":%.6g}\n",
+        interrupted ? "interrupted"
+        : written   ? "ok"
+                    : "write_failed",
+        static_cast<unsigned long long>(spec.points()),
+        static_cast<unsigned long long>(options.shard.index),
+        static_cast<unsigned long long>(options.shard.count), total, counts.done, counts.ok,
+        counts.non_finite, counts.other, options.jobs,
+        static_cast<unsigned long long>(rows_on_disk), wall,
+        wall > 0 ? double(counts.done) / wall : 0.0, counts.loop_s);
     std::fflush(summary_out);
 }
 
@@ -146,43 +154,57 @@ int ending(const SweepArgs& options, std::size_t total, const Counts& counts, bo
     return kExitOk;
 }
 
+// The metrics' columns: those of the shard's first point's config (every point has the same
+// controller table, so the same columns).
+std::vector<std::string> metric_columns(const SweepPlan& plan) {
+    QStringList errors;
+    const auto first =
+        plan.size() ? point_config(*plan.spec, plan.index(0), &errors) : std::nullopt;
+    return summary_metric_names(first ? *first : RunConfig{});
+}
+
 }  // namespace
 
 int sweep_command(const QStringList& args) {
+    install_stop_signals();  // a long check stops on SIGINT/SIGTERM too
     const auto options = parse_sweep_args(args);
     if (!options) return kExitBadInput;
     QStringList errors;
     const auto spec = read_sweep_spec(options->spec_path, &errors);
-    const auto plan = spec ? plan_sweep(*spec, options->shard, &errors) : std::nullopt;
+    SweepCheck check;
+    const auto plan = spec ? plan_sweep(*spec, options->shard, options->jobs,
+                                        &stop_signal_received(), &errors, &check)
+                           : std::nullopt;
+    if (check.interrupted) {
+        error_line(QString("interrupted while checking: %1 of %2 points checked, nothing run")
+                       .arg(check.checked)
+                       .arg(spec->points()));
+        return kExitFailure;
+    }
     if (!plan) {
         for (const QString& line : errors) error_line(line);
         return kExitBadInput;
     }
     if (options->check) {
-        print_check(*spec, *plan);
+        print_check(*spec, *plan, check);
         return kExitOk;
     }
-    if (!options->out.isEmpty() && QFileInfo(options->out).isDir()) {
-        error_line("--out " + options->out + ": is a directory, expected a file name");
-        return kExitBadInput;
-    }
-    const std::vector<std::string> metrics =
-        summary_metric_names(plan->configs.empty() ? RunConfig{} : plan->configs.front());
+    const std::vector<std::string> metrics = metric_columns(*plan);
     QString error;
     ResultsWriter writer;
     if (!writer.open(options->out, preamble(*spec, options->shard, metrics), &error)) {
         error_line("--out " + error);
-        return kExitBadInput;
+        return writer.path_refused() ? kExitBadInput : kExitFailure;
     }
-    install_stop_signals();
     Counts counts;
-    const std::size_t total = plan->configs.size();
+    const std::size_t total = plan->size();
     const double start = rt::monotonic_seconds();
     run_points(*plan, *options, metrics, writer, counts, start);
     const bool written = writer.finish(&error);
     const double wall = rt::monotonic_seconds() - start;
     const bool interrupted = counts.done < total;
-    print_summary(*options, *spec, total, counts, wall, interrupted, written);
+    print_summary(*options, *spec, total, counts, wall, interrupted, written,
+                  writer.rows_on_disk());
     return ending(*options, total, counts, interrupted, written, error);
 }
 

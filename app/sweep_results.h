@@ -2,12 +2,14 @@
 
 #include <QString>
 #include <QStringList>
+#include <atomic>
 #include <cstdint>
-#include <cstdio>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <vector>
+
+#include "output_file.h"
 
 namespace hil::app {
 
@@ -30,35 +32,45 @@ struct ResultsTable {
 
 QString csv_field(const QString& text);
 QString csv_line(const QStringList& fields);
-// One line's fields; nullopt if a quote is left open.
-std::optional<QStringList> split_csv_line(const QString& line);
 
-// Reads a results file; on a problem returns nullopt with *error naming the file and line.
-std::optional<ResultsTable> read_results(const QString& path, QString* error);
+// The largest results file read: 1e7 points of about 40 fields is about 4 GB; 1 GiB is 2.5 M
+// rows of the paper's metrics.
+inline constexpr qint64 kMaxResultsBytes = qint64(1) << 30;
+
+// Reads a results file through the one CSV reader (csv_reader.h); on a problem returns nullopt
+// with *error naming the file and line. `stop`: as parse_csv.
+std::optional<ResultsTable> read_results(const QString& path, QString* error,
+                                         const std::atomic<bool>* stop = nullptr);
+// The same on a file's bytes already read; `path` names it in messages.
+std::optional<ResultsTable> parse_results(const QByteArray& bytes, const QString& path,
+                                          QString* error, const std::atomic<bool>* stop = nullptr);
 // The comment lines and the header of a table (its rows not included), each ending in '\n'.
 QString results_preamble(const ResultsTable& table);
-// Writes a whole table at once (through a temporary file renamed into place).
-bool write_results(const ResultsTable& table, const QString& path, QString* error);
+// Writes a whole table at once (through a temporary file renamed into place). Returns the exit
+// status: 0, 1 (writing failed) or 2 (the path is refused), with *error in words.
+int write_results(const ResultsTable& table, const QString& path, QString* error);
 
 // Streams rows as points finish (from any thread) in index order: a row is written as soon as
 // every row before it is, so a file cut short holds a prefix; finish() writes the rest (rows
 // after a point that never ran, e.g. after SIGINT) still in index order.
 class ResultsWriter {
   public:
-    ~ResultsWriter();
-    // path empty: stdout.
+    // path empty: stdout. False (with *error) if the file cannot be created or the preamble
+    // cannot be written.
     bool open(const QString& path, const ResultsTable& preamble, QString* error);
     void add(std::size_t position, const QStringList& row);  // position in the shard's order
     bool finish(QString* error);
+    // Rows whose bytes the kernel took (after finish(): all of them, unless it failed).
+    std::uint64_t rows_on_disk() const { return rows_on_disk_; }
+    bool path_refused() const { return file_.path_refused(); }
 
   private:
     void write(const QStringList& row);
 
     std::mutex mutex_;
-    std::FILE* file_ = nullptr;
-    bool owns_file_ = false;
-    bool failed_ = false;
-    QString path_;
+    OutputFile file_;
+    std::uint64_t rows_written_ = 0;  // rows handed to the file before any failure
+    std::uint64_t rows_on_disk_ = 0;
     std::size_t next_ = 0;
     std::map<std::size_t, QStringList> waiting_;
 };

@@ -20,17 +20,31 @@ struct Shard {
     bool whole() const { return count == 1; }
 };
 
-// The points of one shard with their validated configs, built before the first run.
+// The points of one shard: positions k = 0 .. size()-1 are the spec's points
+// shard.index + k·shard.count. Their configs are built when a worker needs them (point_config),
+// so a sweep holds one config per worker, not one per point.
 struct SweepPlan {
-    std::vector<std::uint64_t> indexes;
-    std::vector<RunConfig> configs;
-    std::vector<QList<KeyValue>> values;  // the varied keys' values of each point
+    const SweepSpec* spec = nullptr;
+    Shard shard;
+    std::uint64_t size() const;
+    std::uint64_t index(std::uint64_t k) const { return shard.index + k * shard.count; }
 };
 
-// Builds the config of every point of the sweep through load_config, exactly as `--batch
-// --set` would (every shard checks every point, so a bad point stops them all alike before
-// any run), and keeps the ones of `shard`. Errors name the spec, the point and the key.
-std::optional<SweepPlan> plan_sweep(const SweepSpec& spec, Shard shard, QStringList* errors);
+// What checking every point took: how many were checked, and the time, for --check's rate.
+struct SweepCheck {
+    std::uint64_t checked = 0;
+    double seconds = 0.0;
+    bool interrupted = false;  // *stop was set before every point was checked
+};
+
+// Checks the config of every point of the sweep, exactly as `--batch --set` would read it
+// (every shard checks every point, so a bad point stops them all alike before any run), on
+// `jobs` threads, one config per thread at a time: memory does not grow with the points.
+// Stops at 20 problems (one bad axis value repeats at many points) or once *stop is set.
+// On a problem returns nullopt with errors naming the spec, the point and the key.
+std::optional<SweepPlan> plan_sweep(const SweepSpec& spec, Shard shard, int jobs,
+                                    const std::atomic<bool>* stop, QStringList* errors,
+                                    SweepCheck* check = nullptr);
 
 // One point's outcome: the `--batch` summary's fields; status "failed" (with a message) if
 // the run could not even start.
@@ -42,6 +56,8 @@ struct PointResult {
 
 // Runs one config the way `--batch` does (run_batch, free-running, no CSV). Never throws.
 PointResult run_point(const RunConfig& config);
+// Runs position k of the plan: its config built, then run_point. Never throws.
+PointResult run_plan_point(const SweepPlan& plan, std::uint64_t k);
 
 struct SweepRunOptions {
     int jobs = 1;

@@ -13,7 +13,45 @@ namespace {
 
 constexpr Range kAny{-1e308, 1e308};
 
+// P(lo <= X <= hi) for X ~ N(mean, sd); sd 0 puts all the mass at the mean.
+double normal_mass(double mean, double sd, double lo, double hi) {
+    if (sd == 0.0) return lo <= mean && mean <= hi ? 1.0 : 0.0;
+    const auto cdf = [&](double x) {
+        return 0.5 * std::erfc(-((x - mean) / sd) / std::numbers::sqrt2);
+    };
+    return cdf(hi) - cdf(lo);
+}
+
+// The share of draws that land in the distribution's window [min, max].
+double window_mass(const Distribution& d) {
+    switch (d.kind) {
+        case Distribution::Kind::Uniform:
+            return 1.0;
+        case Distribution::Kind::Normal:
+            return normal_mass(d.a, d.b, d.min, d.max);
+        case Distribution::Kind::Lognormal:
+            if (d.max <= 0.0) return 0.0;
+            return normal_mass(d.a, d.b, d.min > 0.0 ? std::log(d.min) : -INFINITY,
+                               std::log(d.max));
+    }
+    return 0.0;
+}
+
 }  // namespace
+
+QString distribution_text(const Distribution& d) {
+    switch (d.kind) {
+        case Distribution::Kind::Uniform:
+            return "uniform min " + number_text(d.min) + ", max " + number_text(d.max);
+        case Distribution::Kind::Normal:
+            return "normal mean " + number_text(d.a) + ", sd " + number_text(d.b) + ", window [" +
+                   number_text(d.min) + ", " + number_text(d.max) + "]";
+        case Distribution::Kind::Lognormal:
+            return "lognormal mu " + number_text(d.a) + ", sigma " + number_text(d.b) +
+                   ", window [" + number_text(d.min) + ", " + number_text(d.max) + "]";
+    }
+    return {};
+}
 
 std::optional<Distribution> read_distribution(const QJsonValue& value, const QString& path,
                                               ConfigErrors& errors) {
@@ -61,6 +99,18 @@ std::optional<Distribution> read_distribution(const QJsonValue& value, const QSt
         errors.add(inner_path, "needs min < max, got min " + number_text(d.min) + ", max " +
                                    number_text(d.max));
     }
+    // Draws outside the window are drawn again (up to 10000 times): a window the distribution
+    // hardly reaches would give no value at all.
+    if (errors.lines().size() == before) {
+        const double mass = window_mass(d);
+        if (!(mass >= kMinWindowMass))
+            errors.add(
+                inner_path,
+                QString("a draw lands in [%1, %2] with probability %3, less than 1 in "
+                        "1000 (%4): widen the window or move the distribution into it")
+                    .arg(number_text(d.min), number_text(d.max),
+                         QString::number(std::max(mass, 0.0), 'g', 3), distribution_text(d)));
+    }
     if (errors.lines().size() != before) return std::nullopt;
     return d;
 }
@@ -94,7 +144,7 @@ double SampleDraws::next(const Distribution& d) {
                 x = std::exp(d.a + d.b * normal());
                 break;
         }
-        if (x >= d.min && x <= d.max) return x;
+        if (std::isfinite(x) && x >= d.min && x <= d.max) return x;
     }
     return std::nan("");
 }

@@ -2,22 +2,24 @@
 
 #include <QCryptographicHash>
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cmath>
+#include <vector>
 
 #include "config_json.h"
+#include "input_file.h"
 #include "json_reader.h"
+#include "json_strict.h"
 #include "sweep_sampling.h"
 
 namespace hil::app {
 
 namespace {
 
-constexpr double kMaxPoints = 1e7;
+constexpr std::uint64_t kMaxPoints = 10'000'000;
 
 // "paper_backstepping_2", ":/presets/x.json" or a path relative to the spec.
 QString resolve_base(const QString& base, const QString& spec_path) {
@@ -27,7 +29,11 @@ QString resolve_base(const QString& base, const QString& spec_path) {
     return QFileInfo(spec_path).absoluteDir().filePath(base);
 }
 
-QList<QJsonValue> read_axis(const QJsonValue& value, const QString& path, ConfigErrors& errors) {
+// An axis's values. A range's values are only made while the grid stays within the cap
+// (`materialise`); either way *count is how many it has.
+QList<QJsonValue> read_axis(const QJsonValue& value, const QString& path, ConfigErrors& errors,
+                            bool materialise, std::uint64_t* count) {
+    *count = 0;
     QList<QJsonValue> values;
     if (value.isArray()) {
         for (const QJsonValue& v : value.toArray()) {
@@ -38,6 +44,7 @@ QList<QJsonValue> read_axis(const QJsonValue& value, const QString& path, Config
             values.append(v);
         }
         if (values.isEmpty()) errors.add(path, "an axis needs at least one value, got []");
+        *count = static_cast<std::uint64_t>(values.size());
         return values;
     }
     if (!value.isObject()) {
@@ -64,6 +71,8 @@ QList<QJsonValue> read_axis(const QJsonValue& value, const QString& path, Config
                                         number_text(from) + ", to " + number_text(to));
         return {};
     }
+    *count = static_cast<std::uint64_t>(steps);
+    if (!materialise) return {};
     for (int k = 0; k < steps; ++k) {
         // The ends exactly as written; between them evenly spaced (in log x for "log").
         const double f = steps == 1 ? 0.0 : double(k) / double(steps - 1);
@@ -84,6 +93,7 @@ void read_fixed(ObjectReader& top, SweepSpec& spec) {
             continue;
         }
         spec.fixed.append(key + "=" + set_text(value));
+        spec.fixed_sources.append("set." + key);
     }
 }
 
@@ -91,7 +101,7 @@ void read_monte_carlo(ObjectReader& top, SweepSpec& spec) {
     if (!top.has("monte_carlo")) return;
     const QJsonObject mc = top.object("monte_carlo");
     ObjectReader r(mc, "monte_carlo", top.errors());
-    spec.samples = static_cast<std::uint64_t>(r.integer("samples", 1, {1, kMaxPoints}));
+    spec.samples = static_cast<std::uint64_t>(r.integer("samples", 1, {1, double(kMaxPoints)}));
     spec.seed = static_cast<std::uint64_t>(r.integer("seed", 1, {0, 2147483647.0}));
     const QJsonObject vary = r.object("vary");
     for (const QString& key : vary.keys()) {
@@ -102,23 +112,38 @@ void read_monte_carlo(ObjectReader& top, SweepSpec& spec) {
     r.finish("monte_carlo");
 }
 
-QString spec_hash(const QJsonObject& spec, const QString& base_path) {
+QString spec_hash(const QJsonObject& spec, const QByteArray& base_bytes) {
     QCryptographicHash hash(QCryptographicHash::Sha256);
     hash.addData(QJsonDocument(spec).toJson(QJsonDocument::Compact));  // keys sorted: canonical
-    QFile base(base_path);
-    if (base.open(QIODevice::ReadOnly)) hash.addData(base.readAll());
+    hash.addData(base_bytes);
     return QString::fromLatin1(hash.result().toHex());
 }
 
-}  // namespace
-
-std::uint64_t SweepSpec::grid_points() const {
+// The number of points, every product checked: 65536^4 is not 0. Beyond the cap the message
+// gives the factors and the product (or "more than 1.8e19" if even that overflows).
+void count_points(SweepSpec& spec, const std::vector<std::uint64_t>& axis_sizes,
+                  ConfigErrors& errors) {
+    QStringList factors;
     std::uint64_t n = 1;
-    for (const SweepAxis& axis : grid) n *= static_cast<std::uint64_t>(axis.values.size());
-    return n;
+    bool overflow = false;
+    auto times = [&](std::uint64_t k) {
+        factors.append(QString::number(k));
+        if (__builtin_mul_overflow(n, k, &n)) overflow = true;
+    };
+    for (std::uint64_t size : axis_sizes) times(size);
+    const std::uint64_t grid = n;
+    if (spec.samples) times(spec.samples);
+    if (overflow || n > kMaxPoints) {
+        errors.add("grid", QString("%1 = %2 points; a sweep may have at most 10000000 (1e7)")
+                               .arg(factors.join(" × "),
+                                    overflow ? QString("more than 1.8e19") : QString::number(n)));
+        return;
+    }
+    spec.grid_count = grid;
+    spec.point_count = n;
 }
 
-std::uint64_t SweepSpec::points() const { return grid_points() * (samples ? samples : 1); }
+}  // namespace
 
 QStringList SweepSpec::varied_keys() const {
     QStringList keys;
@@ -147,22 +172,20 @@ QString set_text(const QJsonValue& value) {
 }
 
 std::optional<SweepSpec> read_sweep_spec(const QString& path, QStringList* errors) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        errors->append(path + ": cannot read the sweep spec: " + file.errorString());
+    QString read_error;
+    const auto bytes = read_input_file(path, kMaxSpecBytes, &read_error);
+    if (!bytes) {
+        errors->append("cannot read the sweep spec " + read_error);
         return std::nullopt;
     }
-    QJsonParseError parse_error;
-    const QJsonDocument document = QJsonDocument::fromJson(file.readAll(), &parse_error);
-    if (parse_error.error != QJsonParseError::NoError || !document.isObject()) {
-        errors->append(path + ": malformed JSON at offset " + QString::number(parse_error.offset) +
-                       ": " +
-                       (document.isObject() || parse_error.error != QJsonParseError::NoError
-                            ? parse_error.errorString()
-                            : QString("the top level must be an object {...}")));
-        return std::nullopt;
-    }
-    const QJsonObject json = document.object();
+    return parse_sweep_spec(*bytes, path, errors);
+}
+
+std::optional<SweepSpec> parse_sweep_spec(const QByteArray& bytes, const QString& path,
+                                          QStringList* errors) {
+    const auto document = parse_json_object(bytes, path, errors);
+    if (!document) return std::nullopt;
+    const QJsonObject& json = *document;
     SweepSpec spec;
     spec.path = path;
     ConfigErrors collected(path);
@@ -173,8 +196,15 @@ std::optional<SweepSpec> read_sweep_spec(const QString& path, QStringList* error
     spec.base_path = resolve_base(base, path);
     read_fixed(top, spec);
     const QJsonObject grid = top.object("grid");
+    std::vector<std::uint64_t> axis_sizes;
+    std::uint64_t product = 1;  // of the axes so far: beyond the cap no range is made
     for (const QString& key : grid.keys()) {
-        const QList<QJsonValue> values = read_axis(grid.value(key), "grid." + key, collected);
+        std::uint64_t count = 0;
+        const QList<QJsonValue> values =
+            read_axis(grid.value(key), "grid." + key, collected, product <= kMaxPoints, &count);
+        if (count == 0) continue;  // an error, said
+        axis_sizes.push_back(count);
+        if (__builtin_mul_overflow(product, count, &product)) product = kMaxPoints + 1;
         if (!values.isEmpty()) spec.grid.append({key, values});
     }
     read_monte_carlo(top, spec);
@@ -185,19 +215,23 @@ std::optional<SweepSpec> read_sweep_spec(const QString& path, QStringList* error
                 collected.add("monte_carlo.vary." + v.key, "is also a grid axis; vary it once");
         }
     }
-    if (double(spec.grid_points()) * double(spec.samples ? spec.samples : 1) > kMaxPoints)
-        collected.add("grid", "more than 1e7 points: " + QString::number(spec.points()));
+    count_points(spec, axis_sizes, collected);
     if (!collected.empty()) {
         *errors = collected.lines();
         return std::nullopt;
     }
     // The base with the fixed lines must be a valid config by itself.
-    const auto base_config = load_config(spec.base_path, spec.fixed, errors);
+    auto base_config = ConfigTemplate::load(spec.base_path, errors);
     if (!base_config) return std::nullopt;
+    spec.base = std::move(*base_config);
+    const auto fixed = spec.base.with(spec.fixed, errors, &spec.fixed_sources);
+    if (!fixed) return std::nullopt;
     const QStringList varied = spec.varied_keys();
-    spec.seeds_noise = spec.samples > 0 && base_config->daq.backend != daq::Backend::Ideal &&
+    spec.seeds_noise = spec.samples > 0 && fixed->daq.backend != daq::Backend::Ideal &&
                        !varied.contains("daq.seed") && !varied.contains("daq.backend");
-    spec.hash = spec_hash(json, spec.base_path);
+    QString read_error;
+    const auto base_bytes = read_input_file(spec.base_path, kMaxConfigBytes, &read_error);
+    spec.hash = spec_hash(json, base_bytes.value_or(QByteArray()));
     return spec;
 }
 
@@ -228,6 +262,36 @@ QStringList point_set_lines(const SweepSpec& spec, std::uint64_t index) {
     for (const KeyValue& kv : point_values(spec, index))
         lines.append(kv.first + "=" + set_text(kv.second));
     return lines;
+}
+
+QStringList point_line_sources(const SweepSpec& spec, std::uint64_t index) {
+    QStringList sources = spec.fixed_sources;
+    const std::uint64_t sample = index % (spec.samples ? spec.samples : 1);
+    const QList<KeyValue> values = point_values(spec, index);
+    qsizetype k = 0;
+    for (const SweepAxis& axis : spec.grid)
+        sources.append("grid." + axis.key + " = " + set_text(values[k++].second));
+    for (const SweepVary& v : spec.vary)
+        sources.append(
+            QString("monte_carlo.vary.%1 (%2) drew %3 at sample %4")
+                .arg(v.key, distribution_text(v.distribution), set_text(values[k++].second))
+                .arg(sample));
+    if (spec.seeds_noise)
+        sources.append(QString("the DAQ noise seed of sample %1 (daq.seed = %2)")
+                           .arg(sample)
+                           .arg(set_text(values[k].second)));
+    return sources;
+}
+
+std::optional<RunConfig> point_config(const SweepSpec& spec, std::uint64_t index,
+                                      QStringList* errors) {
+    const QStringList lines = point_set_lines(spec, index);
+    QStringList first_errors;
+    auto config = spec.base.with(lines, &first_errors);
+    if (config) return config;
+    // Read again to name the spec's keys in the messages (only a point that fails pays it).
+    const QStringList sources = point_line_sources(spec, index);
+    return spec.base.with(lines, errors, &sources);
 }
 
 }  // namespace hil::app

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <string>
 
+#include "csv_reader.h"
 #include "input_file.h"
 #include "json_reader.h"
 
@@ -11,8 +12,8 @@ namespace hil::app {
 
 namespace {
 
-bool read_number(QByteArrayView field, double& value) {
-    const QByteArray text = field.trimmed().toByteArray();
+bool read_number(const QString& field, double& value) {
+    const QByteArray text = field.trimmed().toLatin1();
     const char* end = text.data() + text.size();
     const auto [ptr, status] = std::from_chars(text.data(), end, value);
     return !text.isEmpty() && status == std::errc() && ptr == end;
@@ -22,36 +23,28 @@ bool read_number(QByteArrayView field, double& value) {
 
 bool parse_trajectory(const QByteArray& bytes, const QString& name, const TrajectoryUnits& units,
                       TableWave& out, QString* error) {
+    const auto csv = parse_csv(bytes, name, error);  // the one CSV reader's rules first
+    if (!csv) return false;
     TableWave table;
     double value_scale = units.scale;
     QString value_unit = units.unit;
-    int line_number = 0;
-    auto fail = [&](const QString& why) {
-        *error = QString("%1:%2: %3").arg(name).arg(line_number).arg(why);
-        return false;
-    };
-    for (QByteArrayView rest(bytes); !rest.isEmpty();) {
-        const qsizetype newline = rest.indexOf('\n');
-        QByteArrayView line = newline < 0 ? rest : rest.first(newline);
-        rest = newline < 0 ? QByteArrayView() : rest.sliced(newline + 1);
-        ++line_number;
-        if (line.endsWith('\r')) line.chop(1);
-        const QByteArrayView trimmed = line.trimmed();
-        if (trimmed.isEmpty() || trimmed.startsWith('#')) continue;
-        if (line.contains('\0')) return fail("a NUL byte in the line");
-        const QList<QByteArray> fields = line.toByteArray().split(',');
+    for (const CsvRow& row : csv->rows) {
+        auto fail = [&](const QString& why) {
+            *error = QString("%1:%2: %3").arg(name).arg(row.line).arg(why);
+            return false;
+        };
+        const QStringList& fields = row.fields;
         double t = 0.0, v = 0.0;
         const bool numeric =
             fields.size() >= 2 && read_number(fields[0], t) && read_number(fields[1], v);
-        if (!numeric && table.t_s.empty() && line_number == 1 && fields.size() == 2) {  // header
+        if (!numeric && table.t_s.empty() && row.line == 1 && fields.size() == 2) {  // header
             if (fields[1].trimmed().endsWith("_rad")) {
                 value_scale = 1.0;
                 value_unit = "rad";
             }
             continue;
         }
-        const QString shown =
-            QString::fromUtf8(line.first(std::min<qsizetype>(line.size(), 80)).toByteArray());
+        const QString shown = fields.join(',').left(80);
         if (fields.size() != 2) {
             return fail(QString("expected two columns \"t_s,value\", got %1 in \"%2\"")
                             .arg(fields.size())

@@ -90,9 +90,11 @@ std::optional<TuneArgs> parse_tune_args(const QStringList& args) {
         const QString value = args[++i];
         double number = 0;
         if (arg == "--gains") {
-            a.options.gains = value.split(',', Qt::SkipEmptyParts);
-            if (a.options.gains.isEmpty()) {
-                error_line("--gains \"" + value + "\": expected gain names, e.g. k_3,k_4");
+            a.options.gains = value.split(',');
+            if (a.options.gains.contains(QString())) {
+                error_line("--gains \"" + value +
+                           "\": expected gain names separated by commas, e.g. k_3,k_4 (an "
+                           "empty name is not one)");
                 return std::nullopt;
             }
         } else if (arg == "--objective") {
@@ -131,7 +133,8 @@ std::optional<TuneArgs> parse_tune_args(const QStringList& args) {
             a.options.jobs = *jobs;
         } else if (arg == "--out") {
             if (value.isEmpty() || QFileInfo(value).isDir()) {
-                error_line("--out \"" + value + "\": expected a file name");
+                error_line("--out \"" + value + "\": expected a file name" +
+                           (value.isEmpty() ? QString() : QString(", got a directory")));
                 return std::nullopt;
             }
             a.out = value;
@@ -182,10 +185,11 @@ int tune_command(const QStringList& args) {
                         a->config.toStdString() +
                         (tuned.description.empty() ? "" : ": " + tuned.description);
     QString error;
-    if (!a->out.isEmpty() && !save_config(tuned, a->out, &error)) {
-        error_line("--out " + error);
-        return kExitFailure;
-    }
+    int write_status = kExitOk;
+    if (!a->out.isEmpty() && !save_config(tuned, a->out, &error, &write_status))
+        error_line("--out " + error +
+                   ": the tuned config was not written (its gains are in "
+                   "the summary's \"final\")");
     JsonFields summary;
     summary.text("status", result.final.feasible ? "ok" : "infeasible")
         .text("controller", name_of(result.tuned.controller))
@@ -198,8 +202,14 @@ int tune_command(const QStringList& args) {
         .text("stopped", result.stopped.toStdString())
         .raw("start", evaluation_json(keys, result.start_gains, result.start))
         .raw("final", evaluation_json(keys, result.final_gains, result.final))
-        .text("out", a->out.toStdString());
+        .text("out", a->out.toStdString())
+        .flag("out_written", !a->out.isEmpty() && write_status == kExitOk);
     std::printf("%s\n", summary.object().c_str());
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        error_line("stdout: writing the summary failed");
+        return kExitFailure;
+    }
+    if (write_status != kExitOk) return write_status;
     return result.final.feasible ? kExitOk : kExitFailure;
 }
 

@@ -24,6 +24,7 @@ constexpr Objective kObjectives[] = {Objective::Ise, Objective::Itae, Objective:
 
 struct Minimizer {
     const Tuner* tuner;
+    std::vector<double> start;  // the gains as given; the simplex works on their logs
     int evals = 0;
     Evaluation first;  // the start's
     Evaluation best;
@@ -33,7 +34,12 @@ struct Minimizer {
 double simplex_f(const gsl_vector* x, void* params) {
     auto& m = *static_cast<Minimizer*>(params);
     std::vector<double> gains(x->size);
-    for (std::size_t j = 0; j < x->size; ++j) gains[j] = std::exp(gsl_vector_get(x, j));
+    // exp(log(g)) is not always g to the last digit: a coordinate still at the start's log is
+    // the start's gain exactly, so the start is evaluated (and reported) as --batch runs it.
+    for (std::size_t j = 0; j < x->size; ++j) {
+        const double v = gsl_vector_get(x, j);
+        gains[j] = v == std::log(m.start[j]) ? m.start[j] : std::exp(v);
+    }
     Evaluation e = m.tuner->evaluate(gains);
     if (m.evals++ == 0) m.first = e;
     const double score = e.score;
@@ -176,7 +182,8 @@ std::unique_ptr<Tuner> Tuner::prepare(const RunConfig& config_in, const QString&
 std::unique_ptr<Tuner> Tuner::create(const QString& config_path, const QStringList& set_lines,
                                      const std::optional<SweepSpec>& robust,
                                      const TuneOptions& options, QStringList* errors) {
-    const auto config = load_config(config_path, set_lines, errors);
+    const auto base = ConfigTemplate::load(config_path, errors);
+    const auto config = base ? base->with(set_lines, errors) : std::nullopt;
     if (!config) return nullptr;
     auto tuner = prepare(*config, config_path, robust, options, errors);
     if (!tuner) return nullptr;
@@ -188,8 +195,7 @@ std::unique_ptr<Tuner> Tuner::create(const QString& config_path, const QStringLi
     // Every point must be a valid config with the same controller, before the first run.
     for (std::uint64_t i = 0; i < robust->points(); ++i) {
         QStringList point_errors;
-        auto point =
-            load_config(config_path, set_lines + point_set_lines(*robust, i), &point_errors);
+        auto point = base->with(set_lines + point_set_lines(*robust, i), &point_errors);
         if (point && point->controller != config->controller) {
             point_errors.append("controller.type: the SPEC changes it to " +
                                 qt_name(point->controller) + "; it must stay " + controller);
@@ -297,7 +303,7 @@ TuneResult Tuner::run(const std::atomic<bool>* cancel,
     TuneResult result;
     result.start_gains = start_;
     const std::size_t n = start_.size();
-    Minimizer m{this, 0, {}, {}, start_};
+    Minimizer m{this, start_, 0, {}, {}, start_};
     m.best.score = HUGE_VAL;
     gsl_vector* x = gsl_vector_alloc(n);
     gsl_vector* step = gsl_vector_alloc(n);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 
 #include "format.h"
 #include "kinematics.h"
@@ -111,8 +113,28 @@ std::string check_time_step(const PlantParameters& p, PlantKind kind,
                             int max_substeps) {
     if (integrator.kind != IntegratorKind::Rk4 && integrator.kind != IntegratorKind::GslRk4)
         return {};
-    StiffMode mode;
-    const double h_max = largest_stable_step(p, kind, integrator.kind, &mode);
+    // A sweep checks millions of configs that mostly share their plant: the last answer is
+    // kept per thread, keyed on the exact bytes of what it depends on.
+    struct Last {
+        PlantParameters p;
+        PlantKind kind;
+        IntegratorKind integrator;
+        double h_max;
+        StiffMode mode;
+        bool valid = false;
+    };
+    static_assert(std::is_trivially_copyable_v<PlantParameters>);
+    thread_local Last last;
+    if (!last.valid || last.kind != kind || last.integrator != integrator.kind ||
+        std::memcmp(&last.p, &p, sizeof p) != 0) {
+        last.h_max = largest_stable_step(p, kind, integrator.kind, &last.mode);
+        last.p = p;
+        last.kind = kind;
+        last.integrator = integrator.kind;
+        last.valid = true;
+    }
+    const double h_max = last.h_max;
+    const StiffMode& mode = last.mode;
     const double h = period_s / integrator.substeps;
     if (h <= h_max) return {};
     const double needed = std::ceil(period_s / h_max);

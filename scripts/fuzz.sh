@@ -1,12 +1,12 @@
 #!/bin/sh
 # Builds the libFuzzer targets with clang (-fsanitize=fuzzer,address) into build-fuzz/ and runs
 # each for RUNS executions (default 1 000 000), printing executions, time and whether it crashed.
-# Not part of CI. Usage: scripts/fuzz.sh [RUNS] [TARGET...]   (targets: config set trajectory datagram)
+# Not part of CI. Usage: scripts/fuzz.sh [RUNS] [TARGET...]   (targets: config set trajectory datagram spec results)
 set -eu
 cd "$(dirname "$0")/.."
 runs=${1:-1000000}
 [ $# -gt 0 ] && shift
-targets=${*:-config set trajectory datagram}
+targets=${*:-config set trajectory datagram spec results}
 for p in clang libclang-rt-14-dev; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
     as_root=""; [ "$(id -u)" -eq 0 ] || as_root="sudo"
@@ -33,6 +33,10 @@ for t in $targets; do
         i=$((i + 1)); printf '%s' "$line" >"$corpus/seed$i"
       done ;;
     trajectory) printf 't_s,theta_deg\n0,0\n0.5,5\n1,0\n' >"$corpus/seed1" ;;
+    spec) cp resources/sweeps/*.json "$corpus"/ ;;
+    results)
+      printf '# spec_hash: ab\n# points: 2\n# grid: k\nindex,k,status,rms\n0,1,ok,0.5\n1,"2,5",failed,\n' \
+        >"$corpus/seed1" ;;
     # Mode byte 1 (the target puts the true tag in), header v2 (count 1, session 1, sequence 2),
     # the value 1.0, a 32-byte tag to be replaced; then the same with count 6 and no mode bit.
     datagram)

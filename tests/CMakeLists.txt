@@ -70,6 +70,7 @@ if(HILBENCH_BUILD_GUI)  # plot draws with QCustomPlot, part of the GUI build
   target_link_libraries(tst_app_plot PRIVATE hil::ui)  # QImage reads the figures back
 endif()
 hil_add_cli_test(app_cli_hostile_input app/tst_app_cli_hostile_input.cpp)
+hil_add_cli_test(app_cli_gate app/tst_app_cli_gate.cpp)
 hil_add_cli_test(app_cli_unlucky app/tst_app_cli_unlucky.cpp)
 hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)
 hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)

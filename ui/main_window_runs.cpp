@@ -6,10 +6,11 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QSettings>
 #include <QStatusBar>
 
+#include "app/exit_status.h"
+#include "app/output_file.h"
 #include "ui/main_window.h"
 #include "ui/run_history.h"
 #include "ui/runs_panel.h"
@@ -51,19 +52,13 @@ bool MainWindow::copy_csv(const QString& source, const QString& path, bool parti
         *error = "Cannot read the recording " + source;
         return false;
     }
-    QSaveFile out(path);
-    if (!out.open(QIODevice::WriteOnly)) {
-        *error = "Cannot write " + path + ": " + out.errorString();
-        return false;
-    }
     QByteArray data = in.readAll();
     // Mid-run the recorder may be half-way through a line: keep whole rows only.
     if (partial) data.truncate(static_cast<qsizetype>(data.lastIndexOf('\n') + 1));
-    if (out.write(data) != data.size() || !out.commit()) {
-        *error = "Cannot write " + path + ": " + out.errorString();
-        return false;
-    }
-    return true;
+    QString why;
+    if (app::write_whole_file(path, data, &why) == app::kExitOk) return true;
+    *error = "Cannot write " + why;
+    return false;
 }
 
 bool MainWindow::export_csv(const QString& path, QString* error) {

@@ -1,5 +1,6 @@
 #include "ui/plot_panel.h"
 
+#include <QBuffer>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
@@ -13,7 +14,9 @@
 #include <cmath>
 #include <limits>
 
+#include "app/exit_status.h"
 #include "app/json_reader.h"
+#include "app/output_file.h"
 #include "ui/dock_scroll.h"
 #include "ui/live_plot.h"
 #include "ui/plot_channels.h"
@@ -350,23 +353,36 @@ void PlotPanel::show_cursor(double t_s) {
 }
 
 bool PlotPanel::export_png(const QString& path, QString* error) const {
-    if (area_->grab().save(path, "PNG")) return true;
-    *error = "cannot write the PNG " + path;
-    return false;
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!area_->grab().save(&buffer, "PNG")) {
+        *error = "cannot draw the PNG for " + path;
+        return false;
+    }
+    return app::write_whole_file(path, bytes, error) == app::kExitOk;  // the checked writer
 }
 
 bool PlotPanel::export_pdf(const QString& path, QString* error) const {
-    QPdfWriter writer(path);
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (!draw_pdf(buffer)) {
+        *error = "cannot draw the PDF for " + path;
+        return false;
+    }
+    return app::write_whole_file(path, bytes, error) == app::kExitOk;
+}
+
+bool PlotPanel::draw_pdf(QIODevice& device) const {
+    QPdfWriter writer(&device);
     writer.setResolution(72);
     writer.setPageMargins(QMarginsF(0, 0, 0, 0));
     writer.setPageSize(QPageSize(QSizeF(area_->width(), area_->height()), QPageSize::Point));
     writer.setTitle("HIL Bench plots");
     writer.setCreator("hilbench");
     QCPPainter painter(&writer);
-    if (!painter.isActive()) {
-        *error = "cannot write the PDF " + path;
-        return false;
-    }
+    if (!painter.isActive()) return false;
     for (LivePlot* p : plots_) {
         if (!p->isVisible()) continue;
         painter.save();

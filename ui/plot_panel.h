@@ -17,6 +17,8 @@ class QPushButton;
 class QToolButton;
 class QVBoxLayout;
 
+class QIODevice;
+
 namespace hil::ui {
 
 class LivePlot;
@@ -98,6 +100,8 @@ class PlotPanel : public QWidget {
 
     bool export_png(const QString& path, QString* error) const;
     bool export_pdf(const QString& path, QString* error) const;
+    // The visible plots as vectors, one page the size of the plot area.
+    bool draw_pdf(QIODevice& device) const;
 
   private:
     static constexpr int kFixedPlots = kInternal;  // θ, p, x_v, e_1: the ones signals can join

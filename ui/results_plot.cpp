@@ -3,7 +3,10 @@
 #include <qcustomplot.h>
 
 #include <QApplication>
+#include <QBuffer>
+#include <QFile>
 #include <QFileInfo>
+#include <QTemporaryDir>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -11,6 +14,8 @@
 #include "app/cli_args.h"
 #include "app/exit_status.h"
 #include "app/json_fields.h"
+#include "app/output_file.h"
+#include "app/stop_signals.h"
 #include "app/sweep_results.h"
 #include "results_figures.h"
 
@@ -231,10 +236,39 @@ void add_title(QCustomPlot& plot, const PlotArgs& a) {
                            bold));
 }
 
-// Writes the figure to -o as a PDF or a PNG, by its suffix.
-bool save(QCustomPlot& plot, const PlotArgs& a) {
-    return a.out.endsWith(".pdf", Qt::CaseInsensitive) ? plot.savePdf(a.out, a.width, a.height)
-                                                       : plot.savePng(a.out, a.width, a.height);
+// The figure as a PDF or a PNG (by -o's suffix), in memory; empty if it could not be drawn.
+QByteArray figure_bytes(QCustomPlot& plot, const PlotArgs& a) {
+    QByteArray bytes;
+    if (!a.out.endsWith(".pdf", Qt::CaseInsensitive)) {
+        QImage image = plot.toPixmap(a.width, a.height).toImage();
+        image.setDotsPerMeterX(3780);  // 96 dpi, as savePng writes it
+        image.setDotsPerMeterY(3780);
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        if (!image.save(&buffer, "PNG")) return {};
+        return bytes;
+    }
+    // QCustomPlot prints a PDF only to a named file: one in a private folder, read back whole.
+    QTemporaryDir folder;
+    const QString pdf = folder.filePath("figure.pdf");
+    if (!folder.isValid() || !plot.savePdf(pdf, a.width, a.height)) return {};
+    QFile file(pdf);
+    if (!file.open(QIODevice::ReadOnly)) return {};
+    bytes = file.readAll();
+    return bytes.trimmed().endsWith("%%EOF") ? bytes : QByteArray();
+}
+
+// Writes the figure to -o through the checked writer; the exit status (0, 1 or 2).
+int save(QCustomPlot& plot, const PlotArgs& a) {
+    const QByteArray bytes = figure_bytes(plot, a);
+    if (bytes.isEmpty()) {
+        error_line("-o " + a.out + ": the figure could not be drawn");
+        return app::kExitFailure;
+    }
+    QString error;
+    const int status = app::write_whole_file(a.out, bytes, &error);
+    if (status != app::kExitOk) error_line("-o " + error + ": the figure was not written");
+    return status;
 }
 
 // The command's JSON line on stdout: what was drawn, from how many rows, and where.
@@ -261,7 +295,8 @@ int plot_command(int argc, char** argv) {
     const auto a = parse_plot_args(QApplication::arguments().mid(2));
     if (!a) return app::kExitBadInput;
     QString error;
-    const auto table = app::read_results(a->results, &error);
+    app::install_stop_signals();
+    const auto table = app::read_results(a->results, &error, &app::stop_signal_received());
     if (!table) {
         error_line(error);
         return app::kExitBadInput;
@@ -281,10 +316,7 @@ int plot_command(int argc, char** argv) {
     QCustomPlot plot;
     const FigureSummary drawn = draw(plot, *a, *figure, columns->values);
     add_title(plot, *a);
-    if (!save(plot, *a)) {
-        error_line("-o " + a->out + ": could not write the figure");
-        return app::kExitFailure;
-    }
+    if (const int status = save(plot, *a); status != app::kExitOk) return status;
     print_figure(*a, *figure, *columns, drawn);
     return app::kExitOk;
 }

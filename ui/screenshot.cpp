@@ -3,11 +3,13 @@
 #include <qcustomplot.h>
 
 #include <QApplication>
+#include <QBuffer>
 #include <QLabel>
 #include <QTimer>
 #include <cstdio>
 
 #include "app/exit_status.h"
+#include "app/output_file.h"
 #include "ui/exact_spin_box.h"
 #include "ui/main_window.h"
 #include "ui/plot_panel.h"
@@ -56,8 +58,13 @@ void Screenshot::finish() {
     window_.plots()->refresh();
     for (QCustomPlot* plot : window_.findChildren<QCustomPlot*>())
         plot->replot(QCustomPlot::rpImmediateRefresh);
-    const bool saved = window_.grab().save(path_, "PNG");
-    if (!saved) std::fprintf(stderr, "hilbench --screenshot: cannot write %s\n", qPrintable(path_));
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    QString error = "cannot draw the window";
+    const bool saved = window_.grab().save(&buffer, "PNG") &&
+                       app::write_whole_file(path_, bytes, &error) == app::kExitOk;
+    if (!saved) std::fprintf(stderr, "hilbench --screenshot: %s\n", qPrintable(error));
     QApplication::exit(saved && started_
                            ? app::kExitOk
                            : app::kExitFailure);  // a run that never started is no success

@@ -183,7 +183,7 @@ class TestCliFaults : public QObject {
                    {"faults[0].at_s", "faults[0].colour: unknown key"});
         expect_bad({"faults=3"}, {"faults: expected an array"});
         expect_bad({"safety.reaction=explode"}, {"safety.reaction", "report, centre_valve, stop"});
-        expect_bad({"safety.max_speed_rad_s=-1"}, {"safety.max_speed_rad_s", "[0, 10000]"});
+        expect_bad({"safety.max_speed_rad_s=-1"}, {"safety.max_speed_rad_s", "[1e-06, 10000]"});
         expect_bad({"disturbance.supply_pressure.type=sine"},
                    {"disturbance.supply_pressure.type", "step, csv"});
         expect_bad({"disturbance.torque.amplitude_Nm=1e6"}, {"disturbance.torque.amplitude_Nm"});

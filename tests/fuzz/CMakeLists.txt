@@ -1,6 +1,6 @@
 # libFuzzer targets (scripts/fuzz.sh builds them with clang into build-fuzz; not part of CI).
 # Each links the project's libraries, themselves built with -fsanitize=fuzzer-no-link,address.
-foreach(target config set trajectory datagram)
+foreach(target config set trajectory datagram spec results)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE hil::app)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address)

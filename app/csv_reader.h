@@ -1,0 +1,38 @@
+#pragma once
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+#include <atomic>
+#include <optional>
+#include <vector>
+
+namespace hil::app {
+
+// The one CSV reader: every CSV a command reads (a sweep's results and shards, a reference
+// trajectory, a supply-pressure profile) is split by it, so one rule holds for all of them:
+// - UTF-8 text; lines end in \n or \r\n;
+// - a line whose first non-blank character is '#' is a comment, a blank line is skipped;
+// - fields are separated by commas and may be quoted (RFC 4180: "a, ""b""" is a, "b"); a
+//   quoted field ends on its own line;
+// - no field holds a control character (NUL, a raw tab or escape, U+007F ...);
+// - the caller's size limit, through the input gate (input_file.h).
+// Every problem names the file and the line.
+struct CsvRow {
+    int line = 0;  // 1-based, in the file
+    QStringList fields;
+};
+
+struct CsvText {
+    QStringList comments;      // the comment lines, '#' and the blanks after it removed
+    std::vector<CsvRow> rows;  // every other line, the header (if any) first
+};
+
+// `stop` (optional) is polled every few thousand lines: once set the parse ends with
+// *error "interrupted".
+std::optional<CsvText> parse_csv(const QByteArray& bytes, const QString& name, QString* error,
+                                 const std::atomic<bool>* stop = nullptr);
+std::optional<CsvText> read_csv_file(const QString& path, qint64 max_bytes, QString* error,
+                                     const std::atomic<bool>* stop = nullptr);
+
+}  // namespace hil::app
