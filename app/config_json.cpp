@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QSaveFile>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -27,6 +28,8 @@
 #include "json_strict.h"
 #include "rt_worker/usable_cpus.h"
 #include "trajectory_file.h"
+
+using namespace Qt::StringLiterals;  // u"key"_s: keys without a conversion per read
 
 namespace hil::app {
 
@@ -89,8 +92,8 @@ void read_overrides(ObjectReader& parent, const QString& key, RunConfig& config)
 // daq.bind_address and daq.peer_address, each an IPv4 address; daq.address sets both (the
 // loopback presets).
 void read_addresses(ObjectReader& r, DaqConfig& d) {
-    const bool shorthand = r.has("address");
-    if (shorthand && (r.has("bind_address") || r.has("peer_address"))) {
+    const bool shorthand = r.has(u"address"_s);
+    if (shorthand && (r.has(u"bind_address"_s) || r.has(u"peer_address"_s))) {
         r.errors().add(r.path_of("address"),
                        "sets both daq.bind_address and daq.peer_address; give either daq.address "
                        "or those two");
@@ -115,31 +118,33 @@ void read_addresses(ObjectReader& r, DaqConfig& d) {
 }
 
 void read_daq(ObjectReader& parent, DaqConfig& d) {
-    const QJsonObject daq = parent.object("daq");
+    const QJsonObject daq = parent.object(u"daq"_s);
     ObjectReader r(daq, "daq", parent.errors());
-    d.backend = r.choice("backend", daq::Backend::Ideal);
+    d.backend = r.choice(u"backend"_s, daq::Backend::Ideal);
     if (d.backend != daq::Backend::Ideal) {
-        d.profile = r.string("profile", QString::fromStdString(d.profile)).toStdString();
+        d.profile = r.string(u"profile"_s, QString::fromStdString(d.profile)).toStdString();
         try {
             daq::parse_card_set(d.profile);
         } catch (const std::invalid_argument& error) {
             parent.errors().add(r.path_of("profile"),
                                 "\"" + QString::fromStdString(d.profile) + "\": " + error.what());
         }
-        d.ai_noise_v = r.number("ai_noise_V", d.ai_noise_v, kNoiseRange, "V");
-        d.ao_noise_v = r.number("ao_noise_V", d.ao_noise_v, kNoiseRange, "V");
-        d.ai_delay_periods = r.integer("ai_delay_periods", d.ai_delay_periods, kDelayPeriodsRange);
-        d.ao_delay_periods = r.integer("ao_delay_periods", d.ao_delay_periods, kDelayPeriodsRange);
-        d.seed = static_cast<unsigned long long>(r.integer("seed", 1, {0, 2147483647.0}));
+        d.ai_noise_v = r.number(u"ai_noise_V"_s, d.ai_noise_v, kNoiseRange, "V");
+        d.ao_noise_v = r.number(u"ao_noise_V"_s, d.ao_noise_v, kNoiseRange, "V");
+        d.ai_delay_periods =
+            r.integer(u"ai_delay_periods"_s, d.ai_delay_periods, kDelayPeriodsRange);
+        d.ao_delay_periods =
+            r.integer(u"ao_delay_periods"_s, d.ao_delay_periods, kDelayPeriodsRange);
+        d.seed = static_cast<unsigned long long>(r.integer(u"seed"_s, 1, {0, 2147483647.0}));
     }
     if (d.backend == daq::Backend::Udp) {
         read_addresses(r, d);
-        d.key_file = r.string("key_file", QString::fromStdString(d.key_file)).toStdString();
-        d.plant_port = r.integer("plant_port", d.plant_port, kPortRange);
-        d.controller_port = r.integer("controller_port", d.controller_port, kPortRange);
-        d.watchdog_periods = r.integer("watchdog_periods", d.watchdog_periods, kWatchdogRange);
-        d.hold_periods = r.integer("hold_periods", d.hold_periods, {1, 100000});
-        d.decay_s = r.number("decay_s", d.decay_s, {1e-4, 10.0}, "s");
+        d.key_file = r.string(u"key_file"_s, QString::fromStdString(d.key_file)).toStdString();
+        d.plant_port = r.integer(u"plant_port"_s, d.plant_port, kPortRange);
+        d.controller_port = r.integer(u"controller_port"_s, d.controller_port, kPortRange);
+        d.watchdog_periods = r.integer(u"watchdog_periods"_s, d.watchdog_periods, kWatchdogRange);
+        d.hold_periods = r.integer(u"hold_periods"_s, d.hold_periods, {1, 100000});
+        d.decay_s = r.number(u"decay_s"_s, d.decay_s, {1e-4, 10.0}, "s");
         if (d.hold_periods > d.watchdog_periods) {
             parent.errors().add(r.path_of("hold_periods"),
                                 QString("%1 is more than daq.watchdog_periods (%2); allowed: "
@@ -159,7 +164,7 @@ WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig&
     WaveShape& w = out.shape;
     const QJsonObject object = parent.object(key);
     ObjectReader r(object, parent.path_of(key), parent.errors());
-    w.kind = r.choice("type", w.kind);
+    w.kind = r.choice(u"type"_s, w.kind);
     const QString type = qt_name(w.kind);
     const Range offset_range{-units.amplitude.max, units.amplitude.max};
     auto value = [&](const QString& name, double current, Range range) {
@@ -169,30 +174,31 @@ WaveConfig read_wave(ObjectReader& parent, const QString& key, const WaveConfig&
     switch (w.kind) {
         case WaveKind::Sine:
             w.amplitude = value("amplitude", w.amplitude, units.amplitude);
-            w.frequency_hz = r.number("frequency_hz", w.frequency_hz, kFrequencyRange, "Hz");
+            w.frequency_hz = r.number(u"frequency_hz"_s, w.frequency_hz, kFrequencyRange, "Hz");
             w.phase_rad =
-                r.number("phase_deg", w.phase_rad / kRadPerDeg, {-360, 360}, "deg") * kRadPerDeg;
+                r.number(u"phase_deg"_s, w.phase_rad / kRadPerDeg, {-360, 360}, "deg") * kRadPerDeg;
             w.offset = value("offset", w.offset, offset_range);
             break;
         case WaveKind::Step:
             w.amplitude = value("amplitude", w.amplitude, units.amplitude);
-            w.step_time_s = r.number("step_time_s", w.step_time_s, {0.0, kDurationRange.max}, "s");
+            w.step_time_s =
+                r.number(u"step_time_s"_s, w.step_time_s, {0.0, kDurationRange.max}, "s");
             w.initial = value("initial", w.initial, offset_range);
             break;
         case WaveKind::Square:
             w.amplitude = value("amplitude", w.amplitude, units.amplitude);
-            w.frequency_hz = r.number("frequency_hz", w.frequency_hz, kFrequencyRange, "Hz");
+            w.frequency_hz = r.number(u"frequency_hz"_s, w.frequency_hz, kFrequencyRange, "Hz");
             w.offset = value("offset", w.offset, offset_range);
             break;
         case WaveKind::Chirp:
             w.amplitude = value("amplitude", w.amplitude, units.amplitude);
-            w.f0_hz = r.number("f0_hz", w.f0_hz, kFrequencyRange, "Hz");
-            w.f1_hz = r.number("f1_hz", w.f1_hz, kFrequencyRange, "Hz");
+            w.f0_hz = r.number(u"f0_hz"_s, w.f0_hz, kFrequencyRange, "Hz");
+            w.f1_hz = r.number(u"f1_hz"_s, w.f1_hz, kFrequencyRange, "Hz");
             w.sweep_duration_s =
-                r.number("sweep_duration_s", w.sweep_duration_s, kSweepDurationRange, "s");
+                r.number(u"sweep_duration_s"_s, w.sweep_duration_s, kSweepDurationRange, "s");
             break;
         case WaveKind::Table: {
-            const QString file = r.string("file", QString::fromStdString(out.table_file));
+            const QString file = r.string(u"file"_s, QString::fromStdString(out.table_file));
             if (file.isEmpty()) {
                 parent.errors().add(
                     r.path_of("file"),
@@ -269,14 +275,14 @@ void read_command_filter(const std::optional<QJsonObject>& filter, ConfigErrors&
         ObjectReader f(*filter, path, errors);
         const QJsonValue omega = filter->value("omega_rad_s");
         if (omega.isDouble() && std::isfinite(omega.toDouble()) && omega.toDouble() > nyquist) {
-            f.has("omega_rad_s");
+            f.has(u"omega_rad_s"_s);
             above(omega.toDouble(), "value ");
             cf.omega_rad_s = 0.0;  // reported: not checked again below
         } else {
-            cf.omega_rad_s = f.number("omega_rad_s", cf.omega_rad_s, omega_range, "rad/s");
+            cf.omega_rad_s = f.number(u"omega_rad_s"_s, cf.omega_rad_s, omega_range, "rad/s");
         }
-        cf.zeta = f.number("zeta", cf.zeta, kCommandFilterZetaRange, "");
-        cf.compensation = f.boolean("compensation", cf.compensation);
+        cf.zeta = f.number(u"zeta"_s, cf.zeta, kCommandFilterZetaRange, "");
+        cf.compensation = f.boolean(u"compensation"_s, cf.compensation);
         f.finish("a command filter");
     }
     if (cf.omega_rad_s > nyquist) above(cf.omega_rad_s, "the default ");  // with a slower loop
@@ -302,9 +308,9 @@ void check_reference_reach(const RunConfig& c, ConfigErrors& errors) {
 
 // The config's sections, one function each, in the order parse_config reads them.
 void read_plant_section(ObjectReader& top, ConfigErrors& errors, RunConfig& c) {
-    const QJsonObject plant = top.object("plant");
+    const QJsonObject plant = top.object(u"plant"_s);
     ObjectReader r(plant, "plant", errors);
-    c.plant_model = r.choice("model", PlantKind::TwoChamber);
+    c.plant_model = r.choice(u"model"_s, PlantKind::TwoChamber);
     read_parameters(r, "parameters", c.plant);
     r.finish();
 }
@@ -314,11 +320,11 @@ void read_plant_section(ObjectReader& top, ConfigErrors& errors, RunConfig& c) {
 void read_controller_section(ObjectReader& top, ConfigErrors& errors, const QString& base_dir,
                              RunConfig& c, QJsonObject& filters,
                              std::optional<QJsonObject>& command_filter) {
-    const QJsonObject controller = top.object("controller");
+    const QJsonObject controller = top.object(u"controller"_s);
     ObjectReader r(controller, "controller", errors);
-    c.controller = r.choice("type", ControllerKind::Backstepping);
+    c.controller = r.choice(u"type"_s, ControllerKind::Backstepping);
     const QString type = qt_name(c.controller);
-    const QJsonObject gains = r.object("gains");
+    const QJsonObject gains = r.object(u"gains"_s);
     ObjectReader g(gains, "controller.gains", errors);
     const ControllerInfo& info = controller_info(c.controller);
     GainValues& values = c.gains.edit(c.controller);
@@ -333,18 +339,18 @@ void read_controller_section(ObjectReader& top, ConfigErrors& errors, const QStr
     }
     if (info.uses_model) read_overrides(r, "model_overrides", c);
     if (info.uses_derivatives) {
-        c.derivatives.kind = r.choice("derivatives", c.derivatives.kind);
-        if (r.has("command_filter")) command_filter = r.object("command_filter");
+        c.derivatives.kind = r.choice(u"derivatives"_s, c.derivatives.kind);
+        if (r.has(u"command_filter"_s)) command_filter = r.object(u"command_filter"_s);
     }
-    filters = r.object("filters");  // read once T is known
+    filters = r.object(u"filters"_s);  // read once T is known
     r.finish("a " + type + " controller");
 }
 
 void read_realtime_section(ObjectReader& top, ConfigErrors& errors, RunConfig& c) {
-    const QJsonObject realtime = top.object("realtime");
+    const QJsonObject realtime = top.object(u"realtime"_s);
     ObjectReader r(realtime, "realtime", errors);
-    c.realtime.priority = r.integer("priority", c.realtime.priority, {1, 99});
-    c.realtime.cpu = r.integer("cpu", c.realtime.cpu, {-1, 1023});
+    c.realtime.priority = r.integer(u"priority"_s, c.realtime.priority, {1, 99});
+    c.realtime.cpu = r.integer(u"cpu"_s, c.realtime.cpu, {-1, 1023});
     const std::vector<int> cpus = c.realtime.cpu >= 0 ? rt::usable_cpus() : std::vector<int>{};
     if (c.realtime.cpu >= 0 && std::find(cpus.begin(), cpus.end(), c.realtime.cpu) == cpus.end()) {
         errors.add("realtime.cpu",
@@ -357,15 +363,16 @@ void read_realtime_section(ObjectReader& top, ConfigErrors& errors, RunConfig& c
 }
 
 void read_simulation_section(ObjectReader& top, ConfigErrors& errors, RunConfig& c) {
-    const QJsonObject sim = top.object("simulation");
+    const QJsonObject sim = top.object(u"simulation"_s);
     ObjectReader r(sim, "simulation", errors);
-    c.control_period_s = r.number("control_period_s", c.control_period_s, kControlPeriodRange, "s");
-    c.integrator.substeps = r.integer("substeps", c.integrator.substeps, kSubstepRange);
-    c.integrator.kind = r.choice("integrator", IntegratorKind::Rk4);
-    c.integrator.tolerance = r.number("tolerance", c.integrator.tolerance, kToleranceRange, {});
-    c.check_time_step = r.boolean("check_time_step", c.check_time_step);
-    c.duration_s = r.number("duration_s", c.duration_s, kDurationRange, "s");
-    c.t_ss_s = r.number("t_ss_s", c.t_ss_s, {0.0, c.duration_s}, "s");
+    c.control_period_s =
+        r.number(u"control_period_s"_s, c.control_period_s, kControlPeriodRange, "s");
+    c.integrator.substeps = r.integer(u"substeps"_s, c.integrator.substeps, kSubstepRange);
+    c.integrator.kind = r.choice(u"integrator"_s, IntegratorKind::Rk4);
+    c.integrator.tolerance = r.number(u"tolerance"_s, c.integrator.tolerance, kToleranceRange, {});
+    c.check_time_step = r.boolean(u"check_time_step"_s, c.check_time_step);
+    c.duration_s = r.number(u"duration_s"_s, c.duration_s, kDurationRange, "s");
+    c.t_ss_s = r.number(u"t_ss_s"_s, c.t_ss_s, {0.0, c.duration_s}, "s");
     r.finish();
 }
 
@@ -430,10 +437,10 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
     ObjectReader top(json, {}, errors);
     QJsonObject filters;
     std::optional<QJsonObject> command_filter;  // read once T is known
-    c.description = top.string("description", {}).toStdString();
+    c.description = top.string(u"description"_s, {}).toStdString();
     read_plant_section(top, errors, c);
     read_controller_section(top, errors, base_dir, c, filters, command_filter);
-    const QJsonObject observer = top.object("observer");
+    const QJsonObject observer = top.object(u"observer"_s);
     c.reference = read_wave(top, "reference", c.reference, {"_deg", "deg", kRadPerDeg, {0.0, 89.0}},
                             base_dir);
     read_daq(top, c.daq);
@@ -459,10 +466,26 @@ QStringList preset_names() {
 
 QString preset_path(const QString& name) { return ":/presets/" + name + ".json"; }
 
+namespace {
+std::atomic<std::uint64_t> g_template_ids{0};
+}  // namespace
+
+const ConfigTemplate& ConfigTemplate::for_this_thread() const {
+    thread_local ConfigTemplate local;
+    if (local.id_ != id_) {
+        local = *this;
+        local.json_ = QJsonDocument::fromJson(QJsonDocument(json_).toJson()).object();
+        local.path_ = QString(path_.constData(), path_.size());
+        local.base_dir_ = QString(base_dir_.constData(), base_dir_.size());
+    }
+    return local;
+}
+
 std::optional<ConfigTemplate> ConfigTemplate::load(const QString& path, QStringList* errors) {
     const auto json = read_json_file(path, kMaxConfigBytes, "the config file", errors);
     if (!json) return std::nullopt;
     ConfigTemplate t;
+    t.id_ = ++g_template_ids;
     t.path_ = path;
     t.base_dir_ = path.startsWith(":") ? QDir::currentPath() : QFileInfo(path).absolutePath();
     t.json_ = *json;
@@ -476,6 +499,7 @@ std::optional<ConfigTemplate> ConfigTemplate::from_text(const QByteArray& bytes,
     const auto json = parse_json_object(bytes, path, errors);
     if (!json) return std::nullopt;
     ConfigTemplate t;
+    t.id_ = ++g_template_ids;
     t.path_ = path;
     t.base_dir_ = base_dir;
     t.json_ = *json;

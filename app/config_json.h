@@ -40,10 +40,15 @@ class ConfigTemplate {
     std::optional<RunConfig> with(const QStringList& set_lines, QStringList* errors,
                                   const QStringList* sources = nullptr) const;
     const QString& path() const { return path_; }
+    // This thread's own deep copy: Qt's JSON shares its nodes through atomic reference counts,
+    // and threads reading one shared copy millions of times spend their time passing those
+    // counts' cache lines between cores.
+    const ConfigTemplate& for_this_thread() const;
 
   private:
     QString path_, base_dir_;
     QJsonObject json_;
+    std::uint64_t id_ = 0;  // the same for every copy of one load
 };
 
 bool save_config(const RunConfig& config, const QString& path, QString* error,

@@ -80,20 +80,37 @@ QJsonValue with_value(const QJsonValue& node, const QStringList& keys, int index
     return object;
 }
 
+// Dot-separated names of ASCII letters, digits and _ (by hand: a sweep's check applies
+// millions of lines, and a regular expression per line was a tenth of its time).
+bool is_key_path(const QString& path) {
+    bool name_started = false;
+    for (const QChar c : path) {
+        const char16_t u = c.unicode();
+        if ((u >= 'A' && u <= 'Z') || (u >= 'a' && u <= 'z') || (u >= '0' && u <= '9') ||
+            u == '_') {
+            name_started = true;
+        } else if (u == '.' && name_started) {
+            name_started = false;
+        } else {
+            return false;
+        }
+    }
+    return name_started;
+}
+
 }  // namespace
 
 QString apply_override(QJsonObject& config, const QString& line, QString* error) {
     const int equals = line.indexOf('=');
-    static const QRegularExpression path_pattern(
-        QRegularExpression::anchoredPattern("[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)*"));
     if (equals <= 0) {
         *error = "expected key.path=value (for example controller.gains.k_1=250)";
         return {};
     }
     // faults[0].kind is faults.0.kind.
     static const QRegularExpression index_pattern("\\[(\\d+)\\]");
-    const QString path = line.left(equals).trimmed().replace(index_pattern, ".\\1");
-    if (!path_pattern.match(path).hasMatch()) {
+    QString path = line.left(equals).trimmed();
+    if (path.contains('[')) path.replace(index_pattern, ".\\1");
+    if (!is_key_path(path)) {
         *error = "\"" + path + "\" is not a key path: dot-separated names of letters, digits and _";
         return {};
     }

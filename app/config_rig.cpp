@@ -8,6 +8,8 @@
 #include "core/units.h"
 #include "rig_fields.h"
 
+using namespace Qt::StringLiterals;  // u"key"_s: keys without a conversion per read
+
 namespace hil::app {
 
 namespace {
@@ -62,8 +64,8 @@ QStringList kinds_for(FaultTarget target) {
 }
 
 void read_safety(ObjectReader& top, PlantKind plant_model, SafetyLimits& s) {
-    const QJsonObject object = top.object("safety");
-    if (!top.has("safety")) return;
+    const QJsonObject object = top.object(u"safety"_s);
+    if (!top.has(u"safety"_s)) return;
     ObjectReader r(object, "safety", top.errors());
     s.enabled = true;
     auto limit = [&](const QString& key, Range range, const QString& unit, double scale) {
@@ -73,14 +75,14 @@ void read_safety(ObjectReader& top, PlantKind plant_model, SafetyLimits& s) {
     s.theta_margin_rad = limit("theta_margin_deg", kAngleLimitRange, "deg", kRadPerDeg);
     s.max_speed_rad_s = limit("max_speed_rad_s", kSpeedLimitRange, "rad/s", 1.0);
     s.max_error_rad = limit("max_error_deg", kAngleLimitRange, "deg", kRadPerDeg);
-    s.arm_after_s = r.number("arm_after_s", 0.0, kFaultTimeRange, "s");
+    s.arm_after_s = r.number(u"arm_after_s"_s, 0.0, kFaultTimeRange, "s");
     // The limits bound p1 and p2 (absolute pressures) or, for the reduced model, p_L (a
     // difference): the same rule as every other pressure of that kind.
     const Range pressures =
         plant_model == PlantKind::Reduced ? kPressureChangeRange : kPressureRange;
     s.pressure_min_pa = limit("pressure_min_Pa", pressures, "Pa", 1.0);
     s.pressure_max_pa = limit("pressure_max_Pa", pressures, "Pa", 1.0);
-    s.reaction = r.choice("reaction", SafetyReaction::Report);
+    s.reaction = r.choice(u"reaction"_s, SafetyReaction::Report);
     if (!(s.pressure_min_pa < s.pressure_max_pa) && !std::isnan(s.pressure_min_pa) &&
         !std::isnan(s.pressure_max_pa))
         r.errors().add("safety",
@@ -102,16 +104,16 @@ void read_fault(const QJsonValue& item, const QString& path, PlantKind plant_mod
     ObjectReader r(item.toObject(), path, errors);
     FaultSpec f;
     const int errors_before = errors.lines().size();
-    if (!r.has("target"))
+    if (!r.has(u"target"_s))
         errors.add(r.path_of("target"), "missing: one of " + qt_names<FaultTarget>().join(", "));
-    const bool has_kind = r.has("kind");
-    f.at_s = r.number("at_s", 0.0, kFaultTimeRange, "s");
-    const QString target = r.choice("target", {}, qt_names<FaultTarget>());
+    const bool has_kind = r.has(u"kind"_s);
+    f.at_s = r.number(u"at_s"_s, 0.0, kFaultTimeRange, "s");
+    const QString target = r.choice(u"target"_s, {}, qt_names<FaultTarget>());
     if (!target.isEmpty()) f.target = *value_of<FaultTarget>(target.toStdString());
     const QStringList allowed = kinds_for(f.target);
     if (!has_kind && !target.isEmpty())
         errors.add(r.path_of("kind"), "missing: for " + target + " one of " + allowed.join(", "));
-    const QString kind = target.isEmpty() ? QString() : r.choice("kind", {}, allowed);
+    const QString kind = target.isEmpty() ? QString() : r.choice(u"kind"_s, {}, allowed);
     if (!kind.isEmpty()) f.kind = *value_of<FaultKind>(kind.toStdString());
     if (f.target.is_sensor() && !plant_has_sensor(plant_model, f.target.sensor)) {
         QStringList pressures;
@@ -125,7 +127,7 @@ void read_fault(const QJsonValue& item, const QString& path, PlantKind plant_mod
         const ValueRule rule = value_rule(f.kind, f.target);
         const QString unit = rule.unit.isEmpty() ? QString() : " " + rule.unit;
         const QString allowed = range_text(rule.range, rule.unit) + " (" + rule.meaning + ")";
-        if (rule.needed && !r.has("value")) {
+        if (rule.needed && !r.has(u"value"_s)) {
             errors.add(r.path_of("value"),
                        "missing: a " + kind + " fault needs a value in " + allowed);
         } else if (rule.needed) {
@@ -133,14 +135,14 @@ void read_fault(const QJsonValue& item, const QString& path, PlantKind plant_mod
             // meaning.
             constexpr double inf = std::numeric_limits<double>::infinity();
             const int before = errors.lines().size();
-            f.value = r.number("value", 0.0, {-inf, inf}, rule.unit);
+            f.value = r.number(u"value"_s, 0.0, {-inf, inf}, rule.unit);
             if (errors.lines().size() == before && !rule.range.contains(f.value))
                 errors.add(r.path_of("value"), "value " + number_text(f.value) + unit +
                                                    " is outside the allowed range " + allowed);
         }
     }
-    if (r.has("until_s")) {
-        f.until_s = r.number("until_s", f.until_s, kFaultTimeRange, "s");
+    if (r.has(u"until_s"_s)) {
+        f.until_s = r.number(u"until_s"_s, f.until_s, kFaultTimeRange, "s");
         if (std::isfinite(f.until_s) && !(f.until_s > f.at_s))
             errors.add(r.path_of("until_s"), "value " + number_text(f.until_s) +
                                                  " s must be after at_s = " + number_text(f.at_s) +
@@ -167,16 +169,16 @@ QJsonObject fault_json(const FaultSpec& f) {
 }
 
 void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
-    if (top.has("disturbance")) {
-        const QJsonObject object = top.object("disturbance");
+    if (top.has(u"disturbance"_s)) {
+        const QJsonObject object = top.object(u"disturbance"_s);
         ObjectReader r(object, "disturbance", top.errors());
-        if (r.has("torque")) {
+        if (r.has(u"torque"_s)) {
             c.disturbance.torque_on = true;
             c.disturbance.torque.shape.amplitude = 0.0;
             c.disturbance.torque = read_wave(r, "torque", c.disturbance.torque,
                                              {"_Nm", "N·m", 1.0, kTorqueRange}, base_dir);
         }
-        if (r.has("supply_pressure")) {
+        if (r.has(u"supply_pressure"_s)) {
             c.disturbance.supply_on = true;
             WaveConfig& w = c.disturbance.supply;
             w.shape.kind = WaveKind::Step;
@@ -203,8 +205,8 @@ void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
         }
         r.finish("the disturbances (allowed: torque, supply_pressure)");
     }
-    if (top.has("faults")) {
-        const QJsonArray list = top.array("faults");
+    if (top.has(u"faults"_s)) {
+        const QJsonArray list = top.array(u"faults"_s);
         if (list.size() > static_cast<int>(kMaxFaults)) {
             top.errors().add(
                 "faults",
@@ -216,7 +218,7 @@ void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
         }
     }
     c.faults_seed = static_cast<unsigned long long>(
-        top.integer("faults_seed", static_cast<int>(c.faults_seed), kFaultsSeedRange));
+        top.integer(u"faults_seed"_s, static_cast<int>(c.faults_seed), kFaultsSeedRange));
     read_safety(top, c.plant_model, c.safety);
 }
 

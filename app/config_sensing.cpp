@@ -6,6 +6,8 @@
 #include "daq_setup.h"
 #include "json_reader.h"
 
+using namespace Qt::StringLiterals;  // u"key"_s: keys without a conversion per read
+
 namespace hil::app {
 
 namespace {
@@ -43,19 +45,19 @@ void read_filters(const QJsonObject& filters, ConfigErrors& errors, RunConfig& c
         const QJsonObject spec = top.object(channel);
         ObjectReader r(spec, top.path_of(channel), errors);
         FilterConfig& f = c.filters[index_of(channel)];
-        f.kind = r.choice("type", LowPassKind::None);
+        f.kind = r.choice(u"type"_s, LowPassKind::None);
         if (f.kind != LowPassKind::None) {
-            if (!r.has("cutoff_hz")) {
+            if (!r.has(u"cutoff_hz"_s)) {
                 errors.add(r.path_of("cutoff_hz"), "a " + qt_name(f.kind) +
                                                        " filter needs its cutoff in Hz, in (0, " +
                                                        number_text(nyquist) + ")");
             }
-            const double cutoff = r.number("cutoff_hz", 0.0, kCutoffRange, "Hz");
-            if (r.has("cutoff_hz") && cutoff <= 0.0) {
+            const double cutoff = r.number(u"cutoff_hz"_s, 0.0, kCutoffRange, "Hz");
+            if (r.has(u"cutoff_hz"_s) && cutoff <= 0.0) {
                 errors.add(r.path_of("cutoff_hz"), "value " + number_text(cutoff) +
                                                        " Hz is not above 0; allowed (0, " +
                                                        number_text(nyquist) + ") Hz");
-            } else if (r.has("cutoff_hz") && cutoff >= nyquist) {
+            } else if (r.has(u"cutoff_hz"_s) && cutoff >= nyquist) {
                 errors.add(r.path_of("cutoff_hz"),
                            "value " + number_text(cutoff) +
                                " Hz is not below the Nyquist frequency " + number_text(nyquist) +
@@ -74,7 +76,7 @@ void read_filters(const QJsonObject& filters, ConfigErrors& errors, RunConfig& c
 void read_observer(const QJsonObject& observer, ConfigErrors& errors, RunConfig& c) {
     ObjectReader r(observer, "observer", errors);
     ObserverConfig& o = c.observer;
-    o.kind = r.choice("type", ObserverKind::None);
+    o.kind = r.choice(u"type"_s, ObserverKind::None);
     if (o.kind == ObserverKind::None) {
         r.finish("observer type none");
         return;
@@ -82,7 +84,7 @@ void read_observer(const QJsonObject& observer, ConfigErrors& errors, RunConfig&
     const QStringList channels = channel_names(c);
     // sensors: the channels the rig has; the DAQ wires only these.
     o.sensed.fill(false);
-    if (!r.has("sensors")) {
+    if (!r.has(u"sensors"_s)) {
         for (const QString& name : channels) o.sensed[index_of(name)] = true;
     } else {
         const QJsonValue value = observer.value("sensors");
@@ -109,7 +111,7 @@ void read_observer(const QJsonObject& observer, ConfigErrors& errors, RunConfig&
     }
     // process_noise: per state, σ over one control period.
     {
-        const QJsonObject noise = r.object("process_noise");
+        const QJsonObject noise = r.object(u"process_noise"_s);
         ObjectReader q(noise, "observer.process_noise", errors);
         const std::unique_ptr<PlantModel> model = make_plant(c.plant_model, c.plant);
         const auto names = model->state_names();
@@ -123,7 +125,7 @@ void read_observer(const QJsonObject& observer, ConfigErrors& errors, RunConfig&
     }
     // measurement_noise: per sensed channel, σ; default the DAQ channel's (check_observer).
     {
-        const QJsonObject noise = r.object("measurement_noise");
+        const QJsonObject noise = r.object(u"measurement_noise"_s);
         ObjectReader m(noise, "observer.measurement_noise", errors);
         for (const QString& name : channels) {
             if (!o.sensed[index_of(name)]) continue;
@@ -133,7 +135,7 @@ void read_observer(const QJsonObject& observer, ConfigErrors& errors, RunConfig&
         }
         m.finish("the observer's measurement noise (one σ per sensor in observer.sensors)");
     }
-    o.substeps = r.integer("substeps", o.substeps, kObserverSubstepsRange);
+    o.substeps = r.integer(u"substeps"_s, o.substeps, kObserverSubstepsRange);
     r.finish("an ekf observer");
 }
 

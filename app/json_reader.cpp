@@ -52,15 +52,19 @@ QString describe(const QJsonValue& value) {
 
 bool ObjectReader::present(const QString& key) {
     allowed_.append(key);
-    return object_.contains(key);
+    if (!object_.contains(key)) return false;
+    if (!found_.contains(key)) found_.append(key);
+    return true;
 }
 
-double ObjectReader::number(const QString& key, double fallback, Range range, const QString& unit) {
+double ObjectReader::number(const QString& key, double fallback, Range range,
+                            QAnyStringView unit_view) {
     if (!present(key)) return fallback;
     const QJsonValue value = object_.value(key);
     const double v = value.toDouble();
     if (value.isDouble() && std::isfinite(v) && range.contains(v)) return v;
     // The messages are built only when needed: a sweep's check reads millions of good values.
+    const QString unit = unit_view.toString();
     const QString allowed = range_text(range, unit);
     if (!value.isDouble()) {
         errors_.add(path_of(key), "expected a number in " + allowed + ", got " + describe(value));
@@ -115,6 +119,11 @@ bool ObjectReader::boolean(const QString& key, bool fallback) {
 QString ObjectReader::choice(const QString& key, const QString& fallback,
                              const QStringList& allowed) {
     if (!present(key)) return fallback;
+    return checked_choice(key, fallback, allowed);
+}
+
+QString ObjectReader::checked_choice(const QString& key, const QString& fallback,
+                                     const QStringList& allowed) {
     const QJsonValue value = object_.value(key);
     if (!value.isString() || !allowed.contains(value.toString())) {
         errors_.add(path_of(key), describe(value) + " is not one of: " + allowed.join(", "));
@@ -144,6 +153,7 @@ QJsonArray ObjectReader::array(const QString& key) {
 }
 
 void ObjectReader::finish(const QString& what) {
+    if (found_.size() == object_.size()) return;  // every key was asked for
     for (const QString& key : object_.keys()) {
         if (allowed_.contains(key)) continue;
         const QString context = what.isEmpty() ? QString() : " for " + what;

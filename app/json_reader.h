@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QAnyStringView>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QSet>
@@ -53,15 +54,21 @@ class ConfigErrors {
 class ObjectReader {
   public:
     ObjectReader(const QJsonObject& object, QString path, ConfigErrors& errors)
-        : object_(object), path_(std::move(path)), errors_(errors) {}
+        : object_(object), path_(std::move(path)), errors_(errors) {
+        allowed_.reserve(32);  // the keys a section asks for, without regrowing
+        found_.reserve(16);
+    }
 
-    double number(const QString& key, double fallback, Range range, const QString& unit);
+    // `unit` is only turned into text for a message.
+    double number(const QString& key, double fallback, Range range, QAnyStringView unit);
     int integer(const QString& key, int fallback, Range range);
     QString choice(const QString& key, const QString& fallback, const QStringList& allowed);
     // The value named at key in E's name table (core/enum_names.h); fallback if absent or bad.
     template <class E>
     E choice(const QString& key, E fallback) {
-        const QString name = choice(key, qt_name(fallback), qt_names<E>());
+        if (!present(key)) return fallback;
+        static const QStringList names = qt_names<E>();  // once per enum, not per config
+        const QString name = checked_choice(key, {}, names);
         return value_of<E>(name.toStdString()).value_or(fallback);
     }
     QString string(const QString& key, const QString& fallback);
@@ -83,11 +90,14 @@ class ObjectReader {
 
   private:
     bool present(const QString& key);
+    // The string at a key known to be present, if it is one of `allowed`; else said.
+    QString checked_choice(const QString& key, const QString& fallback, const QStringList& allowed);
 
     QJsonObject object_;
     QString path_;
     ConfigErrors& errors_;
     QStringList allowed_;
+    QStringList found_;  // the object's keys asked for: all of them means finish() has no work
 };
 
 // How a JSON value reads in a message: numbers shortest round-trip, strings quoted.

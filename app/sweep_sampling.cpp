@@ -7,6 +7,8 @@
 #include "daq/gaussian_noise.h"
 #include "json_reader.h"
 
+using namespace Qt::StringLiterals;  // u"key"_s: keys without a conversion per read
+
 namespace hil::app {
 
 namespace {
@@ -77,8 +79,8 @@ std::optional<Distribution> read_distribution(const QJsonValue& value, const QSt
     QStringList required;
     if (kind == "uniform") {
         d.kind = Distribution::Kind::Uniform;
-        d.a = r.number("min", 0.0, kAny, {});
-        d.b = r.number("max", 1.0, kAny, {});
+        d.a = r.number(u"min"_s, 0.0, kAny, {});
+        d.b = r.number(u"max"_s, 1.0, kAny, {});
         d.min = d.a;
         d.max = d.b;
         required = {"min", "max"};
@@ -87,8 +89,8 @@ std::optional<Distribution> read_distribution(const QJsonValue& value, const QSt
         d.kind = normal ? Distribution::Kind::Normal : Distribution::Kind::Lognormal;
         d.a = r.number(normal ? "mean" : "mu", 0.0, kAny, {});
         d.b = r.number(normal ? "sd" : "sigma", 1.0, {0.0, 1e308}, {});
-        d.min = r.number("min", normal ? -1e308 : 0.0, kAny, {});
-        d.max = r.number("max", 1e308, kAny, {});
+        d.min = r.number(u"min"_s, normal ? -1e308 : 0.0, kAny, {});
+        d.max = r.number(u"max"_s, 1e308, kAny, {});
         required = {normal ? "mean" : "mu", normal ? "sd" : "sigma"};
     }
     for (const QString& key : required) {

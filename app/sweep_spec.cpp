@@ -15,6 +15,8 @@
 #include "json_strict.h"
 #include "sweep_sampling.h"
 
+using namespace Qt::StringLiterals;  // u"key"_s: keys without a conversion per read
+
 namespace hil::app {
 
 namespace {
@@ -57,10 +59,10 @@ QList<QJsonValue> read_axis(const QJsonValue& value, const QString& path, Config
     const QJsonObject object = value.toObject();
     ObjectReader r(object, path, errors);
     const int before = errors.lines().size();
-    const double from = r.number("from", 0.0, {-1e308, 1e308}, {});
-    const double to = r.number("to", 0.0, {-1e308, 1e308}, {});
-    const int steps = r.integer("steps", 0, {1, 100000});
-    const bool log = r.choice("scale", "linear", {"linear", "log"}) == "log";
+    const double from = r.number(u"from"_s, 0.0, {-1e308, 1e308}, {});
+    const double to = r.number(u"to"_s, 0.0, {-1e308, 1e308}, {});
+    const int steps = r.integer(u"steps"_s, 0, {1, 100000});
+    const bool log = r.choice(u"scale"_s, "linear", {"linear", "log"}) == "log";
     for (const char* key : {"from", "to", "steps"}) {
         if (!object.contains(key)) errors.add(path + "." + key, "missing (a range needs it)");
     }
@@ -85,7 +87,7 @@ QList<QJsonValue> read_axis(const QJsonValue& value, const QString& path, Config
 }
 
 void read_fixed(ObjectReader& top, SweepSpec& spec) {
-    const QJsonObject set = top.object("set");
+    const QJsonObject set = top.object(u"set"_s);
     for (const QString& key : set.keys()) {
         const QJsonValue value = set.value(key);
         if (value.isNull()) {
@@ -98,12 +100,12 @@ void read_fixed(ObjectReader& top, SweepSpec& spec) {
 }
 
 void read_monte_carlo(ObjectReader& top, SweepSpec& spec) {
-    if (!top.has("monte_carlo")) return;
-    const QJsonObject mc = top.object("monte_carlo");
+    if (!top.has(u"monte_carlo"_s)) return;
+    const QJsonObject mc = top.object(u"monte_carlo"_s);
     ObjectReader r(mc, "monte_carlo", top.errors());
-    spec.samples = static_cast<std::uint64_t>(r.integer("samples", 1, {1, double(kMaxPoints)}));
-    spec.seed = static_cast<std::uint64_t>(r.integer("seed", 1, {0, 2147483647.0}));
-    const QJsonObject vary = r.object("vary");
+    spec.samples = static_cast<std::uint64_t>(r.integer(u"samples"_s, 1, {1, double(kMaxPoints)}));
+    spec.seed = static_cast<std::uint64_t>(r.integer(u"seed"_s, 1, {0, 2147483647.0}));
+    const QJsonObject vary = r.object(u"vary"_s);
     for (const QString& key : vary.keys()) {
         const auto distribution =
             read_distribution(vary.value(key), "monte_carlo.vary." + key, top.errors());
@@ -190,12 +192,12 @@ std::optional<SweepSpec> parse_sweep_spec(const QByteArray& bytes, const QString
     spec.path = path;
     ConfigErrors collected(path);
     ObjectReader top(json, {}, collected);
-    top.string("description", {});  // free text
-    const QString base = top.string("base", {});
+    top.string(u"description"_s, {});  // free text
+    const QString base = top.string(u"base"_s, {});
     if (base.isEmpty()) collected.add("base", "missing: a config file or a preset name");
     spec.base_path = resolve_base(base, path);
     read_fixed(top, spec);
-    const QJsonObject grid = top.object("grid");
+    const QJsonObject grid = top.object(u"grid"_s);
     std::vector<std::uint64_t> axis_sizes;
     std::uint64_t product = 1;  // of the axes so far: beyond the cap no range is made
     for (const QString& key : grid.keys()) {
@@ -286,12 +288,13 @@ QStringList point_line_sources(const SweepSpec& spec, std::uint64_t index) {
 std::optional<RunConfig> point_config(const SweepSpec& spec, std::uint64_t index,
                                       QStringList* errors) {
     const QStringList lines = point_set_lines(spec, index);
+    const ConfigTemplate& base = spec.base.for_this_thread();
     QStringList first_errors;
-    auto config = spec.base.with(lines, &first_errors);
+    auto config = base.with(lines, &first_errors);
     if (config) return config;
     // Read again to name the spec's keys in the messages (only a point that fails pays it).
     const QStringList sources = point_line_sources(spec, index);
-    return spec.base.with(lines, errors, &sources);
+    return base.with(lines, errors, &sources);
 }
 
 }  // namespace hil::app

@@ -13,6 +13,7 @@
 #include <QJsonArray>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <functional>
 
 #include "cli_runner.h"
 #include "test_files.h"
@@ -201,6 +202,16 @@ class TestCliGate : public QObject {
         // Every row said is in the file; at most a part of the next one follows it.
         QVERIFY2(rows >= written && rows <= written + 1,
                  qPrintable(QString("%1 rows in the file, %2 said").arg(rows).arg(written)));
+        // A figure that does not fit: exit 1, and no half figure left behind.
+        const QStringList shards = two_shards();
+        const QString merged = dir_.filePath("merged_for_plot.csv");
+        QCOMPARE(run_hilbench(QStringList{"merge", merged} + shards).exit_code, 0);
+        const QString figure = mount_point + "/figure.png";
+        expect(1,
+               {"plot", merged, "--x", "controller.gains.k_1", "-o", figure, "--size", "3000x2000"},
+               {figure, "No space left on device", "was not written"});
+        QVERIFY(!QFile::exists(figure));
+        QCOMPARE(QDir(mount_point).entryList({"*.partial-*"}).size(), 0);
     }
 
     // Case 4: a directory as the output is bad input (2), not a failure (1).
@@ -220,6 +231,87 @@ class TestCliGate : public QObject {
         QCOMPARE(last_json_line(r)["rows"].toInteger(), 2);
         QVERIFY(file_bytes(out).startsWith("# spec_hash: "));
         QCOMPARE(QDir(dir_.path()).entryList({"*.partial-*"}).size(), 0);
+    }
+
+    // The gate's rules for every command and every file it reads: a FIFO, a device, a
+    // directory, a file over its kind's limit (sparse: nothing that big is written), a key
+    // twice (JSON) or a control character (CSV). Each is exit 2 naming the path, in seconds.
+    void every_command_refuses_every_bad_input_file() {
+        const QStringList shards = two_shards();
+        const QString good_config = write("good.json", R"({"simulation": {"duration_s": 0.2,
+                                                          "t_ss_s": 0.1}})");
+        const QString png = dir_.filePath("never.png");
+        struct Reader {
+            QString name;
+            std::function<QStringList(const QString&)> args;
+            qint64 limit;
+            bool json;
+        };
+        const QList<Reader> readers = {
+            {"--batch",
+             [](const QString& f) {
+                 return QStringList{"--batch", f};
+             },
+             1 << 20, true},
+            {"sweep",
+             [](const QString& f) {
+                 return QStringList{"sweep", f, "--check"};
+             },
+             4 << 20, true},
+            {"tune",
+             [](const QString& f) {
+                 return QStringList{"tune", f, "--objective", "rms"};
+             },
+             1 << 20, true},
+            {"tune --robust",
+             [&](const QString& f) {
+                 return QStringList{"tune", good_config, "--objective", "rms", "--robust", f};
+             },
+             4 << 20, true},
+            {"merge",
+             [&](const QString& f) {
+                 return QStringList{"merge", dir_.filePath("m.csv"), shards[0], f};
+             },
+             qint64(1) << 30, false},
+            {"plot",
+             [&](const QString& f) {
+                 return QStringList{"plot", f, "--x", "controller.gains.k_1", "-o", png};
+             },
+             qint64(1) << 30, false},
+        };
+        const QString fifo_path = fifo("input.fifo");
+        for (const Reader& reader : readers) {
+            const QString big = dir_.filePath("big_" + QString::number(reader.limit));
+            {
+                QFile file(big);
+                QVERIFY(file.open(QIODevice::WriteOnly) && file.resize(reader.limit + 1));
+            }
+            const QString bad = reader.json
+                                    ? write("dup.json",
+                                            "{\"description\": \"a\",\n"
+                                            " \"description\": \"b\"}")
+                                    : write("ctl.csv", "# spec_hash: x\nindex,status\n0,o\x1bk\n");
+            const QList<QPair<QString, QString>> cases = {
+                {fifo_path, "is a FIFO"},
+                {"/dev/zero", "is a character device"},
+                {dir_.path(), "is a directory"},
+                {big, "allowed for this file"},
+                {bad, reader.json ? "duplicate key" : "control character U+001B"},
+            };
+            for (const auto& [path, why] : cases) {
+                QElapsedTimer clock;
+                clock.start();
+                const CliResult r = run_hilbench(reader.args(path), 30'000);
+                const QString what = reader.name + " " + path;
+                QVERIFY2(clock.elapsed() < 20000, qPrintable(what + ": took too long"));
+                QVERIFY2(r.exit_code == 2,
+                         qPrintable(what + QString(": exit %1: ").arg(r.exit_code) + r.err));
+                QVERIFY2(r.err.contains(path) && r.err.contains(why),
+                         qPrintable(what + ": missing \"" + why + "\" in " + r.err));
+            }
+        }
+        QVERIFY(!QFile::exists(png));
+        QVERIFY(!QFile::exists(dir_.filePath("m.csv")));
     }
 
     // Case 5: a key twice in a sweep spec is refused, naming both lines.
