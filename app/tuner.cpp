@@ -25,6 +25,7 @@ constexpr Objective kObjectives[] = {Objective::Ise, Objective::Itae, Objective:
 struct Minimizer {
     const Tuner* tuner;
     std::vector<double> start;  // the gains as given; the simplex works on their logs
+    const std::atomic<bool>* cancel = nullptr;
     int evals = 0;
     Evaluation first;  // the start's
     Evaluation best;
@@ -33,6 +34,9 @@ struct Minimizer {
 
 double simplex_f(const gsl_vector* x, void* params) {
     auto& m = *static_cast<Minimizer*>(params);
+    // Cancelled: the rest of GSL's iteration (a shrink evaluates every vertex) runs nothing,
+    // so a signal stops the tuner within a run, not within an iteration.
+    if (m.cancel && m.cancel->load(std::memory_order_relaxed)) return kFailed * 10.0;
     std::vector<double> gains(x->size);
     // exp(log(g)) is not always g to the last digit: a coordinate still at the start's log is
     // the start's gain exactly, so the start is evaluated (and reported) as --batch runs it.
@@ -303,7 +307,7 @@ TuneResult Tuner::run(const std::atomic<bool>* cancel,
     TuneResult result;
     result.start_gains = start_;
     const std::size_t n = start_.size();
-    Minimizer m{this, start_, 0, {}, {}, start_};
+    Minimizer m{this, start_, cancel, 0, {}, {}, start_};
     m.best.score = HUGE_VAL;
     gsl_vector* x = gsl_vector_alloc(n);
     gsl_vector* step = gsl_vector_alloc(n);

@@ -137,6 +137,24 @@ class TestCliGate : public QObject {
                  qPrintable(r.err));
     }
 
+    // SIGTERM stops a tune within a second too (a run, not a whole simplex iteration), and
+    // the best gains so far are reported.
+    void sigterm_stops_a_tune_within_a_second() {
+        RunningProgram p;
+        QVERIFY(
+            p.start(QStringLiteral(HILBENCH_BINARY), {"tune", "paper_backstepping_2", "--objective",
+                                                      "rms", "--max-evals", "500", "--jobs", "1"}));
+        QVERIFY2(p.wait_for_err("iteration   3", 60'000).contains("iteration   3"), "no progress");
+        QElapsedTimer clock;
+        clock.start();
+        p.terminate();
+        const CliResult r = p.finish(10'000);
+        QVERIFY2(clock.elapsed() < 1000, qPrintable(QString("%1 ms").arg(clock.elapsed())));
+        const QJsonObject summary = last_json_line(r);
+        QCOMPARE(summary["stopped"].toString(), QString("cancelled"));
+        QVERIFY(summary["final"].toObject()["gains"].toObject().size() == 5);
+    }
+
     // Case 3: counts cannot wrap: 65536^4 is refused, with the factors, not run as 0 points.
     void a_grid_whose_count_overflows_is_refused() {
         const QString spec = write("wrap.json", grid_spec(4, 65536));
