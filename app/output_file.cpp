@@ -89,7 +89,10 @@ bool OutputFile::write_through(const char* data, std::size_t size) {
 bool OutputFile::write(const char* data, std::size_t size) {
     if (fd_ < 0 || failed()) return false;
     if (buffer_.size() + qsizetype(size) > kBufferBytes && !flush()) return false;
-    if (qsizetype(size) >= kBufferBytes) return write_through(data, size);
+    if (qsizetype(size) >= kBufferBytes) {  // too big to buffer: through flush's bookkeeping
+        buffer_.append(data, qsizetype(size));
+        return flush();
+    }
     buffer_.append(data, qsizetype(size));
     return true;
 }
@@ -98,6 +101,16 @@ bool OutputFile::flush() {
     if (fd_ < 0 || failed()) return false;
     const bool ok = write_through(buffer_.constData(), std::size_t(buffer_.size()));
     buffer_.clear();
+    if (ok) {
+        record_end_on_disk_ = record_end_;
+        records_on_disk_ = records_;
+    } else if (owns_fd_ && temp_path_.isEmpty() && written_ > record_end_on_disk_) {
+        struct stat info {};
+        // Only a regular file can be cut; what a device or pipe took is gone either way.
+        if (::fstat(fd_, &info) == 0 && S_ISREG(info.st_mode) &&
+            ::ftruncate(fd_, off_t(record_end_on_disk_)) == 0)
+            written_ = record_end_on_disk_;
+    }
     return ok;
 }
 

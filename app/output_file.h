@@ -33,6 +33,15 @@ class OutputFile {
     bool write(const char* data, std::size_t size);
     bool write(const QByteArray& bytes) { return write(bytes.constData(), bytes.size()); }
     bool flush();  // what is buffered to the kernel now (Stream: a row is on disk when said)
+    // Stream mode: the bytes so far end a whole record (a row). If a later write fails, a
+    // regular file is cut back to the last record that reached the disk whole, so it never
+    // ends in half a row.
+    void end_record() {
+        record_end_ = written_ + std::uint64_t(buffer_.size());
+        ++records_;
+    }
+    // Records (end_record calls) whose bytes are all on the disk.
+    std::uint64_t records_on_disk() const { return records_on_disk_; }
     // Flushes, closes (and for Whole renames into place). False if anything failed.
     bool commit();
 
@@ -54,6 +63,9 @@ class OutputFile {
     bool refused_ = false;
     QByteArray buffer_;
     std::uint64_t written_ = 0;
+    std::uint64_t record_end_ = 0;          // where the last whole record ends in the stream
+    std::uint64_t record_end_on_disk_ = 0;  // the same, for records the kernel took whole
+    std::uint64_t records_ = 0, records_on_disk_ = 0;
     QString error_;
 };
 

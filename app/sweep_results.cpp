@@ -98,7 +98,12 @@ int write_results(const ResultsTable& table, const QString& path, QString* error
 
 bool ResultsWriter::open(const QString& path, const ResultsTable& preamble, QString* error) {
     if (!file_.open(path, OutputFile::Mode::Stream) ||
-        !file_.write(results_preamble(preamble).toUtf8()) || !file_.flush()) {
+        !file_.write(results_preamble(preamble).toUtf8())) {
+        *error = file_.error();
+        return false;
+    }
+    file_.end_record();
+    if (!file_.flush()) {
         *error = file_.error();
         return false;
     }
@@ -107,7 +112,7 @@ bool ResultsWriter::open(const QString& path, const ResultsTable& preamble, QStr
 
 void ResultsWriter::write(const QStringList& row) {
     const QByteArray text = (csv_line(row) + "\n").toUtf8();
-    if (file_.write(text)) ++rows_written_;
+    if (file_.write(text)) file_.end_record();
 }
 
 void ResultsWriter::add(std::size_t position, const QStringList& row) {
@@ -119,7 +124,7 @@ void ResultsWriter::add(std::size_t position, const QStringList& row) {
         write(it->second);
         wrote = true;
     }
-    if (wrote && file_.flush()) rows_on_disk_ = rows_written_;
+    if (wrote) file_.flush();
 }
 
 bool ResultsWriter::finish(QString* error) {
@@ -127,10 +132,9 @@ bool ResultsWriter::finish(QString* error) {
     for (const auto& [position, row] : waiting_) write(row);
     waiting_.clear();
     if (!file_.commit()) {
-        *error = file_.error() + QString(", %1 whole rows").arg(rows_on_disk_);
+        *error = file_.error() + QString(", %1 whole rows").arg(rows_on_disk());
         return false;
     }
-    rows_on_disk_ = rows_written_;
     return true;
 }
 

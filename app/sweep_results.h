@@ -61,7 +61,10 @@ class ResultsWriter {
     void add(std::size_t position, const QStringList& row);  // position in the shard's order
     bool finish(QString* error);
     // Rows whose bytes the kernel took (after finish(): all of them, unless it failed).
-    std::uint64_t rows_on_disk() const { return rows_on_disk_; }
+    std::uint64_t rows_on_disk() const {
+        const std::uint64_t records = file_.records_on_disk();  // the preamble is the first
+        return records > 0 ? records - 1 : 0;
+    }
     bool path_refused() const { return file_.path_refused(); }
 
   private:
@@ -69,8 +72,6 @@ class ResultsWriter {
 
     std::mutex mutex_;
     OutputFile file_;
-    std::uint64_t rows_written_ = 0;  // rows handed to the file before any failure
-    std::uint64_t rows_on_disk_ = 0;
     std::size_t next_ = 0;
     std::map<std::size_t, QStringList> waiting_;
 };

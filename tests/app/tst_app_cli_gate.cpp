@@ -217,9 +217,10 @@ class TestCliGate : public QObject {
         qint64 rows = 0;
         for (const QByteArray& line : lines)
             if (!line.isEmpty() && !line.startsWith('#') && !line.startsWith("index")) ++rows;
-        // Every row said is in the file; at most a part of the next one follows it.
-        QVERIFY2(rows >= written && rows <= written + 1,
+        // Exactly the rows said are in the file, and it ends on a whole row.
+        QVERIFY2(rows == written,
                  qPrintable(QString("%1 rows in the file, %2 said").arg(rows).arg(written)));
+        QVERIFY(file_bytes(out).endsWith('\n'));
         // A figure that does not fit: exit 1, and no half figure left behind.
         const QStringList shards = two_shards();
         const QString merged = dir_.filePath("merged_for_plot.csv");
