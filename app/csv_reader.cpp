@@ -49,24 +49,24 @@ std::optional<QStringList> split_fields(const QString& line, QString* why) {
 
 }  // namespace
 
-std::optional<CsvText> parse_csv(const QByteArray& bytes, const QString& name, QString* error,
-                                 const std::atomic<bool>* stop) {
-    CsvText out;
+bool scan_csv(const QByteArray& bytes, const QString& name,
+              const std::function<bool(const CsvRow&)>& on_row, QStringList* comments,
+              QString* error, const std::atomic<bool>* stop) {
     QStringDecoder utf8(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
-    int line_number = 0;
+    CsvRow row;
     for (QByteArrayView rest(bytes); !rest.isEmpty();) {
         const qsizetype newline = rest.indexOf('\n');
         QByteArrayView raw = newline < 0 ? rest : rest.first(newline);
         rest = newline < 0 ? QByteArrayView() : rest.sliced(newline + 1);
-        ++line_number;
-        if (stop && line_number % 4096 == 0 && stop->load(std::memory_order_relaxed)) {
+        ++row.line;
+        if (stop && row.line % 4096 == 0 && stop->load(std::memory_order_relaxed)) {
             *error = name + ": interrupted";
-            return std::nullopt;
+            return false;
         }
         if (raw.endsWith('\r')) raw.chop(1);
         auto fail = [&](const QString& why) {
-            *error = QString("%1:%2: %3").arg(name).arg(line_number).arg(why);
-            return std::nullopt;
+            *error = QString("%1:%2: %3").arg(name).arg(row.line).arg(why);
+            return false;
         };
         const QString line = utf8.decode(raw);
         if (utf8.hasError()) return fail("not UTF-8 text");
@@ -75,14 +75,29 @@ std::optional<CsvText> parse_csv(const QByteArray& bytes, const QString& name, Q
         const QString trimmed = line.trimmed();
         if (trimmed.isEmpty()) continue;
         if (trimmed.startsWith('#')) {
-            out.comments.append(trimmed.mid(1).trimmed());
+            if (comments) comments->append(trimmed.mid(1).trimmed());
             continue;
         }
         QString why;
         auto fields = split_fields(line, &why);
         if (!fields) return fail(why);
-        out.rows.push_back({line_number, std::move(*fields)});
+        row.fields = std::move(*fields);
+        if (!on_row(row)) return false;
     }
+    return true;
+}
+
+std::optional<CsvText> parse_csv(const QByteArray& bytes, const QString& name, QString* error,
+                                 const std::atomic<bool>* stop) {
+    CsvText out;
+    const bool ok = scan_csv(
+        bytes, name,
+        [&](const CsvRow& row) {
+            out.rows.push_back(row);
+            return true;
+        },
+        &out.comments, error, stop);
+    if (!ok) return std::nullopt;
     return out;
 }
 

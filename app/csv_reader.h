@@ -4,6 +4,7 @@
 #include <QString>
 #include <QStringList>
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -28,8 +29,14 @@ struct CsvText {
     std::vector<CsvRow> rows;  // every other line, the header (if any) first
 };
 
-// `stop` (optional) is polled every few thousand lines: once set the parse ends with
-// *error "interrupted".
+// Reads the rows one at a time: on_row gets each (the header first) and returns false, with
+// *error set, to end the scan there; comment lines go to *comments (optional). For files too
+// large to hold as fields (a recording). `stop` (optional) is polled every few thousand lines:
+// once set the scan ends with *error "interrupted".
+bool scan_csv(const QByteArray& bytes, const QString& name,
+              const std::function<bool(const CsvRow&)>& on_row, QStringList* comments,
+              QString* error, const std::atomic<bool>* stop = nullptr);
+// Every row at once.
 std::optional<CsvText> parse_csv(const QByteArray& bytes, const QString& name, QString* error,
                                  const std::atomic<bool>* stop = nullptr);
 std::optional<CsvText> read_csv_file(const QString& path, qint64 max_bytes, QString* error,

@@ -33,10 +33,6 @@ struct ResultsTable {
 QString csv_field(const QString& text);
 QString csv_line(const QStringList& fields);
 
-// The largest results file read: 1e7 points of about 40 fields is about 4 GB; 1 GiB is 2.5 M
-// rows of the paper's metrics.
-inline constexpr qint64 kMaxResultsBytes = qint64(1) << 30;
-
 // Reads a results file through the one CSV reader (csv_reader.h); on a problem returns nullopt
 // with *error naming the file and line. `stop`: as parse_csv.
 std::optional<ResultsTable> read_results(const QString& path, QString* error,

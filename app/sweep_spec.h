@@ -62,10 +62,6 @@ struct SweepSpec {
     QStringList varied_keys() const;
 };
 
-// The largest SPEC file read (a spec is a few hundred bytes; a grid written out value by value
-// over 1e5 values is about 2 MiB).
-inline constexpr qint64 kMaxSpecBytes = 4 << 20;
-
 // Reads and checks a SPEC through the JSON gate (not yet the configs of its points: see
 // point_config).
 // On failure returns nullopt with one line per problem naming the key and what is allowed.

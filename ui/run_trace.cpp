@@ -1,10 +1,11 @@
 #include "ui/run_trace.h"
 
-#include <QFile>
 #include <QFileInfo>
 #include <cmath>
 #include <limits>
 
+#include "app/csv_reader.h"
+#include "app/input_file.h"
 #include "core/units.h"
 
 namespace hil::ui {
@@ -55,54 +56,57 @@ StepResponse RunTrace::step_response() const {
 }
 
 std::optional<RunTrace> read_run_trace(const QString& path, const QString& label, QString* error) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = "cannot read " + path + ": " + file.errorString();
+    QString read_error;
+    const auto bytes = app::read_input_file(path, app::kMaxRecordingBytes, &read_error);
+    if (!bytes) {
+        *error = "cannot read " + read_error;
         return std::nullopt;
     }
     RunTrace trace;
     trace.path = path;
     trace.label = label.isEmpty() ? QFileInfo(path).fileName() : label;
-    qsizetype line_number = 0;
-    while (!file.atEnd()) {
-        const QByteArray line = file.readLine().trimmed();
-        ++line_number;
-        if (line.isEmpty() || line.startsWith('#')) continue;
-        const QList<QByteArray> cells = line.split(',');
-        if (trace.columns.isEmpty()) {
-            for (const QByteArray& c : cells) trace.columns << QString::fromUtf8(c);
-            trace.data.resize(trace.columns.size());
-            for (const char* needed : {"t_s", "theta_deg", "theta_ref_deg"}) {
-                if (trace.column(needed) < 0) {
-                    *error = path + ": no column " + needed +
-                             " (not a run's CSV as hilbench --batch --csv writes it)";
-                    return std::nullopt;
+    // The one CSV reader's rules, a row at a time (a long recording is millions of cells).
+    const bool ok = app::scan_csv(
+        *bytes, path,
+        [&](const app::CsvRow& row) {
+            const QStringList& cells = row.fields;
+            if (trace.columns.isEmpty()) {
+                trace.columns = cells;
+                trace.data.resize(trace.columns.size());
+                for (const char* needed : {"t_s", "theta_deg", "theta_ref_deg"}) {
+                    if (trace.column(needed) < 0) {
+                        *error = path + ": no column " + needed +
+                                 " (not a run's CSV as hilbench --batch --csv writes it)";
+                        return false;
+                    }
                 }
+                return true;
             }
-            continue;
-        }
-        if (cells.size() != trace.columns.size()) {
-            *error = QString("%1 line %2: %3 cells, the header has %4")
-                         .arg(path)
-                         .arg(line_number)
-                         .arg(cells.size())
-                         .arg(trace.columns.size());
-            return std::nullopt;
-        }
-        for (qsizetype c = 0; c < cells.size(); ++c) {
-            bool ok = true;
-            const double v = cells[c].isEmpty() ? std::numeric_limits<double>::quiet_NaN()
-                                                : cells[c].toDouble(&ok);
-            if (!ok) {
-                *error = QString("%1 line %2: %3 = \"%4\" is not a number")
+            if (cells.size() != trace.columns.size()) {
+                *error = QString("%1 line %2: %3 cells, the header has %4")
                              .arg(path)
-                             .arg(line_number)
-                             .arg(trace.columns[c], QString::fromUtf8(cells[c]));
-                return std::nullopt;
+                             .arg(row.line)
+                             .arg(cells.size())
+                             .arg(trace.columns.size());
+                return false;
             }
-            trace.data[c].append(v);
-        }
-    }
+            for (qsizetype c = 0; c < cells.size(); ++c) {
+                bool number = true;
+                const double v = cells[c].isEmpty() ? std::numeric_limits<double>::quiet_NaN()
+                                                    : cells[c].toDouble(&number);
+                if (!number) {
+                    *error = QString("%1 line %2: %3 = \"%4\" is not a number")
+                                 .arg(path)
+                                 .arg(row.line)
+                                 .arg(trace.columns[c], cells[c]);
+                    return false;
+                }
+                trace.data[c].append(v);
+            }
+            return true;
+        },
+        nullptr, error);
+    if (!ok) return std::nullopt;
     if (trace.columns.isEmpty()) {
         *error = path + ": empty (no header)";
         return std::nullopt;
