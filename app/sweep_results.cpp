@@ -23,20 +23,11 @@ QString csv_line(const QStringList& fields) {
     return out.join(',');
 }
 
-std::optional<ResultsTable> read_results(const QString& path, QString* error,
-                                         const std::atomic<bool>* stop) {
-    QString read_error;
-    const auto bytes = read_input_file(path, kMaxResultsBytes, &read_error);
-    if (!bytes) {
-        *error = "cannot read " + read_error;
-        return std::nullopt;
-    }
-    return parse_results(*bytes, path, error, stop);
-}
+namespace {
 
-std::optional<ResultsTable> parse_results(const QByteArray& bytes, const QString& path,
-                                          QString* error, const std::atomic<bool>* stop) {
-    const auto csv = parse_csv(bytes, path, error, stop);
+// The table a results file's CSV holds: its comment lines, the header, the rows.
+std::optional<ResultsTable> results_from(const std::optional<CsvText>& csv, const QString& path,
+                                         QString* error) {
     if (!csv) return std::nullopt;
     ResultsTable table;
     for (const QString& body : csv->comments) {
@@ -75,6 +66,18 @@ std::optional<ResultsTable> parse_results(const QByteArray& bytes, const QString
         return std::nullopt;
     }
     return table;
+}
+
+}  // namespace
+
+std::optional<ResultsTable> read_results(const QString& path, QString* error,
+                                         const std::atomic<bool>* stop) {
+    return results_from(read_csv_file(path, kMaxResultsBytes, error, stop), path, error);
+}
+
+std::optional<ResultsTable> parse_results(const QByteArray& bytes, const QString& path,
+                                          QString* error, const std::atomic<bool>* stop) {
+    return results_from(parse_csv(bytes, path, error, stop), path, error);
 }
 
 QString results_preamble(const ResultsTable& table) {

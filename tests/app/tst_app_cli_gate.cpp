@@ -53,12 +53,7 @@ class TestCliGate : public QObject {
     QString write(const QString& name, const QByteArray& text) {
         return write_file(dir_.filePath(name), text);
     }
-    QString fifo(const QString& name) {
-        const QString path = dir_.filePath(name);
-        QFile::remove(path);
-        if (mkfifo(QFile::encodeName(path).constData(), 0600) != 0) qFatal("mkfifo failed");
-        return path;
-    }
+    QString fifo(const QString& name) { return make_fifo(dir_.filePath(name)); }
     // Status `status` within 20 s with every fragment on stderr.
     static CliResult expect(int status, const QStringList& args, const QStringList& fragments) {
         QElapsedTimer clock;

@@ -20,12 +20,7 @@ class TestCliHostileInput : public QObject {
     QString write(const QString& name, const QByteArray& text) {
         return write_file(dir_.filePath(name), text);
     }
-    QString fifo(const QString& name) {
-        const QString path = dir_.filePath(name);
-        QFile::remove(path);
-        if (mkfifo(QFile::encodeName(path).constData(), 0600) != 0) qFatal("mkfifo failed");
-        return path;
-    }
+    QString fifo(const QString& name) { return make_fifo(dir_.filePath(name)); }
     // A config whose reference is the trajectory file `file` (relative to the config).
     QString trajectory_config(const QString& file) {
         return write("traj_" + file + ".json", R"({"reference": {"type": "csv", "file": ")" +

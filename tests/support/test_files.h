@@ -1,6 +1,8 @@
 #pragma once
 
 // Small files the CLI suites write and read back: a SPEC or config, a sweep's results CSV.
+#include <sys/stat.h>
+
 #include <QFile>
 #include <QList>
 #include <QString>
@@ -9,6 +11,14 @@
 inline QString write_file(const QString& path, const QByteArray& text) {
     QFile file(path);
     if (file.open(QIODevice::WriteOnly)) file.write(text);
+    return path;
+}
+
+// A FIFO (named pipe) at path, replacing whatever is there: an input that would block a reader.
+inline QString make_fifo(const QString& path) {
+    QFile::remove(path);
+    if (mkfifo(QFile::encodeName(path).constData(), 0600) != 0)
+        qFatal("mkfifo %s failed", qPrintable(path));
     return path;
 }
 
