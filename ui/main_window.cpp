@@ -166,11 +166,12 @@ void MainWindow::size_docks() {
                 Qt::Vertical);
 }
 
-void MainWindow::show_banner(const QString& text, Severity severity) {
+void MainWindow::show_banner(const QString& text, Severity severity, BannerOwner owner) {
     if (text.isEmpty()) {
         banner_->hide();
         return;
     }
+    banner_owner_ = owner;
     const char* style = severity == Severity::Error
                             ? "background:#fde2e2; color:#8a0000; border:1px solid #d08080;"
                         : severity == Severity::Warning
@@ -180,6 +181,11 @@ void MainWindow::show_banner(const QString& text, Severity severity) {
     banner_->setText(text);
     banner_->show();
     statusBar()->showMessage(text.section('\n', 0, 0), 10000);
+}
+
+void MainWindow::action_succeeded(BannerOwner owner, const QString& what) {
+    if (banner_->isVisible() && banner_owner_ == owner) banner_->hide();
+    if (!what.isEmpty()) statusBar()->showMessage(what, 10000);
 }
 
 RunConfig MainWindow::edited_config() const {

@@ -71,6 +71,8 @@ class MainWindow : public QMainWindow {
     // joins the history as such) faded on the plots, its figures beside the current run's.
     bool overlay_run(int history_index, QString* error);
     bool open_overlay_csv(const QString& path, QString* error);
+    // Runs ▸ Open CSV's action on a chosen file: overlaid, or refused in the banner.
+    void overlay_csv_file(const QString& path);
     void clear_overlay();
     CompareTable* compare() const { return compare_; }
     XyPlot* xy() const { return xy_; }
@@ -101,7 +103,13 @@ class MainWindow : public QMainWindow {
     // Whether replacing or closing an edited config asks first (default: the interactive window).
     void set_asks_before_discarding(bool asks) { asks_before_discarding_ = asks; }
     QLabel* banner() const { return banner_; }
-    void show_banner(const QString& text, Severity severity);
+    // Who put the banner up. A banner belongs to its action: that action's later success
+    // takes it down (another action's banner stays), a newer banner replaces it.
+    enum class BannerOwner { Run, Edit, Files, Overlay, Faults };
+    void show_banner(const QString& text, Severity severity, BannerOwner owner = BannerOwner::Run);
+    // `owner`'s action succeeded: its banner (if it is the one up) goes, and the status bar
+    // tells `what` happened.
+    void action_succeeded(BannerOwner owner, const QString& what);
     // The default size (kDefaultSize) within the screen's available geometry, centred on it.
     void fit_to_screen();
     static QSize default_size(const QSize& available, const QSize& minimum);
@@ -160,6 +168,7 @@ class MainWindow : public QMainWindow {
     PlotPanel* plots_;
     StatusPanel* status_;
     QLabel* banner_;
+    BannerOwner banner_owner_ = BannerOwner::Run;
     CompareTable* compare_;
     XyPlot* xy_;
     RunsPanel* runs_panel_ = nullptr;

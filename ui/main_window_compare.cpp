@@ -36,16 +36,25 @@ CompareTable::Row row_of(const RunRecord& record, const RunTrace& trace, double 
 void MainWindow::connect_compare() {
     connect(runs_panel_, &RunsPanel::overlay_requested, this, [this](int index) {
         QString error;
-        if (!overlay_run(index, &error)) show_banner(error, Severity::Error);
+        if (!overlay_run(index, &error))
+            show_banner(error, Severity::Error, BannerOwner::Overlay);
+        else
+            action_succeeded(BannerOwner::Overlay, "Overlaid " + history_->runs()[index].label);
     });
     connect(runs_panel_, &RunsPanel::open_csv_requested, this, [this] {
         const QString path =
             QFileDialog::getOpenFileName(this, "Overlay a run's CSV", run_.folder(), "CSV (*.csv)");
-        if (path.isEmpty()) return;
-        QString error;
-        if (!open_overlay_csv(path, &error)) show_banner(error, Severity::Error);
+        if (!path.isEmpty()) overlay_csv_file(path);
     });
     connect(runs_panel_, &RunsPanel::clear_overlay_requested, this, &MainWindow::clear_overlay);
+}
+
+void MainWindow::overlay_csv_file(const QString& path) {
+    QString error;
+    if (!open_overlay_csv(path, &error))
+        show_banner(error, Severity::Error, BannerOwner::Overlay);
+    else
+        action_succeeded(BannerOwner::Overlay, "Overlaid " + path);
 }
 
 bool MainWindow::overlay_run(int index, QString* error) {

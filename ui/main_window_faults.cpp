@@ -26,13 +26,16 @@ bool theta_sensor_fault(const FaultList& faults) {
 void MainWindow::connect_faults() {
     connect(faults_, &FaultsPanel::changed, this, &MainWindow::update_title);
     connect(faults_, &FaultsPanel::changed, this, &MainWindow::refresh_setup_status);
-    connect(faults_, &FaultsPanel::refused, this,
-            [this](const QString& message) { show_banner(message, Severity::Error); });
+    connect(faults_, &FaultsPanel::refused, this, [this](const QString& message) {
+        show_banner(message, Severity::Error, BannerOwner::Faults);
+    });
     connect(faults_, &FaultsPanel::inject_requested, this, [this](const FaultSpec& fault) {
         QString error;
         if (!inject_fault(fault, &error)) {
             faults_->faults()->show_message(error, true);
-            show_banner(error, Severity::Error);
+            show_banner(error, Severity::Error, BannerOwner::Faults);
+        } else {
+            action_succeeded(BannerOwner::Faults, {});  // inject_fault said what it did
         }
     });
     // The pressure sensors a fault may name follow the plant model (p1, p2 or p_L).

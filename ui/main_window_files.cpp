@@ -49,14 +49,15 @@ void MainWindow::build_menus() {
     connect(recent_, &RecentFiles::open_requested, this, [this](const QString& path) {
         if (!edits_may_go("opening " + path)) return;
         QString error;
-        if (!open_config(path, &error)) show_banner(error, Severity::Error);
+        if (!open_config(path, &error)) show_banner(error, Severity::Error, BannerOwner::Files);
     });
     QMenu* presets = file->addMenu("&Presets");
     for (const QString& name : app::preset_names()) {
         presets->addAction(name, this, [this, name] {
             if (!edits_may_go("opening the preset " + name)) return;
             QString error;
-            if (!open_config(app::preset_path(name), &error)) show_banner(error, Severity::Error);
+            if (!open_config(app::preset_path(name), &error))
+                show_banner(error, Severity::Error, BannerOwner::Files);
         });
     }
     file->addAction("&Save config", QKeySequence::Save, this, [this] { save_dialog(false); });
@@ -158,7 +159,7 @@ void MainWindow::open_dialog() {
                                      "Run configs (*.json);;All files (*)");
     if (path.isEmpty()) return;
     QString error;
-    if (!open_config(path, &error)) show_banner(error, Severity::Error);
+    if (!open_config(path, &error)) show_banner(error, Severity::Error, BannerOwner::Files);
 }
 
 bool MainWindow::save_dialog(bool ask) {
@@ -170,16 +171,17 @@ bool MainWindow::save_dialog(bool ask) {
     if (path.isEmpty()) return false;
     QString error;
     if (!save_config_to(path, &error)) {
-        show_banner(error, Severity::Error);
+        show_banner(error, Severity::Error, BannerOwner::Files);
         return false;
     }
+    action_succeeded(BannerOwner::Files, "saved " + path);
     return true;
 }
 
 void MainWindow::export_dialog(const QString& what) {
     if (what == "csv" && !run_.session()) {  // said before any file dialog opens
         show_banner("Nothing to export yet: start a run first (every run is recorded)",
-                    Severity::Warning);
+                    Severity::Warning, BannerOwner::Files);
         return;
     }
     const QString filter = what == "csv"   ? "CSV (*.csv)"
@@ -190,9 +192,9 @@ void MainWindow::export_dialog(const QString& what) {
     QString error;
     const bool ok = what == "csv" ? export_csv(path, &error) : export_plots(path, &error);
     if (ok) {
-        statusBar()->showMessage("exported " + path, 5000);
+        action_succeeded(BannerOwner::Files, "exported " + path);
     } else {
-        show_banner(error, Severity::Error);
+        show_banner(error, Severity::Error, BannerOwner::Files);
     }
 }
 

@@ -47,8 +47,12 @@ void MainWindow::connect_panels() {
     });
     // A refused value in any field: said in the banner, with the range; nothing was applied.
     for (ExactSpinBox* box : findChildren<ExactSpinBox*>()) {
-        connect(box, &ExactSpinBox::refused, this,
-                [this](const QString& message) { show_banner(message, Severity::Error); });
+        connect(box, &ExactSpinBox::refused, this, [this](const QString& message) {
+            show_banner(message, Severity::Error, BannerOwner::Edit);
+        });
+        // A value taken resolves an earlier refusal: its banner would only mislead now.
+        connect(box, &ExactSpinBox::edited, this,
+                [this] { action_succeeded(BannerOwner::Edit, {}); });
     }
     connect(run_panel_, &RunPanel::notice, this,
             [this](const QString& text) { statusBar()->showMessage(text, 10000); });
@@ -138,11 +142,12 @@ void MainWindow::post_live() {
     QStringList errors;
     const auto config = checked_config(&errors);
     if (!config) {
-        show_banner("Not sent to the running loop:\n" + errors.join("\n"), Severity::Error);
+        show_banner("Not sent to the running loop:\n" + errors.join("\n"), Severity::Error,
+                    BannerOwner::Edit);
         return;
     }
     if (const QString fixed = card_scaling_change(*config); !fixed.isEmpty()) {
-        show_banner("Not sent to the running loop: " + fixed, Severity::Error);
+        show_banner("Not sent to the running loop: " + fixed, Severity::Error, BannerOwner::Edit);
         return;
     }
     const QJsonObject now = app::config_to_json(*config);
@@ -150,12 +155,9 @@ void MainWindow::post_live() {
     if (changes.empty()) return;  // nothing new for the loop (e.g. Enter on the same value)
     run_.post(live_settings(*config), changes);
     live_json_ = now;
-    if (banner_->text().startsWith("Refused") || banner_->text().startsWith("Not sent"))
-        show_banner({}, Severity::Info);
-    statusBar()->showMessage(
-        QString("live change sent to the loop at t ≈ %1 s (marked on the plots)")
-            .arg(run_.last_time_s(), 0, 'f', 3),
-        5000);
+    action_succeeded(BannerOwner::Edit,
+                     QString("live change sent to the loop at t ≈ %1 s (marked on the plots)")
+                         .arg(run_.last_time_s(), 0, 'f', 3));
 }
 
 void MainWindow::on_samples(const std::vector<Sample>& batch) {

@@ -90,9 +90,9 @@ void MainWindow::export_run_dialog(int index) {
     if (path.isEmpty()) return;
     QString error;
     if (export_run(index, path, &error)) {
-        statusBar()->showMessage("exported " + path, 5000);
+        action_succeeded(BannerOwner::Files, "exported " + path);
     } else {
-        show_banner(error, Severity::Error);
+        show_banner(error, Severity::Error, BannerOwner::Files);
     }
 }
 

@@ -4,9 +4,11 @@
 // without asking Save / Discard / Cancel.
 #include <QAbstractSlider>
 #include <QComboBox>
+#include <QLabel>
 #include <QMenu>
 #include <QScrollBar>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QWheelEvent>
 
 #include "ui/controller_panel.h"
@@ -20,6 +22,12 @@ using State = hil::ui::RunBridge::State;
 using namespace ui_test;
 
 namespace {
+
+QString write_text(const QString& path, const QByteArray& text) {
+    QFile file(path);
+    if (file.open(QIODevice::WriteOnly)) file.write(text);
+    return path;
+}
 
 // One notch of the wheel (120 eighths of a degree, away from the user) over the middle of `w`,
 // as the window system delivers it.
@@ -163,6 +171,38 @@ class TestUiManners : public QObject {
         QCOMPARE(again.controller()->kind()->currentText(), QString("PID"));
         QVERIFY(!again.unsaved());
         QVERIFY(again.close());  // nothing unsaved: no question
+    }
+
+    // A banner belongs to its action: the action's later success takes it down, another
+    // action's banner stays, and the status bar tells the latest.
+    void a_banner_goes_when_its_action_later_succeeds() {
+        MainWindow w(false);
+        w.show();
+        QLabel* banner = w.banner();
+        // Overlay: a CSV that is not a run's, then one that is.
+        const QString bad = write_text(dir_.filePath("not_a_run.csv"), "a,b\n1,2\n");
+        const QString good = write_text(dir_.filePath("a_run.csv"),
+                                        "t_s,theta_deg,theta_ref_deg\n0,0,0\n0.001,0.1,0.2\n");
+        w.overlay_csv_file(bad);
+        QVERIFY(banner->isVisible() && banner->text().contains("no column t_s"));
+        w.overlay_csv_file(good);
+        QVERIFY2(!banner->isVisible(), qPrintable(banner->text()));
+        QVERIFY(w.statusBar()->currentMessage().contains("Overlaid"));
+        // A field: a refused value, then a value taken.
+        ExactSpinBox* k4 = w.controller()->gain(ControllerKind::Backstepping, "k_4");
+        type_into(k4, "-5");
+        QVERIFY(banner->isVisible() && banner->text().startsWith("Refused"));
+        type_into(k4, "390");
+        QVERIFY2(!banner->isVisible(), qPrintable(banner->text()));
+        // Another action's banner is not the field's to take down.
+        QAction* export_csv = nullptr;  // File ▸ Export run CSV…, as the user picks it
+        for (QAction* a : w.findChildren<QAction*>())
+            if (a->text() == "Export run &CSV…") export_csv = a;
+        QVERIFY(export_csv);
+        export_csv->trigger();  // nothing recorded yet: said before any dialog opens
+        QVERIFY(banner->isVisible() && banner->text().startsWith("Nothing to export"));
+        type_into(k4, "391");
+        QVERIFY(banner->isVisible() && banner->text().startsWith("Nothing to export"));
     }
 };
 
