@@ -43,7 +43,8 @@ std::string evaluation_json(const QStringList& keys, const std::vector<double>& 
         .number("ise_deg2_s", e.metrics.ise_deg2_s)
         .number("itae_deg_s2", e.metrics.itae_deg_s2)
         .count("endstop_hits", e.metrics.endstop_hits)
-        .number("clipped_time_s", e.metrics.clipped_time_s);
+        .number("clipped_time_s", e.metrics.clipped_time_s)
+        .number("peak_abs_u_A", e.metrics.peak_abs_u_a);
     return j.object();
 }
 

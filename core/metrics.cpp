@@ -43,6 +43,7 @@ void MetricsAccumulator::add(const Sample& sample) {
     if (sample.estimated) add_estimate(sample);
     if (sample.endstop_hit) ++metrics_.endstop_hits;
     if (sample.command_clipped) metrics_.clipped_time_s += period_s_;
+    metrics_.peak_abs_u_a = std::max(metrics_.peak_abs_u_a, std::abs(sample.u_a));
     ++metrics_.samples;
 }
 

@@ -15,6 +15,7 @@ struct RunMetrics {
     double itae_deg_s2 = 0.0;       // ∫ t·|e| dt over the run
     std::uint64_t endstop_hits = 0;
     double clipped_time_s = 0.0;
+    double peak_abs_u_a = 0.0;  // the largest |u| sent to the valve (after clipping), A
     std::uint64_t samples = 0;
     // The same figures from the θ the controller measured (docs/model.md §6.6: reported beside the
     // true ones when a sensor fault is on, never in their place).

@@ -59,7 +59,7 @@ TuneDialog::TuneDialog(const RunConfig& config, QWidget* parent)
     // grows when the progress line wraps, so nothing is cut off.
     layout->setSizeConstraint(QLayout::SetMinimumSize);
     label_->setMinimumWidth(std::max(480, fontMetrics().horizontalAdvance(windowTitle()) + 200));
-    label_->setMinimumHeight(fontMetrics().lineSpacing() * 4);  // the progress and result lines
+    label_->setMinimumHeight(fontMetrics().lineSpacing() * 5);  // the progress and result lines
     label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     bar_->setTextVisible(true);
     bar_->setValue(0);
@@ -136,10 +136,18 @@ void TuneDialog::on_finished(const app::TuneResult& r) {
     finished_ = true;
     join();
     result_ = r;
-    bar_->setValue(bar_->maximum());
+    // The bar says how far it got: a cancelled or converged tune did not reach the maximum.
+    bar_->setValue(std::min(r.evals, bar_->maximum()));
     const QString metric =
         app::objective_metric(*app::objective_from_name(objective_->currentText()));
-    label_->setText(QString("%1 after %2 evaluations (%3): %4 %5 → %6%7\n%8")
+    // What the objective does not show: how hard the gains drive the valve.
+    const auto valve = [](const app::Evaluation& e) {
+        return QString("clipped %1 s, peak |u| %2 A")
+            .arg(e.metrics.clipped_time_s, 0, 'g', 3)
+            .arg(e.metrics.peak_abs_u_a, 0, 'g', 3);
+    };
+    label_->setText(QString("%1 after %2 evaluations (%3): %4 %5 → %6%7\n%8\nvalve: start %9, "
+                            "best %10")
                         .arg(r.final.feasible ? "Done" : "No feasible gains")
                         .arg(r.evals)
                         .arg(r.stopped)
@@ -147,7 +155,8 @@ void TuneDialog::on_finished(const app::TuneResult& r) {
                         .arg(r.start.score, 0, 'g', 4)
                         .arg(r.final.score, 0, 'g', 4)
                         .arg(r.final.why.isEmpty() ? "" : " (" + r.final.why + ")")
-                        .arg(gains_text(tuner_->gain_keys(), r.final_gains)));
+                        .arg(gains_text(tuner_->gain_keys(), r.final_gains))
+                        .arg(valve(r.start), valve(r.final)));
     start_->setEnabled(true);
     cancel_->setEnabled(false);
     objective_->setEnabled(true);

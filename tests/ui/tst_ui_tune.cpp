@@ -3,6 +3,7 @@
 // and a run of the applied gains gives the metric the dialog reported.
 #include <QComboBox>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 
@@ -51,6 +52,11 @@ class TestUiTune : public QObject {
                  qPrintable(QString("%1 -> %2").arg(r.start.score).arg(r.final.score)));
         QVERIFY(dialog->apply_button()->isEnabled());
         QVERIFY(dialog->progress_label()->text().contains("ss_max_error_deg"));
+        // The valve's side of the gains, for the start and the best.
+        const QString said = dialog->progress_label()->text();
+        QVERIFY2(said.contains("valve: start clipped") && said.contains("peak |u|"),
+                 qPrintable(said));
+        QVERIFY(r.final.metrics.peak_abs_u_a > 0.0);
 
         const std::vector<double> gains = r.final_gains;
         QTest::mouseClick(dialog->apply_button(), Qt::LeftButton);
@@ -76,6 +82,11 @@ class TestUiTune : public QObject {
         QVERIFY(QTest::qWaitFor([&] { return dialog->result().has_value(); }, 30000));
         QCOMPARE(dialog->result()->stopped, QString("cancelled"));
         QVERIFY(dialog->result()->evals < 100000);
+        // The bar shows the evaluations done, not 100 % (it did before).
+        auto* bar = dialog->findChild<QProgressBar*>();
+        QVERIFY(bar);
+        QCOMPARE(bar->value(), dialog->result()->evals);
+        QVERIFY(bar->value() < bar->maximum());
         QVERIFY(dialog->start_button()->isEnabled());
     }
 
