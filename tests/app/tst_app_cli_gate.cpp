@@ -101,6 +101,9 @@ class TestCliGate : public QObject {
         QCOMPARE(summary["points"].toInteger(), 90000);
         QCOMPARE(summary["checked"].toInteger(), 90000);
         QVERIFY(summary["points_per_s"].toDouble() > 0);
+#if defined(__SANITIZE_ADDRESS__)
+        QSKIP("ASan's shadow memory and quarantine are most of a sanitized process's RSS");
+#endif
         struct rusage usage {};
         QCOMPARE(getrusage(RUSAGE_CHILDREN, &usage), 0);
         QVERIFY2(usage.ru_maxrss < 120 * 1024,
