@@ -142,13 +142,15 @@ void TuneDialog::on_finished(const app::TuneResult& r) {
         app::objective_metric(*app::objective_from_name(objective_->currentText()));
     // What the objective does not show: how hard the gains drive the valve.
     const auto valve = [](const app::Evaluation& e) {
-        return QString("clipped %1 s, peak |u| %2 A")
+        return QString("clipped %1 s, peak |u| %2 mA")  // mA, as the plots show u
             .arg(e.metrics.clipped_time_s, 0, 'g', 3)
-            .arg(e.metrics.peak_abs_u_a, 0, 'g', 3);
+            .arg(e.metrics.peak_abs_u_a * 1e3, 0, 'g', 3);
     };
     label_->setText(QString("%1 after %2 evaluations (%3): %4 %5 → %6%7\n%8\nvalve: start %9, "
                             "best %10")
-                        .arg(r.final.feasible ? "Done" : "No feasible gains")
+                        .arg(!r.final.feasible          ? "No feasible gains"
+                             : r.stopped == "cancelled" ? "Cancelled"
+                                                        : "Done")
                         .arg(r.evals)
                         .arg(r.stopped)
                         .arg(metric)
