@@ -110,6 +110,8 @@ class MainWindow : public QMainWindow {
     // `owner`'s action succeeded: its banner (if it is the one up) goes, and the status bar
     // tells `what` happened.
     void action_succeeded(BannerOwner owner, const QString& what);
+    // "running in real time" or "running free ...", as the run's mode is.
+    QString running_text() const;
     // The default size (kDefaultSize) within the screen's available geometry, centred on it.
     void fit_to_screen();
     static QSize default_size(const QSize& available, const QSize& minimum);
@@ -169,6 +171,7 @@ class MainWindow : public QMainWindow {
     StatusPanel* status_;
     QLabel* banner_;
     BannerOwner banner_owner_ = BannerOwner::Run;
+    bool was_paused_ = false;  // the last state the loop reported was Paused
     CompareTable* compare_;
     XyPlot* xy_;
     RunsPanel* runs_panel_ = nullptr;

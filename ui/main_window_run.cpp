@@ -96,9 +96,12 @@ bool MainWindow::start_run() {
     show_current_figures(QString("Run %1 (running)").arg(run_number_), nullptr);
     warned_endstop_ = false;
     show_banner({}, Severity::Info);
-    statusBar()->showMessage(run_panel_->mode().paced ? "running in real time"
-                                                      : "running free (as fast as it goes)");
+    statusBar()->showMessage(running_text());
     return true;
+}
+
+QString MainWindow::running_text() const {
+    return run_panel_->mode().paced ? "running in real time" : "running free (as fast as it goes)";
 }
 
 void MainWindow::pause_run() { run_.pause(); }
@@ -195,6 +198,13 @@ void MainWindow::on_state(RunBridge::State state) {
     sensing_->set_running(active);
     if (state == RunBridge::State::Running || state == RunBridge::State::Paused)
         status_->show_live(run_);
+    // The status bar tells the state the loop is in now, not the one it started in.
+    if (state == RunBridge::State::Paused)
+        statusBar()->showMessage(QString("paused at t = %1 s: Resume (F7) goes on from there")
+                                     .arg(run_.last_time_s(), 0, 'f', 3));
+    else if (state == RunBridge::State::Running && was_paused_)
+        statusBar()->showMessage(running_text());
+    was_paused_ = state == RunBridge::State::Paused;
 }
 
 void MainWindow::on_ended(const app::RunSummary& summary) {

@@ -204,6 +204,25 @@ class TestUiManners : public QObject {
         type_into(k4, "391");
         QVERIFY(banner->isVisible() && banner->text().startsWith("Nothing to export"));
     }
+
+    // The status bar tells the state the loop is in now: not "running in real time" while
+    // paused (it did).
+    void the_status_bar_says_paused_while_paused() {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(start_continuous(w));
+        QVERIFY(w.statusBar()->currentMessage().startsWith("running"));
+        QTest::mouseClick(w.run_panel()->pause_button(), Qt::LeftButton);
+        QVERIFY(QTest::qWaitFor([&] { return w.run().state() == State::Paused; }, 5000));
+        QVERIFY2(w.statusBar()->currentMessage().startsWith("paused at t = "),
+                 qPrintable(w.statusBar()->currentMessage()));
+        QTest::mouseClick(w.run_panel()->resume_button(), Qt::LeftButton);
+        QVERIFY(QTest::qWaitFor([&] { return w.run().state() == State::Running; }, 5000));
+        QVERIFY2(w.statusBar()->currentMessage().startsWith("running"),
+                 qPrintable(w.statusBar()->currentMessage()));
+        w.stop_run();
+        QVERIFY(QTest::qWaitFor([&] { return !w.run().active(); }, 10000));
+    }
 };
 
 QTEST_MAIN(TestUiManners)
