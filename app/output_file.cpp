@@ -62,7 +62,10 @@ bool OutputFile::open(const QString& path, Mode mode) {
             temp_path_.clear();
             return fail(errno, "cannot create a file beside it");
         }
-        ::fchmod(fd_, exists ? (info.st_mode & 07777) : 0644);  // what open(2) would give
+        // mkstemp makes it 0600: give it the old file's mode, or what open(2) would give.
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        ::fchmod(fd_, exists ? (info.st_mode & 07777) : (0666 & ~mask));
         return true;
     }
     // O_NONBLOCK only for the open: a FIFO without a reader is refused at once (ENXIO).

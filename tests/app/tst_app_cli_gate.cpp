@@ -244,7 +244,11 @@ class TestCliGate : public QObject {
     void a_merge_replaces_its_output_whole() {
         const QStringList shards = two_shards();
         const QString out = write("merged.csv", "old contents\n");
+        QVERIFY(::chmod(QFile::encodeName(out).constData(), 0640) == 0);
         const CliResult r = expect(0, QStringList{"merge", out} + shards, {});
+        struct stat info {};
+        QVERIFY(::stat(QFile::encodeName(out).constData(), &info) == 0);
+        QCOMPARE(info.st_mode & 07777, 0640u);  // the file it replaced kept its mode
         QCOMPARE(last_json_line(r)["rows"].toInteger(), 2);
         QVERIFY(file_bytes(out).startsWith("# spec_hash: "));
         QCOMPARE(QDir(dir_.path()).entryList({"*.partial-*"}).size(), 0);
