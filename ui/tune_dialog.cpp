@@ -152,7 +152,7 @@ void TuneDialog::on_finished(const app::TuneResult& r) {
                              : r.stopped == "cancelled" ? "Cancelled"
                                                         : "Done")
                         .arg(r.evals)
-                        .arg(r.stopped)
+                        .arg(r.stopped == "cancelled" ? QString("by you") : r.stopped)
                         .arg(metric)
                         .arg(r.start.score, 0, 'g', 4)
                         .arg(r.final.score, 0, 'g', 4)
