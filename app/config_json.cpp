@@ -484,12 +484,8 @@ const ConfigTemplate& ConfigTemplate::for_this_thread() const {
 std::optional<ConfigTemplate> ConfigTemplate::load(const QString& path, QStringList* errors) {
     const auto json = read_json_file(path, kMaxConfigBytes, "the config file", errors);
     if (!json) return std::nullopt;
-    ConfigTemplate t;
-    t.id_ = ++g_template_ids;
-    t.path_ = path;
-    t.base_dir_ = path.startsWith(":") ? QDir::currentPath() : QFileInfo(path).absolutePath();
-    t.json_ = *json;
-    return t;
+    return ConfigTemplate(
+        path, path.startsWith(":") ? QDir::currentPath() : QFileInfo(path).absolutePath(), *json);
 }
 
 std::optional<ConfigTemplate> ConfigTemplate::from_text(const QByteArray& bytes,
@@ -498,13 +494,14 @@ std::optional<ConfigTemplate> ConfigTemplate::from_text(const QByteArray& bytes,
                                                         QStringList* errors) {
     const auto json = parse_json_object(bytes, path, errors);
     if (!json) return std::nullopt;
-    ConfigTemplate t;
-    t.id_ = ++g_template_ids;
-    t.path_ = path;
-    t.base_dir_ = base_dir;
-    t.json_ = *json;
-    return t;
+    return ConfigTemplate(path, base_dir, *json);
 }
+
+ConfigTemplate::ConfigTemplate(QString path, QString base_dir, QJsonObject json)
+    : path_(std::move(path)),
+      base_dir_(std::move(base_dir)),
+      json_(std::move(json)),
+      id_(++g_template_ids) {}
 
 std::optional<RunConfig> ConfigTemplate::with(const QStringList& set_lines, QStringList* errors,
                                               const QStringList* sources) const {

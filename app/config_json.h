@@ -45,7 +45,11 @@ class ConfigTemplate {
     // counts' cache lines between cores.
     const ConfigTemplate& for_this_thread() const;
 
+    ConfigTemplate() = default;  // empty, until assigned one that was loaded
+
   private:
+    ConfigTemplate(QString path, QString base_dir, QJsonObject json);
+
     QString path_, base_dir_;
     QJsonObject json_;
     std::uint64_t id_ = 0;  // the same for every copy of one load

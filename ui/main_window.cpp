@@ -184,7 +184,10 @@ void MainWindow::show_banner(const QString& text, Severity severity, BannerOwner
 }
 
 void MainWindow::action_succeeded(BannerOwner owner, const QString& what) {
-    if (banner_->isVisible() && banner_owner_ == owner) banner_->hide();
+    if (banner_->isVisible() && banner_owner_ == owner) {
+        banner_->hide();
+        if (what.isEmpty()) statusBar()->clearMessage();  // it repeated the banner's first line
+    }
     if (!what.isEmpty()) statusBar()->showMessage(what, 10000);
 }
 

@@ -194,6 +194,8 @@ class TestUiManners : public QObject {
         QVERIFY(banner->isVisible() && banner->text().startsWith("Refused"));
         type_into(k4, "390");
         QVERIFY2(!banner->isVisible(), qPrintable(banner->text()));
+        QVERIFY2(!w.statusBar()->currentMessage().startsWith("Refused"),
+                 qPrintable(w.statusBar()->currentMessage()));
         // Another action's banner is not the field's to take down.
         QAction* export_csv = nullptr;  // File ▸ Export run CSV…, as the user picks it
         for (QAction* a : w.findChildren<QAction*>())
