@@ -71,6 +71,9 @@ if(HILBENCH_BUILD_GUI)  # plot draws with QCustomPlot, part of the GUI build
 endif()
 hil_add_cli_test(app_cli_hostile_input app/tst_app_cli_hostile_input.cpp)
 hil_add_cli_test(app_cli_gate app/tst_app_cli_gate.cpp)
+if(HILBENCH_BUILD_GUI)  # without the GUI, plot refuses every call before it reads a file
+  target_compile_definitions(tst_app_cli_gate PRIVATE HILBENCH_HAS_PLOT=1)
+endif()
 hil_add_cli_test(app_cli_unlucky app/tst_app_cli_unlucky.cpp)
 hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)
 hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)

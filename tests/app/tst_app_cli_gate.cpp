@@ -219,6 +219,7 @@ class TestCliGate : public QObject {
         QVERIFY2(rows == written,
                  qPrintable(QString("%1 rows in the file, %2 said").arg(rows).arg(written)));
         QVERIFY(file_bytes(out).endsWith('\n'));
+#ifdef HILBENCH_HAS_PLOT
         // A figure that does not fit: exit 1, and no half figure left behind.
         const QStringList shards = two_shards();
         const QString merged = dir_.filePath("merged_for_plot.csv");
@@ -229,6 +230,7 @@ class TestCliGate : public QObject {
                {figure, "No space left on device", "was not written"});
         QVERIFY(!QFile::exists(figure));
         QCOMPARE(QDir(mount_point).entryList({"*.partial-*"}).size(), 0);
+#endif
     }
 
     // Case 4: a directory as the output is bad input (2), not a failure (1).
@@ -294,11 +296,13 @@ class TestCliGate : public QObject {
                  return QStringList{"merge", dir_.filePath("m.csv"), shards[0], f};
              },
              qint64(1) << 30, false},
+#ifdef HILBENCH_HAS_PLOT
             {"plot",
              [&](const QString& f) {
                  return QStringList{"plot", f, "--x", "controller.gains.k_1", "-o", png};
              },
              qint64(1) << 30, false},
+#endif
         };
         const QString fifo_path = fifo("input.fifo");
         for (const Reader& reader : readers) {
