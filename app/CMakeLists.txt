@@ -12,6 +12,8 @@ add_library(hil_app STATIC
   config_json.cpp
   config_save.cpp
   config_rig.cpp
+  config_comedi.cpp
+  comedi_report.cpp
   config_sensing.cpp
   trajectory_file.cpp
   csv_writer.cpp
@@ -43,6 +45,7 @@ add_library(hil_app STATIC
   bench_sweep.cpp
   tuner.cpp
   tune_command.cpp
+  daq_command.cpp
 )
 add_library(hil::app ALIAS hil_app)
 target_link_libraries(hil_app PUBLIC hil::nodes)  # plant-node, controller-node

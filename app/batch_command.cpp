@@ -8,6 +8,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "config_json.h"
+#include "daq/comedi_board.h"
 #include "stop_signals.h"
 
 namespace hil::app {
@@ -94,12 +95,13 @@ int outcome_status(const RunSummary& summary, const QString& csv_path) {
             error_line(QString::fromStdString(summary.message));
             return kExitFailure;
         case RunOutcome::SafetyStop:
+        case RunOutcome::DaqFailed:
             error_line(
                 QString::fromStdString(summary.message) +
                 (csv_path.isEmpty()
                      ? QString()
                      : QString("; %1 keeps its %2 rows").arg(csv_path).arg(summary.csv_rows)));
-            return kExitSafetyStop;
+            return summary.outcome == RunOutcome::SafetyStop ? kExitSafetyStop : kExitDaqFailed;
     }
     return kExitFailure;
 }
@@ -120,7 +122,13 @@ int batch_command(const QStringList& args) {
         error_line("--csv " + a->csv_path + ": is a directory, expected a file name");
         return kExitBadInput;
     }
-    const RunSummary summary = run_with_progress(*config, *a);
+    RunSummary summary;
+    try {
+        summary = run_with_progress(*config, *a);
+    } catch (const daq::ComediError& error) {  // the board: before any file is made
+        error_line(QString::fromStdString(error.what()));
+        return error.bad_input() ? kExitBadInput : kExitFailure;
+    }
     if (summary.outcome == RunOutcome::CsvFailed && !summary.csv) {  // could not create it
         error_line("--csv " + QString::fromStdString(summary.message));
         return kExitBadInput;

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "csv_writer.h"
+#include "daq/comedi_signal_path.h"
 #include "daq_setup.h"
 #include "step_response_summary.h"
 
@@ -78,6 +79,10 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         RunSummary s =
             summarize_run(config, paced, std::move(result), want_csv ? &csv : nullptr, stopped);
         if (want_step) s.step = step.result();
+        if (auto* board = dynamic_cast<daq::ComediSignalPath*>(&engine.signal_path())) {
+            s.comedi = board->io().report();
+            s.comedi->outputs_safe = board->io().write_safe();  // (again at its destruction)
+        }
         return s;
     };
     if (options.record) {

@@ -125,6 +125,17 @@ const CommandInfo kCommands[] = {
      "hilbench controller-node CONFIG [--set key.path=value ...] [--duration S]\n"
      "  runs the controller under test against a plant node (docs/split-hil.md)",
      controller_node_command},
+    {"daq",
+     {},
+     "a Comedi board: what it offers (probe), a config's wiring tried on it (check)",
+     "hilbench daq probe [DEVICE] [--json]\n"
+     "hilbench daq check CONFIG [--samples N] [--write-noise OUT.json] [--set k=v ...] [--json]\n"
+     "  probe   the driver, the board and every subdevice (default device /dev/comedi0)\n"
+     "  check   the wiring against the board, each input read N times (mean, sigma in volts\n"
+     "          and units), each output written its safe value once: nothing moves\n"
+     "  --write-noise  the config with observer.measurement_noise set to the sigmas read\n"
+     "  (docs/daq.md)",
+     daq_command},
     {"sweep",
      {},
      "many runs (grid and Monte Carlo) on a thread pool or Slurm; one row per point",

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 
+#include "config_comedi.h"
 #include "config_overrides.h"
 #include "config_sensing.h"
 #include "config_wave.h"
@@ -121,6 +122,11 @@ void read_daq(ObjectReader& parent, DaqConfig& d) {
     const QJsonObject daq = parent.object(u"daq"_s);
     ObjectReader r(daq, "daq", parent.errors());
     d.backend = r.choice(u"backend"_s, daq::Backend::Ideal);
+    if (d.backend == daq::Backend::Comedi) {
+        read_comedi(r, d.comedi);
+        r.finish("the comedi DAQ backend");
+        return;
+    }
     if (d.backend != daq::Backend::Ideal) {
         d.profile = r.string(u"profile"_s, QString::fromStdString(d.profile)).toStdString();
         try {
@@ -418,7 +424,9 @@ void check_whole_config(ConfigErrors& errors, RunConfig& c) {
                             QString::fromStdString(shortest(daq::scale::kChamberPressurePa)),
                             qt_name(c.daq.backend)));
     }
-    if (errors.empty() && c.daq.backend != daq::Backend::Ideal) {
+    // (A Comedi board is checked when a run opens it, never while a config is read.)
+    if (errors.empty() && c.daq.backend != daq::Backend::Ideal &&
+        c.daq.backend != daq::Backend::Comedi) {
         try {
             make_daq_path(c);  // can this card set carry every sensor and the command?
         } catch (const std::invalid_argument& error) {

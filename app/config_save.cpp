@@ -1,6 +1,7 @@
 // RunConfig → JSON: the inverse of parse_config, so a saved config reads back the same run.
 #include <QJsonDocument>
 
+#include "config_comedi.h"
 #include "config_json.h"
 #include "config_sensing.h"
 #include "config_wave.h"
@@ -16,6 +17,10 @@ namespace {
 QJsonObject daq_json(const DaqConfig& d) {
     QJsonObject o{{"backend", qt_name(d.backend)}};
     if (d.backend == daq::Backend::Ideal) return o;
+    if (d.backend == daq::Backend::Comedi) {
+        o["comedi"] = comedi_json(d.comedi);
+        return o;
+    }
     o["profile"] = QString::fromStdString(d.profile);
     o["ai_noise_V"] = d.ai_noise_v;
     o["ao_noise_V"] = d.ao_noise_v;

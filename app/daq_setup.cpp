@@ -4,6 +4,7 @@
 
 #include "daq/card_profile.h"
 #include "daq/channel_map.h"
+#include "daq/comedi_signal_path.h"
 #include "daq/signal_path_factory.h"
 
 namespace hil::app {
@@ -32,7 +33,9 @@ daq::SimOptions card_options(const RunConfig& config) {
 
 std::array<double, kSensorCount> daq_measurement_noise(const RunConfig& config) {
     std::array<double, kSensorCount> sigma = config.observer.default_measurement_noise;
-    const bool ideal = config.daq.backend == daq::Backend::Ideal;
+    // No card model to know a real board's steps from: the "sim" card's (daq check measures).
+    const bool ideal =
+        config.daq.backend == daq::Backend::Ideal || config.daq.backend == daq::Backend::Comedi;
     const daq::SimOptions options = card_options(config);
     const daq::ChannelMap map(daq::parse_card_set(ideal ? "sim" : config.daq.profile),
                               options.wiring);
@@ -49,8 +52,29 @@ std::array<double, kSensorCount> daq_measurement_noise(const RunConfig& config) 
     return sigma;
 }
 
+std::uint8_t needed_sensors(const RunConfig& config) {
+    const daq::SimOptions options = card_options(config);
+    std::uint8_t bits = 0;
+    for (Sensor s : daq::ChannelMap::wired_sensors(options.wiring.pressures))
+        if (!(options.wiring.unwired & (1u << static_cast<unsigned>(s))))
+            bits |= static_cast<std::uint8_t>(1u << static_cast<unsigned>(s));
+    return bits;
+}
+
+std::unique_ptr<daq::ComediIo> open_comedi(const RunConfig& config, daq::WireRole role) {
+    auto board = std::make_unique<daq::ComediBoard>(config.daq.comedi.device);
+    std::vector<daq::ResolvedWire> wires =
+        daq::resolve_wiring(board->info(), config.daq.comedi, card_options(config).wiring, role,
+                            needed_sensors(config));
+    return std::make_unique<daq::ComediIo>(std::move(board), std::move(wires));
+}
+
 std::unique_ptr<SignalPath> make_daq_path(const RunConfig& config) {
     const DaqConfig& d = config.daq;
+    if (d.backend == daq::Backend::Comedi) {
+        return std::make_unique<daq::ComediSignalPath>(open_comedi(config, daq::WireRole::loopback),
+                                                       derive(config.plant).alpha);
+    }
     return daq::make_signal_path(d.backend, d.profile, card_options(config));
 }
 

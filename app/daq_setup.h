@@ -5,6 +5,7 @@
 #include "app/run_config.h"
 #include "core/signal_path.h"
 #include "daq/card_front_end.h"
+#include "daq/comedi_io.h"
 
 namespace hil::app {
 
@@ -17,8 +18,19 @@ daq::SimOptions card_options(const RunConfig& config);
 // quantisation alone. The observer's default measurement noise.
 std::array<double, kSensorCount> daq_measurement_noise(const RunConfig& config);
 
-// The in-process DAQ path of a validated config ("ideal" or "sim"; a "udp" config runs as two
-// nodes instead). Throws std::invalid_argument if the card set cannot carry the wiring.
+// The sensors the controller side reads (bit 1 << Sensor): the plant's, less those the rig
+// lacks (observer.sensors).
+std::uint8_t needed_sensors(const RunConfig& config);
+
+// The config's Comedi board opened and its wires checked for `role`. Throws daq::ComediError
+// (bad_input: no device, no permission, wiring the board cannot carry; otherwise the board
+// failed writing the safe values).
+std::unique_ptr<daq::ComediIo> open_comedi(const RunConfig& config, daq::WireRole role);
+
+// The in-process DAQ path of a validated config ("ideal", "sim", or "comedi": every signal out
+// and back in on one board; a "udp" config runs as two nodes instead). Throws
+// std::invalid_argument if the card set cannot carry the wiring, daq::ComediError as
+// open_comedi.
 std::unique_ptr<SignalPath> make_daq_path(const RunConfig& config);
 
 // make_setup() with the config's DAQ path in place.

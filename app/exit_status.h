@@ -11,6 +11,7 @@ enum ExitStatus {
     kExitNonFinite = 3,
     kExitSafetyStop = 4,  // the safety monitor's `stop` ended the run; the CSV is kept
     kExitLinkLost = 5,    // split HIL: watchdog_tripped or peer_lost
+    kExitDaqFailed = 6,   // a board's I/O failed mid-run (daq_failed); outputs safe, CSV kept
 };
 
 struct ExitStatusInfo {
@@ -33,6 +34,9 @@ inline constexpr ExitStatusInfo kExitStatuses[] = {
     {kExitLinkLost, "kExitLinkLost",
      "split HIL: the peer went away (peer_lost) or the watchdog tripped and stayed tripped "
      "(watchdog_tripped)"},
+    {kExitDaqFailed, "kExitDaqFailed",
+     "a DAQ board's I/O failed during the run (daq_failed: the errno in words); every output "
+     "was set to its safe value and the CSV keeps the rows before it"},
 };
 
 }  // namespace hil::app

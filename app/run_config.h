@@ -5,6 +5,7 @@
 #include "core/range.h"
 #include "core/run_config.h"
 #include "daq/backend.h"
+#include "daq/comedi_wiring.h"
 
 namespace hil {
 
@@ -26,6 +27,7 @@ struct DaqConfig {
     int watchdog_periods = 50;               // udp: periods without a command before u := 0
     int hold_periods = 3;                    // udp: ... before the held command decays to 0
     double decay_s = 0.010;                  // udp: that decay's time constant
+    daq::ComediSpec comedi;                  // comedi: the device and its wires
 };
 
 // How a paced run is scheduled (the RT worker's settings).

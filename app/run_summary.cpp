@@ -1,5 +1,6 @@
 #include "run_summary.h"
 
+#include "comedi_report.h"
 #include "core/format.h"
 #include "csv_writer.h"
 #include "rig_summary.h"
@@ -19,6 +20,8 @@ const char* status_name(RunOutcome outcome) {
             return "failed";
         case RunOutcome::SafetyStop:
             return "safety_stop";
+        case RunOutcome::DaqFailed:
+            return "daq_failed";
         case RunOutcome::CsvFailed:
             break;
     }
@@ -38,7 +41,7 @@ RunSummary summarize_run(const RunConfig& config, bool paced, rt::EngineResult e
     s.engine = std::move(engine);
     set_rates(config, s);
     if (s.engine.state == rt::EngineState::Failed) {
-        s.outcome = RunOutcome::NonFinite;
+        s.outcome = s.engine.daq_failed ? RunOutcome::DaqFailed : RunOutcome::NonFinite;
         s.message = s.engine.failure;
     } else if (s.engine.state == rt::EngineState::Stopped) {
         s.outcome = RunOutcome::Interrupted;
@@ -115,6 +118,7 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
     add_rig_fields(j, config, m, s.engine.faults, s.engine.safety, s.rig_parts);
     add_estimation_fields(j, config, m);
     if (s.paced) j.fields(rt::to_json_fields(s.engine.timing));
+    if (s.comedi) j.raw("comedi", comedi_report_json(*s.comedi));
     j.count("ring_overruns", s.engine.recorder.ring_overruns);
     if (s.csv) {
         j.count("csv_rows", s.csv_rows).flag("csv_continuous", s.engine.recorder.continuous);

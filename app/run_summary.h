@@ -8,6 +8,7 @@
 #include "app/run_config.h"
 #include "core/metrics.h"
 #include "core/step_response.h"
+#include "daq/comedi_io.h"
 #include "json_fields.h"
 #include "rig_summary.h"
 #include "rt_worker/run_engine.h"
@@ -19,8 +20,16 @@ class CsvWriter;
 // Failed: the run could not start or go on for a reason outside the physics (no thread could
 // be created, ...); the message says which. SafetyStop: the safety monitor's `stop` ended
 // the run (status safety_stop, exit 4).
-enum class RunOutcome { Completed, NonFinite, CsvFailed, Interrupted, Failed, SafetyStop };
-// The summary's status: ok, non_finite, csv_failed, interrupted, failed, safety_stop.
+enum class RunOutcome {
+    Completed,
+    NonFinite,
+    CsvFailed,
+    Interrupted,
+    Failed,
+    SafetyStop,
+    DaqFailed
+};
+// The summary's status: ok, non_finite, csv_failed, interrupted, failed, safety_stop, daq_failed.
 const char* status_name(RunOutcome outcome);
 
 // How a run went: built once by summarize_run (for --batch and the window alike) and written
@@ -42,6 +51,8 @@ struct RunSummary {
     // A step or square reference's step response (app/step_response_summary.h), from every recorded
     // sample; reported as "step_metrics".
     std::optional<StepResponse> step;
+    // A run on a Comedi board: which board, its wires' counters, the insnlists' cost.
+    std::optional<daq::ComediReport> comedi;
     const RunMetrics& metrics() const { return engine.metrics; }
 };
 

@@ -229,6 +229,13 @@ std::optional<SweepSpec> parse_sweep_spec(const QByteArray& bytes, const QString
     const auto fixed = spec.base.with(spec.fixed, errors, &spec.fixed_sources);
     if (!fixed) return std::nullopt;
     const QStringList varied = spec.varied_keys();
+    if (fixed->daq.backend == daq::Backend::Comedi) {
+        *errors = QStringList{spec.base_path +
+                              ": daq.backend \"comedi\": a sweep runs many points at once and a "
+                              "board carries one run (sweep the model; try a point on the board "
+                              "with --batch)"};
+        return std::nullopt;
+    }
     spec.seeds_noise = spec.samples > 0 && fixed->daq.backend != daq::Backend::Ideal &&
                        !varied.contains("daq.seed") && !varied.contains("daq.backend");
     QString read_error;

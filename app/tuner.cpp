@@ -145,6 +145,13 @@ std::unique_ptr<Tuner> Tuner::prepare(const RunConfig& config_in, const QString&
     tuner->info_ = &controller_info(config->controller);
     const ControllerInfo& info = *tuner->info_;
     const QString controller = qt_text(info.json_name);
+    if (config->daq.backend == daq::Backend::Comedi) {
+        errors->append(source +
+                       ": daq.backend \"comedi\": tune runs many evaluations at once and a board "
+                       "carries one run (tune on the model, then try the gains on the board with "
+                       "--batch)");
+        return nullptr;
+    }
     if (info.gains.empty()) {
         errors->append(source + ": controller.type " + controller +
                        " has no gains to tune (allowed: " + tunable_controllers().join(", ") + ")");

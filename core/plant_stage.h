@@ -11,7 +11,15 @@
 
 namespace hil {
 
-enum class PeriodStatus { Ok, NonFiniteCommand, NonFiniteState, IntegratorFailed, SafetyStop };
+// DaqFailed: the signal path's I/O failed (SignalPath::failed; a real board's insnlist).
+enum class PeriodStatus {
+    Ok,
+    NonFiniteCommand,
+    NonFiniteState,
+    IntegratorFailed,
+    SafetyStop,
+    DaqFailed
+};
 
 // What the real rig adds around the ideal plant (docs/model.md §6). Empty: the ideal rig.
 struct RigSetup {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "measurement.h"
 
 namespace hil {
@@ -15,6 +17,10 @@ class SignalPath {
     virtual Measurement sense(const Measurement& truth) = 0;
     // What reaches the valve of the command the controller wrote this period (A).
     virtual double actuate(double command_a) = 0;
+    // A path whose I/O can fail (a real board): true once it has; the loop then ends the run
+    // (PeriodStatus::DaqFailed) and failure_text() says why (after the loop: may allocate).
+    virtual bool failed() const noexcept { return false; }
+    virtual std::string failure_text() const { return {}; }
 };
 
 class IdealSignalPath final : public SignalPath {

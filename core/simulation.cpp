@@ -56,6 +56,10 @@ PeriodStatus Simulation::run_period(Sample& out) {
     plant_.begin_period(t);
     const Measurement truth = plant_.measure();
     const Measurement seen = signal_path_->sense(plant_.sense(truth, t));
+    if (signal_path_->failed()) {
+        failed_time_s_ = t;
+        return failure_ = PeriodStatus::DaqFailed;
+    }
     const ControlOutput control = control_.compute(seen, t);
     if (!control.finite) {
         failed_variable_ = "u";
@@ -75,8 +79,12 @@ PeriodStatus Simulation::run_period(Sample& out) {
         ++period_index_;
         return PeriodStatus::SafetyStop;
     }
-    const PeriodStatus status =
-        plant_.advance(signal_path_->actuate(control.u_a), period_s_, out.endstop_hit);
+    const double valve_a = signal_path_->actuate(control.u_a);
+    if (signal_path_->failed()) {  // the period is not finished: no row, the plant not advanced
+        failed_time_s_ = t;
+        return failure_ = PeriodStatus::DaqFailed;
+    }
+    const PeriodStatus status = plant_.advance(valve_a, period_s_, out.endstop_hit);
     ++period_index_;
     if (status != PeriodStatus::Ok) {
         failed_variable_ = plant_.failed_variable();
@@ -105,6 +113,8 @@ std::string failure_text(PeriodStatus status, const char* variable, double t_s) 
         case PeriodStatus::NonFiniteState:
             return format("state %s became non-finite at t = %s s", variable ? variable : "?",
                           shortest(t_s).c_str());
+        case PeriodStatus::DaqFailed:
+            return format("the DAQ failed at t = %s s", shortest(t_s).c_str());
         case PeriodStatus::SafetyStop:
         case PeriodStatus::Ok:
             break;
@@ -113,6 +123,8 @@ std::string failure_text(PeriodStatus status, const char* variable, double t_s) 
 }
 
 std::string Simulation::failure_message() const {
+    if (failure_ == PeriodStatus::DaqFailed)
+        return signal_path_->failure_text() + " at t = " + shortest(failed_time_s_) + " s";
     return failure_text(failure_, failed_variable_, failed_time_s_);
 }
 

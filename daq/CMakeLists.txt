@@ -1,12 +1,17 @@
 # hil_daq: DAQ channels, card profiles, the sensor/command wiring, the simulated DAQ backend and
-# the UDP link of the split HIL setup. C++ standard library, POSIX sockets and libsodium (the
-# link's HMAC) only (no Qt).
+# the UDP link of the split HIL setup, and real boards through Comedi. C++ standard library,
+# POSIX sockets, libsodium (the link's HMAC) and comedilib only (no Qt).
 add_library(hil_daq STATIC
   card_front_end.cpp
   card_profile.cpp
   channel.cpp
   channel_map.cpp
+  comedi_board.cpp
+  comedi_io.cpp
+  comedi_signal_path.cpp
+  comedi_wiring.cpp
   gaussian_noise.cpp
+  latency_histogram.cpp
   link_key.cpp
   sensor_frame.cpp
   signal_path_factory.cpp
@@ -24,3 +29,7 @@ target_link_libraries(hil_daq PUBLIC hil::core)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 target_link_libraries(hil_daq PRIVATE PkgConfig::SODIUM)
+# Real boards: comedilib (Debian's libcomedi-dev), the shared library, so the tests' emulated
+# board (tests/support/comedi_emulator) can stand in for the kernel driver under LD_PRELOAD.
+pkg_check_modules(COMEDI REQUIRED IMPORTED_TARGET comedilib)
+target_link_libraries(hil_daq PUBLIC PkgConfig::COMEDI)

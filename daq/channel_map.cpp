@@ -48,28 +48,10 @@ std::string card_set_name(std::span<const CardProfile> cards) {
 }
 
 ChannelConfig sensor_channel(Sensor sensor, const AnalogBank& bank, const WiringParams& w) {
-    const double fs = scale::kFullScaleV;
-    auto symmetric = [&](std::string unit, double eng_full_scale) {
-        return scaled_channel(std::string(to_string(sensor)), std::move(unit), bank.v_min,
-                              bank.v_max, bank.bits, -eng_full_scale, -fs, eng_full_scale, fs);
-    };
-    switch (sensor) {
-        case Sensor::theta:
-            return symmetric("rad", scale::kThetaRad);
-        case Sensor::theta_dot:
-            return symmetric("rad/s", scale::kThetaDotRadS);
-        case Sensor::p_L:
-            return symmetric("Pa", scale::kLoadPressurePa);
-        case Sensor::x_v:
-            return symmetric("m", w.k_v_m_per_a * w.i_max_a);
-        case Sensor::x_v_dot:
-            return symmetric("m/s", w.k_v_m_per_a * w.i_max_a * w.omega_v_rad_s);
-        case Sensor::p1:
-        case Sensor::p2:
-            return scaled_channel(std::string(to_string(sensor)), "Pa", bank.v_min, bank.v_max,
-                                  bank.bits, 0.0, 0.0, scale::kChamberPressurePa, fs);
-    }
-    throw std::logic_error("unhandled sensor");
+    const SignalScale sc = sensor_scale(sensor, w);
+    return scaled_channel(std::string(to_string(sensor)), std::string(si_unit(sensor)), bank.v_min,
+                          bank.v_max, bank.bits, sc.value[0], sc.volts[0], sc.value[1],
+                          sc.volts[1]);
 }
 
 // Checks that the cards can carry the wiring and says everything that is missing at once.
@@ -104,11 +86,37 @@ AnalogChannel command_channel(std::span<const CardProfile> cards, const WiringPa
     while (cards[c].ao.count == 0) ++c;
     slot = {c, 0};
     const AnalogBank& bank = cards[c].ao;
-    return AnalogChannel(scaled_channel("u", "A", bank.v_min, bank.v_max, bank.bits, -w.i_max_a,
-                                        -scale::kFullScaleV, w.i_max_a, scale::kFullScaleV));
+    const SignalScale sc = command_scale(w);
+    return AnalogChannel(scaled_channel("u", "A", bank.v_min, bank.v_max, bank.bits, sc.value[0],
+                                        sc.volts[0], sc.value[1], sc.volts[1]));
 }
 
 }  // namespace
+
+SignalScale sensor_scale(Sensor sensor, const WiringParams& w) noexcept {
+    const double fs = scale::kFullScaleV;
+    auto symmetric = [&](double value) { return SignalScale{{-fs, fs}, {-value, value}}; };
+    switch (sensor) {
+        case Sensor::theta:
+            return symmetric(scale::kThetaRad);
+        case Sensor::theta_dot:
+            return symmetric(scale::kThetaDotRadS);
+        case Sensor::p_L:
+            return symmetric(scale::kLoadPressurePa);
+        case Sensor::x_v:
+            return symmetric(w.k_v_m_per_a * w.i_max_a);
+        case Sensor::x_v_dot:
+            return symmetric(w.k_v_m_per_a * w.i_max_a * w.omega_v_rad_s);
+        case Sensor::p1:
+        case Sensor::p2:
+            break;
+    }
+    return {{0.0, fs}, {0.0, scale::kChamberPressurePa}};
+}
+
+SignalScale command_scale(const WiringParams& w) noexcept {
+    return {{-scale::kFullScaleV, scale::kFullScaleV}, {-w.i_max_a, w.i_max_a}};
+}
 
 std::span<const Sensor> ChannelMap::wired_sensors(PressureWiring pressures) noexcept {
     // The wires are the plant model's sensors, in its order (core/plant_model.h).

@@ -58,6 +58,22 @@ inline constexpr double kChamberPressurePa = 25e6;
 inline constexpr double kLoadPressurePa = 25e6;
 }  // namespace scale
 
+// Volts ↔ value of a wired signal, as a straight line through two points (SI units).
+struct SignalScale {
+    std::array<double, 2> volts{-10.0, 10.0};
+    std::array<double, 2> value{-1.0, 1.0};
+    double to_value(double v) const noexcept {
+        return value[0] + (v - volts[0]) * (value[1] - value[0]) / (volts[1] - volts[0]);
+    }
+    double to_volts(double x) const noexcept {
+        return volts[0] + (x - value[0]) * (volts[1] - volts[0]) / (value[1] - value[0]);
+    }
+};
+
+// The scales above, for a sensor and for the command u (±10 V ↔ ±i_max).
+SignalScale sensor_scale(Sensor sensor, const WiringParams& wiring) noexcept;
+SignalScale command_scale(const WiringParams& wiring) noexcept;
+
 // Where a signal is wired: card index in the card set and channel number on that card.
 struct ChannelSlot {
     std::size_t card = 0;

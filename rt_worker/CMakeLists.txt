@@ -3,7 +3,6 @@
 # no Qt here (CONTRIBUTING.md: who may include whom). RunEngine drives core's Simulation on
 # the RT thread.
 add_library(hil_rt_worker STATIC
-  latency_histogram.cpp
   recorder.cpp
   rt_config.cpp
   rt_privileges.cpp
@@ -17,7 +16,7 @@ add_library(hil_rt_worker STATIC
 )
 add_library(hil::rt_worker ALIAS hil_rt_worker)
 target_include_directories(hil_rt_worker PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hil_rt_worker PUBLIC hil::core Boost::headers Threads::Threads)
+target_link_libraries(hil_rt_worker PUBLIC hil::core hil::daq Boost::headers Threads::Threads)
 target_compile_features(hil_rt_worker PUBLIC cxx_std_20)
 
 # hil::nodes — the split HIL of the paper's Figure 6: the plant node and the controller node, each

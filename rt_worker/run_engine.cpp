@@ -72,7 +72,8 @@ bool RunEngine::run_period() {
     }
 
     const PeriodStatus status = simulation_.run_period(sample_);
-    if (status != PeriodStatus::NonFiniteCommand) {
+    // A non-finite command or a failed DAQ leaves the period without a row.
+    if (status != PeriodStatus::NonFiniteCommand && status != PeriodStatus::DaqFailed) {
         metrics_.add(sample_);
         if (options_.record) {
             // Free-running: wait for the recorder rather than drop a row (this is not real time).
@@ -119,7 +120,10 @@ EngineResult RunEngine::wait() {
         recorder_.reset();
     }
     result.state = state();
-    if (result.state == EngineState::Failed) result.failure = simulation_.failure_message();
+    if (result.state == EngineState::Failed) {
+        result.failure = simulation_.failure_message();
+        result.daq_failed = simulation_.failure() == PeriodStatus::DaqFailed;
+    }
     result.metrics = metrics_.result();
     result.periods = simulation_.period_index();
     result.rt = thread_.status();

@@ -37,7 +37,8 @@ enum class EngineState { Idle, Running, Paused, Finished, Failed, Stopped, Safet
 // What a run did, once it has ended.
 struct EngineResult {
     EngineState state = EngineState::Idle;
-    std::string failure;  // why the run failed (state Failed)
+    std::string failure;      // why the run failed (state Failed)
+    bool daq_failed = false;  // ... because the signal path's I/O failed (a board's insnlist)
     RunMetrics metrics;
     std::uint64_t periods = 0;  // control periods simulated
     double wall_time_s = 0.0;
@@ -97,6 +98,8 @@ class RunEngine {
     // Rows the recorder handed to its sink so far (live; 0 without a recorder).
     std::uint64_t recorded_rows() const { return recorder_ ? recorder_->rows() : 0; }
     double period_s() const { return simulation_.period_s(); }
+    // The run's wires, for their counters once wait() has returned.
+    SignalPath& signal_path() { return simulation_.signal_path(); }
 
   private:
     bool run_period();

@@ -4,9 +4,13 @@
 #include <cstdint>
 #include <string>
 
-#include "rt_worker/latency_histogram.h"
+#include "daq/latency_histogram.h"
 
 namespace hil::rt {
+
+// The histogram lives with the DAQ, which times its boards' calls with it too.
+using daq::ChannelSummary;
+using daq::LatencyHistogram;
 
 // What a periodic run measured. Plain data; copy it out after the run.
 struct TimingSummary {

@@ -74,6 +74,13 @@ hil_add_cli_test(app_cli_gate app/tst_app_cli_gate.cpp)
 if(HILBENCH_BUILD_GUI)  # without the GUI, plot refuses every call before it reads a file
   target_compile_definitions(tst_app_cli_gate PRIVATE HILBENCH_HAS_PLOT=1)
 endif()
+# The comedi backend against the emulated board (LD_PRELOAD; tests/support/comedi_emulator).
+add_subdirectory(support/comedi_emulator)
+hil_add_cli_test(app_cli_comedi app/tst_app_cli_comedi.cpp)
+target_include_directories(tst_app_cli_comedi PRIVATE ${HIL_TEST_SUPPORT}/comedi_emulator)
+target_compile_definitions(tst_app_cli_comedi
+  PRIVATE HIL_COMEDI_EMULATOR_LIB="$<TARGET_FILE:hil_comedi_emulator>")
+add_dependencies(tst_app_cli_comedi hil_comedi_emulator)
 hil_add_cli_test(app_cli_unlucky app/tst_app_cli_unlucky.cpp)
 hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)
 hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)

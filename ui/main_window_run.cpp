@@ -226,8 +226,8 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
     plots_->refresh();
     status_->show_result(run_);
     const QString rows = QString("%1 rows").arg(summary.csv_rows);
-    const char* ended[] = {"Finished", "Failed", "CSV incomplete",
-                           "Stopped",  "Failed", "Safety stop"};  // RunOutcome's order
+    const char* ended[] = {"Finished", "Failed",      "CSV incomplete", "Stopped",
+                           "Failed",   "Safety stop", "DAQ failed"};  // RunOutcome's order
     run_panel_->state_label()->setText(ended[static_cast<int>(summary.outcome)]);
     switch (summary.outcome) {
         case app::RunOutcome::Completed:
@@ -252,6 +252,7 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
                         Severity::Error);
             break;
         case app::RunOutcome::SafetyStop:
+        case app::RunOutcome::DaqFailed:
             show_banner(QString::fromStdString(summary.message) + ". The CSV keeps the " + rows +
                             " (File ▸ Export CSV).",
                         Severity::Error);

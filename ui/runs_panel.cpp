@@ -32,6 +32,8 @@ QString outcome_text(const RunRecord& r) {
             return "could not run";
         case app::RunOutcome::SafetyStop:
             return "safety stop";
+        case app::RunOutcome::DaqFailed:
+            return "DAQ failed";
     }
     return {};
 }

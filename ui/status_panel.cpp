@@ -203,6 +203,9 @@ void StatusPanel::show_result(const RunBridge& run) {
         case app::RunOutcome::SafetyStop:
             state = "SAFETY STOP: " + QString::fromStdString(s->message);
             break;
+        case app::RunOutcome::DaqFailed:
+            state = "DAQ FAILED: " + QString::fromStdString(s->message);
+            break;
     }
     const bool bad =
         s->outcome != app::RunOutcome::Completed && s->outcome != app::RunOutcome::Interrupted;

@@ -69,10 +69,47 @@ class TestConfig : public QObject {
               [](const RunConfig& c) { return qt_name(c.controller); });
         check("simulation.integrator", qt_names<IntegratorKind>(),
               [](const RunConfig& c) { return qt_name(c.integrator.kind); });
-        check("daq.backend", qt_names<daq::Backend>(),
+        // comedi needs its wires (daq.comedi.channels): its round trip is its own case below.
+        check("daq.backend", QStringList{"ideal", "sim", "udp"},
               [](const RunConfig& c) { return qt_name(c.daq.backend); });
-        QCOMPARE(qt_names<daq::Backend>(), (QStringList{"ideal", "sim", "udp"}));
+        QCOMPARE(qt_names<daq::Backend>(), (QStringList{"ideal", "sim", "udp", "comedi"}));
         QCOMPARE(qt_names<WaveKind>(), (QStringList{"sine", "step", "square", "chirp", "csv"}));
+    }
+
+    // A comedi wiring reads and saves back the same, every optional field included, and one
+    // without wires is refused saying what to give.
+    void a_comedi_wiring_reads_and_saves_back() {
+        const QString path = dir_.filePath("comedi.json");
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"daq": {"backend": "comedi", "comedi": {"device": "/dev/comedi3",
+            "channels": [
+              {"signal": "theta", "direction": "in", "channel": 2, "subdevice": 0,
+               "range": {"min_V": -5, "max_V": 5}, "aref": "diff",
+               "scale": {"volts": [-5, 5], "value": [-1, 1]},
+               "calibration": {"gain": 1.01, "offset_V": -0.002}},
+              {"signal": "u", "direction": "out", "channel": 1, "range": 0, "safe_V": 0.25}]}}})");
+        file.close();
+        QStringList errors;
+        const auto config = load_config(path, {}, &errors);
+        QVERIFY2(config, qPrintable(errors.join('\n')));
+        const daq::ComediSpec& c = config->daq.comedi;
+        QCOMPARE(QString::fromStdString(c.device), QString("/dev/comedi3"));
+        QCOMPARE(int(c.wires.size()), 2);
+        QCOMPARE(c.wires[0].aref, daq::WireAref::diff);
+        QCOMPARE(c.wires[0].range_min_v, -5.0);
+        QCOMPARE(c.wires[0].gain, 1.01);
+        QCOMPARE(c.wires[1].range, 0);
+        QCOMPARE(*c.wires[1].safe_v, 0.25);
+        const QString saved = dir_.filePath("comedi_saved.json");
+        QString error;
+        QVERIFY2(save_config(*config, saved, &error), qPrintable(error));
+        const auto again = load_config(saved, {}, &errors);
+        QVERIFY2(again, qPrintable(errors.join('\n')));
+        QCOMPARE(config_to_json(*again), config_to_json(*config));
+        QVERIFY(!load_config(dir_.filePath("empty.json"), {"daq.backend=comedi"}, &errors));
+        QVERIFY2(errors.join('\n').contains("daq.comedi.channels: missing"),
+                 qPrintable(errors.join('\n')));
     }
 
     void save_and_load_give_the_same_run() {

@@ -2,8 +2,8 @@
 #include <QtTest>
 #include <atomic>
 
+#include "daq/latency_histogram.h"
 #include "rt_test_config.h"
-#include "rt_worker/latency_histogram.h"
 #include "rt_worker/live_latency.h"
 #include "rt_worker/rt_thread.h"
 

@@ -1,6 +1,6 @@
 #include <QtTest>
 
-#include "rt_worker/latency_histogram.h"
+#include "daq/latency_histogram.h"
 #include "rt_worker/timing_stats.h"
 
 using hil::rt::LatencyHistogram;

@@ -1,9 +1,9 @@
-#include "rt_worker/latency_histogram.h"
+#include "daq/latency_histogram.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace hil::rt {
+namespace hil::daq {
 
 LatencyHistogram::LatencyHistogram(std::size_t cap_us)
     : buckets_(std::max<std::size_t>(cap_us, 1), 0) {}
@@ -62,4 +62,4 @@ ChannelSummary LatencyHistogram::summary() const noexcept {
     return s;
 }
 
-}  // namespace hil::rt
+}  // namespace hil::daq

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace hil::rt {
+namespace hil::daq {
 
 // Summary of one timed quantity, all in nanoseconds. Percentiles come from the 1 µs histogram:
 // the upper edge of the bucket holding the nearest-rank sample, clamped to [min, max] (so a
@@ -51,4 +51,4 @@ class LatencyHistogram {
     std::int64_t sum_ns_ = 0;
 };
 
-}  // namespace hil::rt
+}  // namespace hil::daq

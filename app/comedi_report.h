@@ -1,0 +1,13 @@
+#pragma once
+
+#include <string>
+
+#include "daq/comedi_io.h"
+
+namespace hil::app {
+
+// A run's board as the summary's "comedi" object: device, driver, board, the insnlists and their
+// cost (latency_ns: min, mean, p99, max), and per wire its place, conversion and clip counts.
+std::string comedi_report_json(const daq::ComediReport& report);
+
+}  // namespace hil::app
