@@ -6,6 +6,7 @@
 #include <system_error>
 #include <thread>
 
+#include "comedi_report.h"
 #include "csv_writer.h"
 #include "daq/comedi_signal_path.h"
 #include "daq_setup.h"
@@ -60,6 +61,8 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
             failed.outcome = RunOutcome::CsvFailed;
             return failed;
         }
+        if (auto* board = dynamic_cast<daq::ComediSignalPath*>(&engine.signal_path()))
+            csv.comment("# " + comedi_csv_comment(board->io().board().info()));
     }
     try {
         engine.start();

@@ -6,17 +6,21 @@
 #include "batch_run.h"
 #include "cli_args.h"
 #include "commands.h"
+#include "config_json.h"
 #include "core/simulation.h"
+#include "daq/comedi_board.h"
+#include "daq_setup.h"
 #include "rt_worker/monotonic_clock.h"
 
 namespace hil::app {
 
 namespace {
 
-double microseconds_per_period(const RunConfig& config, long periods, int repeats) {
+double microseconds_per_period(const RunConfig& config, long periods, int repeats,
+                               bool wired = false) {
     double best = 1e300;
     for (int r = 0; r < repeats; ++r) {
-        Simulation simulation(make_setup(config));
+        Simulation simulation(wired ? make_wired_setup(config) : make_setup(config));
         Sample sample;
         const std::int64_t start_ns = rt::monotonic_now_ns();
         for (long k = 0; k < periods; ++k) {
@@ -28,9 +32,53 @@ double microseconds_per_period(const RunConfig& config, long periods, int repeat
     return best;
 }
 
+// `bench --comedi CONFIG`: a period of the config's one-process loop on its board (every signal
+// out and back in) beside the same loop through the simulated 16-bit card and ideal wires.
+int bench_board(const QString& path, long periods) {
+    QStringList errors;
+    auto config = load_config(path, {}, &errors);
+    if (!config || config->daq.backend != daq::Backend::Comedi) {
+        for (const QString& line : errors) error_line(line);
+        if (config) error_line(path + ": bench --comedi needs daq.backend \"comedi\"");
+        return kExitBadInput;
+    }
+    const int repeats = 5;
+    double board_us = 0.0;
+    try {
+        board_us = microseconds_per_period(*config, periods, repeats, true);
+    } catch (const daq::ComediError& error) {
+        error_line(QString::fromStdString(error.what()));
+        return error.bad_input() ? kExitBadInput : kExitFailure;
+    }
+    RunConfig sim = *config;
+    sim.daq.backend = daq::Backend::Sim;
+    sim.daq.profile = "sim";
+    const double sim_us = microseconds_per_period(sim, periods, repeats, true);
+    sim.daq.backend = daq::Backend::Ideal;
+    const double ideal_us = microseconds_per_period(sim, periods, repeats, true);
+    std::printf("One control period of %s, best of %d runs of %ld periods:\n", qPrintable(path),
+                repeats, periods);
+    std::printf("  on %s (two insnlists a period): %.3f us\n", config->daq.comedi.device.c_str(),
+                board_us);
+    std::printf("  through the simulated 16-bit card:      %.3f us (board %.2fx)\n", sim_us,
+                board_us / sim_us);
+    std::printf("  ideal wires:                            %.3f us (board %+.3f us)\n", ideal_us,
+                board_us - ideal_us);
+    return kExitOk;
+}
+
 }  // namespace
 
 int bench_command(const QStringList& args) {
+    if (args.size() >= 2 && args[0] == "--comedi") {
+        long periods = 20000;
+        if (args.size() == 4 && args[2] == "--periods") periods = args[3].toLong();
+        if (periods < 100 || periods > 100000000 || (args.size() != 2 && args.size() != 4)) {
+            error_line("usage: bench --comedi CONFIG [--periods N], N in [100, 100000000]");
+            return kExitBadInput;
+        }
+        return bench_board(args[1], periods);
+    }
     if (args.contains("--sweep")) {
         QStringList rest = args;
         rest.removeAll("--sweep");

@@ -37,4 +37,9 @@ std::string comedi_report_json(const daq::ComediReport& r) {
     return j.object();
 }
 
+std::string comedi_csv_comment(const daq::ComediBoardInfo& board) {
+    return "daq: comedi " + board.device + " (driver " + board.driver + ", board " + board.board +
+           ")";
+}
+
 }  // namespace hil::app

@@ -89,8 +89,10 @@ const CommandInfo kCommands[] = {
      "cost of one control period per model and controller, or the sweep engine's rate",
      "hilbench bench [--periods N]\n"
      "hilbench bench --sweep [--runs N]\n"
+     "hilbench bench --comedi CONFIG [--periods N]\n"
      "  --periods N  periods per timed run (best of several runs)\n"
-     "  --sweep      runs per second of the sweep engine with 1 job and with all cores",
+     "  --sweep      runs per second of the sweep engine with 1 job and with all cores\n"
+     "  --comedi     a period on the config's board beside the simulated card (docs/daq.md)",
      bench_command},
     {"study",
      {},
@@ -115,15 +117,17 @@ const CommandInfo kCommands[] = {
      presets_command},
     {"plant-node",
      {},
-     "split HIL: the plant half of the loop, over UDP (daq.backend \"udp\")",
+     "split HIL: the plant half of the loop, over UDP or on a board (daq.backend udp|comedi)",
      "hilbench plant-node CONFIG [--set key.path=value ...] [--duration S] [--csv OUT.csv]\n"
-     "  runs the plant model and its card, answering the controller node (docs/split-hil.md)",
+     "  runs the plant model and its card, answering the controller node (docs/split-hil.md);\n"
+     "  on a board: sensors out, u in (docs/daq.md)",
      plant_node_command},
     {"controller-node",
      {},
-     "split HIL: the controller half of the loop, over UDP",
+     "split HIL: the controller half of the loop, over UDP or on a board",
      "hilbench controller-node CONFIG [--set key.path=value ...] [--duration S]\n"
-     "  runs the controller under test against a plant node (docs/split-hil.md)",
+     "  runs the controller under test against a plant node (docs/split-hil.md);\n"
+     "  on a board: sensors in, u out (docs/daq.md)",
      controller_node_command},
     {"daq",
      {},

@@ -1,4 +1,5 @@
-// hilbench plant-node / controller-node: the split HIL of the paper's Figure 6 over UDP.
+// hilbench plant-node / controller-node: the split HIL of the paper's Figure 6, over UDP or on
+// boards (daq.backend "comedi").
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "batch_run.h"
 #include "cli_args.h"
+#include "comedi_report.h"
 #include "commands.h"
 #include "config_json.h"
 #include "core/format.h"
@@ -98,11 +100,12 @@ std::optional<NodeConfig> node_config(const NodeArgs& args, const char* command)
         for (const QString& line : errors) error_line(command, line);
         return std::nullopt;
     }
+    if (config->daq.backend == daq::Backend::Comedi) return NodeConfig{*config, {}};  // wires
     if (config->daq.backend != daq::Backend::Udp) {
-        error_line(
-            command,
-            args.config_path + ": daq.backend is \"" + qt_name(config->daq.backend) +
-                "\"; the split HIL nodes need daq.backend \"udp\" (e.g. --set daq.backend=udp)");
+        error_line(command, args.config_path + ": daq.backend is \"" +
+                                qt_name(config->daq.backend) +
+                                "\"; the split HIL nodes need daq.backend \"udp\" (e.g. --set "
+                                "daq.backend=udp) or \"comedi\" (a board, docs/daq.md)");
         return std::nullopt;
     }
     std::string key_error;
@@ -168,12 +171,12 @@ void say_listening(rt::PlantNode& node, const RunConfig& config) {
 
 // With --csv (csv open): its comment and header written, a recorder started that writes the
 // node's samples as they come; else none.
-std::unique_ptr<rt::Recorder> start_recording(CsvWriter& csv, rt::PlantNode& node) {
+std::unique_ptr<rt::Recorder> start_recording(CsvWriter& csv, rt::SampleRing& ring,
+                                              const rt::RtStatus& status) {
     if (!csv.is_open()) return nullptr;
-    csv.comment("# plant node of a split HIL run; " + node.rt_status().text());
+    csv.comment("# plant node of a split HIL run; " + status.text());
     csv.write_header(nullptr);  // the internal signals are the controller node's
-    auto recorder =
-        std::make_unique<rt::Recorder>(node.ring(), [&csv](const Sample& s) { csv.write(s); });
+    auto recorder = std::make_unique<rt::Recorder>(ring, [&csv](const Sample& s) { csv.write(s); });
     recorder->start();
     return recorder;
 }
@@ -246,8 +249,100 @@ int plant_status(const rt::PlantNodeReport& report, const PlantEnd& end) {
     return kExitOk;
 }
 
+// The exit status of a node on a board, and the line saying why where it is not ok.
+int board_status(const char* command, const rt::BoardNodeReport& report, bool csv_ok,
+                 const std::string& message) {
+    if (!csv_ok) {
+        error_line(command, QString::fromStdString(message));
+        return kExitFailure;
+    }
+    if (report.end == rt::NodeEnd::failed)
+        error_line(command, QString::fromStdString(report.failure));
+    if (report.end == rt::NodeEnd::safety_stop)
+        error_line(command, QString::fromStdString(message));
+    if (report.daq_failed) return kExitDaqFailed;
+    if (report.end == rt::NodeEnd::failed) return kExitNonFinite;
+    if (report.end == rt::NodeEnd::safety_stop) return kExitSafetyStop;
+    return kExitOk;
+}
+
+// The plant node on a board: sensors out, u in (docs/daq.md).
+int run_board_plant(const RunConfig& config, const QString& csv_path) {
+    rt::BoardPlantSetup setup;
+    setup.simulation = make_setup(config);
+    setup.io = open_comedi(config, daq::WireRole::plant);
+    setup.periods = period_count(config);
+    setup.t_ss_s = config.t_ss_s;
+    setup.record = !csv_path.isEmpty();
+    CsvWriter csv;
+    if (uses_real_rig(config)) csv.add_rig_columns(has_sensor_fault(config));
+    std::string csv_error;
+    if (setup.record && !csv.open(csv_path.toStdString(), &csv_error)) {
+        error_line(kPlantNode, "--csv " + QString::fromStdString(csv_error));
+        return kExitBadInput;
+    }
+    const std::string device = config.daq.comedi.device;
+    rt::BoardPlantNode node(std::move(setup));
+    error_line(kPlantNode, QString::fromStdString(
+                               "sensors out and u in on " + device +
+                               "; holding the initial state until the controller's commands come"));
+    if (node.start(engine_options(config, true).rt, &stop_signal_received()))
+        say_started(kPlantNode, node.rt_status(), "the controller's commands are here");
+    if (csv.is_open()) csv.comment("# " + comedi_csv_comment(node.board_info()));
+    const std::unique_ptr<rt::Recorder> recorder =
+        start_recording(csv, node.ring(), node.rt_status());
+    const rt::BoardNodeReport report = node.wait();
+    std::optional<rt::RecorderReport> recorded;
+    std::string message = report.failure;
+    bool csv_ok = true;
+    if (recorder) {
+        recorded = recorder->stop();
+        RunSummary settled;
+        settled.csv = true;
+        settled.engine.recorder = *recorded;
+        settled.message = message;
+        settle_csv(settled, csv);
+        csv_ok = settled.outcome != RunOutcome::CsvFailed;
+        recorded->continuous = settled.engine.recorder.continuous;
+        message = settled.message;
+    }
+    print_line(board_node_json(config, report, true, recorded ? &*recorded : nullptr, csv.rows(),
+                               message));
+    if (report.started_after_s < 0 && report.end != rt::NodeEnd::failed)
+        error_line(kPlantNode, "u never left 0 A: the plant held its initial state (no CSV row)");
+    else if (report.started_after_s >= 0 && !report.phase_locked)
+        error_line(kPlantNode,
+                   "u did not change often enough to find the controller's ticks: the plant "
+                   "runs unlocked, and may read a command twice or miss one where the two "
+                   "clocks' ticks meet");
+    return board_status(kPlantNode, report, csv_ok, message);
+}
+
+// The controller node on a board: sensors in, u out.
+int run_board_controller(const RunConfig& config) {
+    const char* command = "controller-node";
+    rt::BoardControllerSetup setup;
+    setup.simulation = make_setup(config);
+    setup.io = open_comedi(config, daq::WireRole::controller);
+    setup.alpha = derive(config.plant).alpha;
+    setup.periods = period_count(config);
+    setup.t_ss_s = config.t_ss_s;
+    const std::string device = config.daq.comedi.device;
+    rt::BoardControllerNode node(std::move(setup));
+    node.start(engine_options(config, true).rt, &stop_signal_received());
+    say_started(command, node.rt_status(),
+                QString::fromStdString("sensors in and u out on " + device));
+    const rt::BoardNodeReport report = node.wait();
+    const std::string message = report.end == rt::NodeEnd::safety_stop
+                                    ? safety_stop_message(report.safety)
+                                    : report.failure;
+    print_line(board_node_json(config, report, false, nullptr, 0, message));
+    return board_status(command, report, true, message);
+}
+
 int run_plant(const NodeConfig& node_config, const QString& csv_path) {
     const RunConfig& config = node_config.run;
+    if (config.daq.backend == daq::Backend::Comedi) return run_board_plant(config, csv_path);
     rt::PlantNodeSetup setup = plant_setup(node_config, !csv_path.isEmpty());
     CsvWriter csv;
     // The rig's columns as --batch writes them (the safety column from the controller's flags).
@@ -260,7 +355,8 @@ int run_plant(const NodeConfig& node_config, const QString& csv_path) {
     rt::PlantNode node(std::move(setup));
     node.start(engine_options(config, true).rt, &stop_signal_received());
     say_listening(node, config);
-    const std::unique_ptr<rt::Recorder> recorder = start_recording(csv, node);
+    const std::unique_ptr<rt::Recorder> recorder =
+        start_recording(csv, node.ring(), node.rt_status());
     const rt::PlantNodeReport report = node.wait();
     const PlantEnd end = settle(report, recorder.get(), csv);
     print_line(plant_node_json(config, report, end.recorded ? &*end.recorded : nullptr, csv.rows(),
@@ -272,6 +368,7 @@ int run_plant(const NodeConfig& node_config, const QString& csv_path) {
 int run_controller(const NodeConfig& node_config) {
     const char* command = "controller-node";
     const RunConfig& config = node_config.run;
+    if (config.daq.backend == daq::Backend::Comedi) return run_board_controller(config);
     rt::ControllerNodeSetup setup;
     setup.simulation = make_setup(config);
     setup.cards = daq::parse_card_set(config.daq.profile);
@@ -324,6 +421,9 @@ template <class Run>
 int guarded(const char* command, Run&& run) {
     try {
         return run();
+    } catch (const daq::ComediError& error) {  // the board: before anything ran or was written
+        error_line(command, error.what());
+        return error.bad_input() ? kExitBadInput : kExitFailure;
     } catch (const std::exception& error) {
         error_line(command, error.what());
         return kExitFailure;

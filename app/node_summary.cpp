@@ -161,4 +161,31 @@ std::string controller_node_json(const RunConfig& config, const rt::ControllerNo
     return with_fields(config, s, fields);
 }
 
+std::string board_node_json(const RunConfig& config, const rt::BoardNodeReport& r, bool plant,
+                            const rt::RecorderReport* recorder, std::uint64_t csv_rows,
+                            const std::string& message) {
+    RunSummary s =
+        base_summary(config, r.end, r.metrics, r.periods, r.wall_time_s, r.rt, r.timing, message);
+    if (r.daq_failed) s.outcome = RunOutcome::DaqFailed;
+    s.rig_parts = plant ? RigParts::faults : RigParts::safety;
+    s.engine.faults = r.faults;
+    s.engine.safety = r.safety;
+    s.comedi = r.board;
+    if (recorder) {
+        s.csv = true;
+        s.csv_rows = csv_rows;
+        s.engine.recorder = *recorder;
+    }
+    std::string fields = format("\"role\":\"%s\",\"ended\":\"%s\"", plant ? "plant" : "controller",
+                                rt::to_string(r.end));
+    if (plant)
+        fields += format(
+            ",\"held_periods\":%llu,\"started_after_s\":%s,\"phase_locked\":%s,"
+            "\"phase_ns\":%lld,\"first_period\":%llu,\"caught_up_periods\":%llu",
+            ull(r.held_periods), time_or_null(r.started_after_s).c_str(),
+            r.phase_locked ? "true" : "false", static_cast<long long>(r.phase_ns),
+            ull(r.first_period), ull(r.caught_up_periods));
+    return with_fields(config, s, fields);
+}
+
 }  // namespace hil::app

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/run_config.h"
+#include "rt_worker/board_nodes.h"
 #include "rt_worker/controller_node.h"
 #include "rt_worker/plant_node.h"
 #include "rt_worker/recorder.h"
@@ -21,5 +22,11 @@ std::string plant_node_json(const RunConfig& config, const rt::PlantNodeReport& 
                             const std::string& message);
 std::string controller_node_json(const RunConfig& config, const rt::ControllerNodeReport& report,
                                  const std::string& message);
+// A node on a board (daq.backend "comedi"): --batch's summary with its "comedi" object (the
+// board, the insnlists' cost, the wires' counters), then "role", "ended", and for the plant
+// "held_periods" and "started_after_s". Status daq_failed when an insnlist failed.
+std::string board_node_json(const RunConfig& config, const rt::BoardNodeReport& report, bool plant,
+                            const rt::RecorderReport* recorder, std::uint64_t csv_rows,
+                            const std::string& message);
 
 }  // namespace hil::app

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,15 @@
 #include "daq/comedi_io.h"
 
 namespace hil::daq {
+
+// Which wire carries each sensor in direction `d` (-1: none), and the measurement the 'in'
+// wires hold after an exchange: NaN where a sensor has no wire, p_L rebuilt as p1 − α·p2 from the
+// read p1, p2 when it has none of its own (as the simulated card does). No allocation.
+std::array<int, kSensorCount> sensor_wires(const ComediIo& io, WireDirection d) noexcept;
+Measurement measurement_from_wires(const ComediIo& io, const std::array<int, kSensorCount>& in,
+                                   double alpha) noexcept;
+// The wire indexes of `wires` that are >= 0, for ComediIo::add_exchange.
+std::vector<std::size_t> wired(std::span<const int> wires);
 
 // The "comedi" backend in one process (--batch, the window): the plant's sensors go out on
 // analog outputs and come back on analog inputs, the command u out on an AO and back on an AI,

@@ -227,13 +227,13 @@ std::vector<ResolvedWire> resolve_wiring(const ComediBoardInfo& board, const Com
             continue;
         }
         bool repeated = false;
-        for (const ResolvedWire& other : wires) {
-            const std::string other_text =
-                other.spec.signal.name() + " " + direction_name(other.spec.direction);
-            if (other.spec.signal == w.signal && other.spec.direction == w.direction) {
-                resolver.problems.push_back(where + ": " + other_text + " is wired already");
-                repeated = true;
-            }
+        for (std::size_t j = 0; j < i && !repeated; ++j) {
+            const WireSpec& other = spec.wires[j];
+            repeated = other.signal == w.signal && other.direction == w.direction;
+            if (repeated)
+                resolver.problems.push_back(
+                    where + ": " + other.signal.name() + " " + direction_name(other.direction) +
+                    " is wired already (channels[" + std::to_string(j) + "])");
         }
         if (repeated) continue;
         auto r = resolver.resolve(w, where);

@@ -23,6 +23,7 @@ target_compile_features(hil_rt_worker PUBLIC cxx_std_20)
 # one half of the loop (core's PlantStage / ControlStage) on its own PeriodicThread, exchanging DAQ
 # channel volts over UDP (daq/). No Qt.
 add_library(hil_nodes STATIC
+  board_nodes.cpp
   command_watchdog.cpp
   controller_node.cpp
   phased_start.cpp

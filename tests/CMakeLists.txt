@@ -16,7 +16,8 @@ target_link_libraries(hil_test_support INTERFACE Qt6::Test)
 # of the machine), root (needs root: network namespaces, Slurm; skipped otherwise) or slow (a
 # minute or more). `ctest --preset fast` leaves out timing and slow; the default runs everything.
 set(HIL_TIMING_TESTS rt_periodic_thread rt_live_latency rt_timer_test_cli rt_waveform_timer rt_batch_paced_60s
-  node_split_run node_split_faults node_split_netns node_split_spoof node_split_rig ui_runs)
+  node_split_run node_split_faults node_split_netns node_split_spoof node_split_rig node_comedi_split
+  ui_runs)
 set(HIL_ROOT_TESTS node_split_netns slurm_sweep)
 set(HIL_SLOW_TESTS rt_batch_paced_60s)
 # hil_set_labels(TEST KIND): the kind, then whichever of timing, root, slow the lists give it.
@@ -74,13 +75,27 @@ hil_add_cli_test(app_cli_gate app/tst_app_cli_gate.cpp)
 if(HILBENCH_BUILD_GUI)  # without the GUI, plot refuses every call before it reads a file
   target_compile_definitions(tst_app_cli_gate PRIVATE HILBENCH_HAS_PLOT=1)
 endif()
-# The comedi backend against the emulated board (LD_PRELOAD; tests/support/comedi_emulator).
+# The comedi backend against the emulated board (LD_PRELOAD; tests/support/comedi_emulator),
+# through the real binary. Its Figure 6 case runs two paced nodes against each other: a timing
+# test of its own (node_comedi_split); app_cli_comedi runs every other case.
 add_subdirectory(support/comedi_emulator)
-hil_add_cli_test(app_cli_comedi app/tst_app_cli_comedi.cpp)
+add_executable(tst_app_cli_comedi app/tst_app_cli_comedi.cpp)
+target_link_libraries(tst_app_cli_comedi PRIVATE hil::app hil_test_support)
 target_include_directories(tst_app_cli_comedi PRIVATE ${HIL_TEST_SUPPORT}/comedi_emulator)
-target_compile_definitions(tst_app_cli_comedi
-  PRIVATE HIL_COMEDI_EMULATOR_LIB="$<TARGET_FILE:hil_comedi_emulator>")
-add_dependencies(tst_app_cli_comedi hil_comedi_emulator)
+target_compile_definitions(tst_app_cli_comedi PRIVATE HILBENCH_BINARY="$<TARGET_FILE:hilbench>"
+  HIL_COMEDI_EMULATOR_LIB="$<TARGET_FILE:hil_comedi_emulator>")
+add_dependencies(tst_app_cli_comedi hilbench hil_comedi_emulator)
+set(comedi_cases probe_shows_the_board probe_says_why_a_device_cannot_be_opened
+  check_reads_back_the_wiring batch_runs_table6_through_the_board
+  a_failed_insnlist_ends_the_run_safely a_safety_stop_leaves_the_outputs_safe
+  sigterm_leaves_the_outputs_safe
+  bad_wiring_is_refused_with_exit_2)
+add_test(NAME app_cli_comedi COMMAND tst_app_cli_comedi ${comedi_cases})
+add_test(NAME node_comedi_split COMMAND tst_app_cli_comedi figure6_on_two_boards)
+foreach(test app_cli_comedi node_comedi_split)
+  set_tests_properties(${test} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  hil_set_labels(${test} cli)
+endforeach()
 hil_add_cli_test(app_cli_unlucky app/tst_app_cli_unlucky.cpp)
 hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)
 hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)

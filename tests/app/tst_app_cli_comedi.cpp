@@ -30,12 +30,22 @@ QString description(const QString& dir) {
                "device %1/comedi2 driver=hil_emulator board=emu-locked\n"
                "subdevice ai channels=1 bits=16 ranges=-10:10\n"
                "access %1/comedi2 denied\n"
-               "input %1/comedi0 ai 9 volts=1.25 noise_V=0.002 seed=3\n")
+               "input %1/comedi0 ai 9 volts=1.25 noise_V=0.002 seed=3\n"
+               // Figure 6: the plant's board (3) and the controller's (4), joined by a cable.
+               "device %1/comedi3 driver=hil_emulator board=emu-plant-16\n"
+               "subdevice ai channels=4 bits=16 ranges=-10:10\n"
+               "subdevice ao channels=8 bits=16 ranges=-10:10,0:10\n"
+               "device %1/comedi4 driver=hil_emulator board=emu-controller-16\n"
+               "subdevice ai channels=8 bits=16 ranges=-10:10,0:10\n"
+               "subdevice ao channels=2 bits=16 ranges=-10:10\n"
+               "wire %1/comedi4 ao 0 -> %1/comedi3 ai 0\n")
                .arg(dir) +
            [&] {
                QString wires;
                for (int c = 0; c < 7; ++c)
                    wires += QString("wire %1/comedi0 ao %2 -> %1/comedi0 ai %2\n").arg(dir).arg(c);
+               for (int c = 0; c < 6; ++c)
+                   wires += QString("wire %1/comedi3 ao %2 -> %1/comedi4 ai %2\n").arg(dir).arg(c);
                return wires;
            }();
 }
@@ -52,6 +62,16 @@ QJsonArray loopback_wires() {
         wires.append(wire(names[c], "out", c));
         wires.append(wire(names[c], "in", c));
     }
+    return wires;
+}
+
+// One side of Figure 6: the six sensors on channels 0..5 and u on channel 0, the plant writing
+// the sensors and reading u, the controller the other way round.
+QJsonArray node_wires(bool plant) {
+    QJsonArray wires;
+    const char* names[] = {"theta", "theta_dot", "p1", "p2", "x_v", "x_v_dot"};
+    for (int c = 0; c < 6; ++c) wires.append(wire(names[c], plant ? "out" : "in", c));
+    wires.append(wire("u", plant ? "in" : "out", 0));
     return wires;
 }
 
@@ -253,6 +273,9 @@ class TestCliComedi : public QObject {
         for (const QJsonValue& v : board["channels"].toArray())
             QCOMPARE(v.toObject()["conversion"].toString(), QString("linear"));
         QCOMPARE(j["csv_rows"].toInteger(), qint64(3000));
+        QVERIFY(file_bytes(csv).contains(
+            ("# daq: comedi " + device(0) + " (driver hil_emulator, board emu-loopback-16)")
+                .toUtf8()));
         QCOMPARE(board["outputs_safe"].toBool(), true);
         expect_outputs_safe("after a --batch run");
     }
@@ -283,6 +306,19 @@ class TestCliComedi : public QObject {
         expect_outputs_safe("after a failed insnlist");
     }
 
+    // The safety monitor's stop (an error limit the loopback's rms 0.1° exceeds): exit 4, the
+    // outputs safe.
+    void a_safety_stop_leaves_the_outputs_safe() {
+        reset_board();
+        QJsonObject o = table6_on(device(0), loopback_wires());
+        o["safety"] =
+            QJsonObject{{"max_error_deg", 0.05}, {"arm_after_s", 0.1}, {"reaction", "stop"}};
+        const CliResult r = run({"--batch", config("stop.json", o)});
+        QCOMPARE(r.exit_code, 4);
+        QCOMPARE(last_json_line(r)["status"].toString(), QString("safety_stop"));
+        expect_outputs_safe("after a safety stop");
+    }
+
     // SIGTERM during a paced run: the run ends at a period boundary and the outputs are safe.
     void sigterm_leaves_the_outputs_safe() {
         reset_board();
@@ -297,6 +333,76 @@ class TestCliComedi : public QObject {
         QCOMPARE(r.exit_code, 0);
         QCOMPARE(last_json_line(r)["status"].toString(), QString("interrupted"));
         expect_outputs_safe("after SIGTERM");
+    }
+
+    // The paper's Figure 6 on two boards through the real comedilib: the plant node writes its
+    // sensors on board 3's AO and reads u on its AI, the controller node the other way round on
+    // board 4; Table 6 tracks, each node does one insnlist a period, the counts are exact and
+    // every output is safe after both have ended.
+    void figure6_on_two_boards() {
+        const QString plant_cfg = config("plant.json", table6_on(device(3), node_wires(true)));
+        const QString controller_cfg =
+            config("controller.json", table6_on(device(4), node_wires(false)));
+        const QString csv = path("plant.csv");
+        RunningProgram plant;
+        plant.set_environment(env_);
+        QVERIFY(
+            plant.start(QStringLiteral(HILBENCH_BINARY), {"plant-node", plant_cfg, "--csv", csv}));
+        plant.wait_for_err("holding the initial state");
+        const CliResult c = run({"controller-node", controller_cfg});
+        const CliResult p = plant.finish(30000);
+        QVERIFY2(c.exit_code == 0, qPrintable(c.err));
+        QVERIFY2(p.exit_code == 0, qPrintable(p.err));
+        const QJsonObject cj = last_json_line(c);
+        const QJsonObject pj = last_json_line(p);
+        QCOMPARE(cj["role"].toString(), QString("controller"));
+        QCOMPARE(cj["periods"].toInteger(), qint64(3000));
+        // One insnlist a tick it ran (a missed tick is skipped: its time passes, u stays held).
+        QCOMPARE(cj["comedi"].toObject()["insnlists"].toInteger(),
+                 3000 - cj["missed_periods"].toInteger());
+        QCOMPARE(cj["comedi"].toObject()["board"].toString(), QString("emu-controller-16"));
+        QCOMPARE(pj["role"].toString(), QString("plant"));
+        // The plant's clock counts from the controller's first command: it joins at
+        // first_period and ends with the controller at 3000.
+        const qint64 first = pj["first_period"].toInteger();
+        QVERIFY2(first >= 1 && first < 500, qPrintable(p.out));
+        QCOMPARE(pj["periods"].toInteger(), 3000 - first);
+        QCOMPARE(pj["csv_rows"].toInteger(), 3000 - first);
+        QVERIFY(file_bytes(csv).contains("(driver hil_emulator, board emu-plant-16)"));
+        const qint64 held = pj["held_periods"].toInteger();
+        qInfo(
+            "Figure 6 on two emulated boards: ss max %.4g deg (controller), %.4g deg (plant); "
+            "plant held %lld periods, joined at %lld, phase %lld ns; missed %lld/%lld; insnlist "
+            "p99 %g ns (controller)",
+            cj["ss_max_error_deg"].toDouble(), pj["ss_max_error_deg"].toDouble(), held, first,
+            pj["phase_ns"].toInteger(), cj["missed_periods"].toInteger(),
+            pj["missed_periods"].toInteger(),
+            cj["comedi"].toObject()["latency_ns"].toObject()["p99"].toDouble());
+        // Holding, it polled the board every 50 µs; then it ticked half a period after the
+        // controller's ticks (within T/8), one insnlist a period.
+        QVERIFY(pj["comedi"].toObject()["insnlists"].toInteger() > 3000);
+        QCOMPARE(pj["phase_locked"].toBool(), true);
+        QVERIFY2(std::abs(pj["phase_ns"].toInteger() - 500'000) <= 125'000, qPrintable(p.out));
+        // Table 6 within 0.2° when both loops kept their deadlines. Two free-running loops
+        // on wires cannot wait for each other: a tick missed on this shared machine repeats or
+        // skips a sample, which backstepping's backward differences turn into an error spike
+        // (1.4° seen after two missed plant ticks). Such a run is said, not judged.
+        const qint64 missed = cj["missed_periods"].toInteger() + pj["missed_periods"].toInteger();
+        QCOMPARE(pj["caught_up_periods"].toInteger(), pj["missed_periods"].toInteger());
+        if (missed == 0) {
+            QVERIFY2(cj["ss_max_error_deg"].toDouble() < 0.2, qPrintable(c.out));
+            QVERIFY2(pj["ss_max_error_deg"].toDouble() < 0.2, qPrintable(p.out));
+        } else {
+            qWarning("the nodes missed %lld ticks between them: tracking not judged", missed);
+        }
+        QCOMPARE(pj["comedi"].toObject()["outputs_safe"].toBool(), true);
+        QCOMPARE(cj["comedi"].toObject()["outputs_safe"].toBool(), true);
+        for (int ch = 0; ch < 6; ++ch) {  // the plant's sensor outputs, at the volts of value 0
+            const double v = hil_emu_load_double(&channel(3, 1, ch)->last_volts);
+            QVERIFY2(std::fabs(v) <= 20.0 / 65535.0,
+                     qPrintable(QString("ao %1: %2 V").arg(ch).arg(v)));
+        }
+        QVERIFY(std::fabs(hil_emu_load_double(&channel(4, 1, 0)->last_volts)) <= 20.0 / 65535.0);
     }
 
     // Every wiring the board cannot carry is refused before anything runs, each in words.
