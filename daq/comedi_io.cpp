@@ -1,6 +1,7 @@
 #include "daq/comedi_io.h"
 
 #include <comedilib.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #include <algorithm>
@@ -62,9 +63,18 @@ ComediIo::ComediIo(std::unique_ptr<ComediBoard> board, std::vector<ResolvedWire>
       bad_(wires_.size()) {
     comedi_t* handle = board_->handle();
     comedi_set_global_oor_behavior(COMEDI_OOR_NAN);
+    // The calibration file only where a wire's subdevice is soft-calibrated and the file is
+    // there (comedilib leaks a little when it parses no file at all).
+    bool softcal_wanted = false;
+    for (const ResolvedWire& w : wires_) {
+        const int flags = comedi_get_subdevice_flags(handle, static_cast<unsigned>(w.subdevice));
+        softcal_wanted |= flags >= 0 && (flags & SDF_SOFT_CALIBRATED);
+    }
     comedi_calibration_t* calibration = nullptr;
-    if (char* path = comedi_get_default_calibration_path(handle)) {
-        calibration = comedi_parse_calibration_file(path);
+    if (char* path = softcal_wanted ? comedi_get_default_calibration_path(handle) : nullptr) {
+        struct stat st {};
+        if (::stat(path, &st) == 0 && S_ISREG(st.st_mode))
+            calibration = comedi_parse_calibration_file(path);
         std::free(path);
     }
     std::vector<std::size_t> outputs;

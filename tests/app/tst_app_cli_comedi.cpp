@@ -319,6 +319,33 @@ class TestCliComedi : public QObject {
         expect_outputs_safe("after a safety stop");
     }
 
+    // centre_valve acts on the real output: from the trip on the controller commands 0 A, and
+    // the plant's spool, driven by the u read back through the board, sits at the 0 A of the
+    // converters (0 V is half a 16-bit step off a level on each: x_v of a few nm).
+    void centre_valve_puts_0_A_on_the_wire() {
+        reset_board();
+        QJsonObject o = table6_on(device(0), loopback_wires(), 2.0);
+        o["safety"] = QJsonObject{
+            {"max_error_deg", 0.05}, {"arm_after_s", 0.1}, {"reaction", "centre_valve"}};
+        const QString csv = path("centre.csv");
+        const CliResult r = run({"--batch", config("centre.json", o), "--csv", csv});
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        const QList<QByteArray> lines = file_bytes(csv).trimmed().split('\n');
+        QList<QByteArray> header;
+        for (const QByteArray& line : lines)
+            if (line.startsWith("t_s,")) header = line.split(',');
+        const int u = header.indexOf("u_A");
+        const int x_v = header.indexOf("x_v_m");
+        QVERIFY(u >= 0 && x_v >= 0);
+        const double k_v = 3.33e-2;
+        const double lsb_a = 2 * 0.010 / 65535.0;
+        for (qsizetype k = lines.size() - 100; k < lines.size(); ++k) {  // the last 0.1 s
+            const QList<QByteArray> cells = lines[k].split(',');
+            QCOMPARE(cells[u].toDouble(), 0.0);
+            QVERIFY2(std::fabs(cells[x_v].toDouble()) <= k_v * lsb_a, lines[k].constData());
+        }
+    }
+
     // SIGTERM during a paced run: the run ends at a period boundary and the outputs are safe.
     void sigterm_leaves_the_outputs_safe() {
         reset_board();
