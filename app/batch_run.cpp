@@ -40,6 +40,13 @@ rt::EngineOptions engine_options(const RunConfig& config, bool paced) {
     return options;
 }
 
+void settle_board(RunSummary& s, rt::RunEngine& engine) {
+    auto* board = dynamic_cast<daq::ComediSignalPath*>(&engine.signal_path());
+    if (!board) return;
+    s.comedi = board->io().report();
+    s.comedi->outputs_safe = board->io().write_safe();  // (again at its destruction)
+}
+
 RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool paced,
                      const std::atomic<bool>* interrupt, const Progress& progress) {
     rt::EngineOptions options = engine_options(config, paced);
@@ -82,10 +89,7 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         RunSummary s =
             summarize_run(config, paced, std::move(result), want_csv ? &csv : nullptr, stopped);
         if (want_step) s.step = step.result();
-        if (auto* board = dynamic_cast<daq::ComediSignalPath*>(&engine.signal_path())) {
-            s.comedi = board->io().report();
-            s.comedi->outputs_safe = board->io().write_safe();  // (again at its destruction)
-        }
+        settle_board(s, engine);
         return s;
     };
     if (options.record) {

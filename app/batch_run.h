@@ -23,4 +23,9 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
 // The engine options a config asks for (period, priority, CPU, pacing).
 rt::EngineOptions engine_options(const RunConfig& config, bool paced);
 
+// A run on a board (daq.backend "comedi"), once the engine has ended: the board's report into
+// the summary, its outputs written safe once more (outputs_safe says whether they all took).
+// Nothing for another backend. --batch and the window both call it.
+void settle_board(RunSummary& summary, rt::RunEngine& engine);
+
 }  // namespace hil::app

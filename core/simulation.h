@@ -73,6 +73,7 @@ class Simulation {
     const PlantStage& plant_stage() const { return plant_; }
     Controller& controller() { return control_.controller(); }
     SignalPath& signal_path() { return *signal_path_; }
+    const SignalPath& signal_path() const { return *signal_path_; }
     PeriodStatus failure() const { return failure_; }
     // A readable description of the last failure, for the caller to print (allocates).
     std::string failure_message() const;

@@ -100,6 +100,7 @@ class RunEngine {
     double period_s() const { return simulation_.period_s(); }
     // The run's wires, for their counters once wait() has returned.
     SignalPath& signal_path() { return simulation_.signal_path(); }
+    const SignalPath& signal_path() const { return simulation_.signal_path(); }
 
   private:
     bool run_period();

@@ -85,10 +85,13 @@ target_include_directories(tst_app_cli_comedi PRIVATE ${HIL_TEST_SUPPORT}/comedi
 target_compile_definitions(tst_app_cli_comedi PRIVATE HILBENCH_BINARY="$<TARGET_FILE:hilbench>"
   HIL_COMEDI_EMULATOR_LIB="$<TARGET_FILE:hil_comedi_emulator>")
 add_dependencies(tst_app_cli_comedi hilbench hil_comedi_emulator)
+if(HILBENCH_BUILD_GUI)  # the window's case (--screenshot)
+  target_compile_definitions(tst_app_cli_comedi PRIVATE HILBENCH_HAS_GUI=1)
+endif()
 set(comedi_cases probe_shows_the_board probe_says_why_a_device_cannot_be_opened
   check_reads_back_the_wiring batch_runs_table6_through_the_board
   a_failed_insnlist_ends_the_run_safely a_safety_stop_leaves_the_outputs_safe
-  centre_valve_puts_0_A_on_the_wire
+  centre_valve_puts_0_A_on_the_wire the_window_runs_on_the_board
   sigterm_leaves_the_outputs_safe
   bad_wiring_is_refused_with_exit_2)
 add_test(NAME app_cli_comedi COMMAND tst_app_cli_comedi ${comedi_cases})

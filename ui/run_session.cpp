@@ -95,6 +95,7 @@ const app::RunSummary& RunSession::finish() {
         config_, mode_.paced, engine_->wait(), &csv_,
         mode_.continuous ? "stopped (continuous run)" : "stopped before the end of the run");
     if (app::reports_step_metrics(config_)) summary_.step = step_.result();  // as run_batch
+    app::settle_board(summary_, *engine_);
     return summary_;
 }
 

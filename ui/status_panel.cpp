@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "app/step_response_summary.h"
+#include "daq/comedi_signal_path.h"
 #include "ui/latency_chart.h"
 #include "ui/run_bridge.h"
 #include "ui/units.h"
@@ -26,7 +27,7 @@ QString metrics_text(const RunMetrics& m) {
 
 const char* kLabels[StatusPanel::kFieldCount] = {"State",    "Real time", "Period",    "Latency",
                                                  "Overruns", "End stops", "Clipped u", "Plots",
-                                                 "CSV",      "Error",     "Step"};
+                                                 "CSV",      "Error",     "Step",      "Board"};
 
 // "rise 52.0 ms · overshoot 3.1 % · settling 180 ms · ss error 0.0021° (the step of 10° at
 // 0.5 s)": the figures of app/step_response_summary.h, in the units the eye reads them in.
@@ -43,6 +44,23 @@ QString step_text(const StepResponse& m) {
         .arg(m.ss_error_deg, 0, 'g', 3)
         .arg(m.step_deg, 0, 'g', 4)
         .arg(m.step_t_s, 0, 'g', 6);
+}
+
+// "/dev/comedi0 (board) · 2 insnlists a period, 6000 so far · clipped in 0, out 0 · outputs
+// safe": the board a run goes through, live from its counters and, once ended, its report.
+QString board_text(const rt::RunEngine& engine, const app::RunSummary* summary) {
+    const auto* board = dynamic_cast<const daq::ComediSignalPath*>(&engine.signal_path());
+    if (!board) return "—";
+    const daq::ComediIo& io = board->io();
+    QString text = QString("%1 (%2) · %3 insnlists · clipped in %4, out %5")
+                       .arg(QString::fromStdString(io.board().info().device),
+                            QString::fromStdString(io.board().info().board))
+                       .arg(io.exchanges())
+                       .arg(io.clipped_inputs())
+                       .arg(io.clipped_outputs());
+    if (summary && summary->comedi)
+        text += summary->comedi->outputs_safe ? " · outputs safe" : " · OUTPUTS NOT ALL SAFE";
+    return text;
 }
 
 QString size_text(qint64 bytes) {
@@ -97,6 +115,7 @@ void StatusPanel::show_setup(const RunConfig& config, RunMode mode) {
                                            : QString("%1 s").arg(config.duration_s, 0, 'g', 6)));
     for (int f = kLatency; f < kFieldCount; ++f) fields_[f]->setText("—");
     show_step_row(app::reports_step_metrics(config));
+    form_->setRowVisible(fields_[kBoard], config.daq.backend == daq::Backend::Comedi);
     histogram_->clear();
 }
 
@@ -160,6 +179,7 @@ void StatusPanel::show_common(const RunBridge& run, bool final) {
         fields_[kStep]->setText(
             step_text(summary && summary->step ? *summary->step : run.live_step()));
     }
+    fields_[kBoard]->setText(board_text(engine, final ? run.summary() : nullptr));
     fields_[kCsv]->setText(csv_text(run, final));
     fields_[kCsv]->setToolTip(run.csv_path());
     if (paced && (final || histogram_age_.elapsed() > 500)) {

@@ -33,7 +33,8 @@ class StatusPanel : public QWidget {
         kView,
         kCsv,
         kMetrics,
-        kStep,  // a step or square reference's step response (hidden for other references)
+        kStep,   // a step or square reference's step response (hidden for other references)
+        kBoard,  // a run on a Comedi board: which, its insnlists, clips, safe outputs (else hidden)
         kFieldCount
     };
 

@@ -346,6 +346,26 @@ class TestCliComedi : public QObject {
         }
     }
 
+    // The window runs the same one-process loop on the board (offscreen, --screenshot: the run,
+    // then the picture), and leaves the outputs safe.
+    void the_window_runs_on_the_board() {
+#ifdef HILBENCH_HAS_GUI
+        reset_board();
+        const QString cfg = config("window.json", table6_on(device(0), loopback_wires(), 2.0));
+        const QString png = path("window.png");
+        QProcessEnvironment env = env_;
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        const CliResult r =
+            run_hilbench({"--screenshot", png, "--config", cfg, "--run-for", "0.5"}, env);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QVERIFY(QFileInfo(png).size() > 10000);
+        QVERIFY(hil_emu_load_u64(&state_->devices[0].insnlist_count) > 1000);
+        expect_outputs_safe("after the window's run");
+#else
+        QSKIP("built without the window (HILBENCH_BUILD_GUI=OFF)");
+#endif
+    }
+
     // SIGTERM during a paced run: the run ends at a period boundary and the outputs are safe.
     void sigterm_leaves_the_outputs_safe() {
         reset_board();
