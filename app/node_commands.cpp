@@ -249,6 +249,16 @@ int plant_status(const rt::PlantNodeReport& report, const PlantEnd& end) {
     return kExitOk;
 }
 
+// The plant node's CSV, with the rig's columns as --batch writes them (the safety column from
+// the controller's flags); false after saying why it could not be made.
+bool open_plant_csv(CsvWriter& csv, const RunConfig& config, const QString& path) {
+    if (uses_real_rig(config)) csv.add_rig_columns(has_sensor_fault(config));
+    std::string error;
+    if (csv.open(path.toStdString(), &error)) return true;
+    error_line(kPlantNode, "--csv " + QString::fromStdString(error));
+    return false;
+}
+
 // The exit status of a node on a board, and the line saying why where it is not ok.
 int board_status(const char* command, const rt::BoardNodeReport& report, bool csv_ok,
                  const std::string& message) {
@@ -275,12 +285,7 @@ int run_board_plant(const RunConfig& config, const QString& csv_path) {
     setup.t_ss_s = config.t_ss_s;
     setup.record = !csv_path.isEmpty();
     CsvWriter csv;
-    if (uses_real_rig(config)) csv.add_rig_columns(has_sensor_fault(config));
-    std::string csv_error;
-    if (setup.record && !csv.open(csv_path.toStdString(), &csv_error)) {
-        error_line(kPlantNode, "--csv " + QString::fromStdString(csv_error));
-        return kExitBadInput;
-    }
+    if (setup.record && !open_plant_csv(csv, config, csv_path)) return kExitBadInput;
     const std::string device = config.daq.comedi.device;
     rt::BoardPlantNode node(std::move(setup));
     error_line(kPlantNode, QString::fromStdString(
@@ -345,13 +350,7 @@ int run_plant(const NodeConfig& node_config, const QString& csv_path) {
     if (config.daq.backend == daq::Backend::Comedi) return run_board_plant(config, csv_path);
     rt::PlantNodeSetup setup = plant_setup(node_config, !csv_path.isEmpty());
     CsvWriter csv;
-    // The rig's columns as --batch writes them (the safety column from the controller's flags).
-    if (uses_real_rig(config)) csv.add_rig_columns(has_sensor_fault(config));
-    std::string csv_error;
-    if (setup.record && !csv.open(csv_path.toStdString(), &csv_error)) {
-        error_line(kPlantNode, "--csv " + QString::fromStdString(csv_error));
-        return kExitBadInput;
-    }
+    if (setup.record && !open_plant_csv(csv, config, csv_path)) return kExitBadInput;
     rt::PlantNode node(std::move(setup));
     node.start(engine_options(config, true).rt, &stop_signal_received());
     say_listening(node, config);

@@ -38,6 +38,15 @@ void finish_report(BoardNodeReport& r, daq::ComediIo& io, const PeriodicThread& 
     r.board.outputs_safe = io.write_safe();  // (again when the node is destroyed)
 }
 
+// One exchange; when it fails the outputs go safe and the node ends as daq_failed.
+bool exchange_or_fail(daq::ComediIo& io, std::size_t exchange, BoardNodeReport& r) noexcept {
+    if (io.run(exchange)) return true;
+    io.write_safe();
+    r.daq_failed = true;
+    r.end = NodeEnd::failed;
+    return false;
+}
+
 }  // namespace
 
 BoardPlantNode::BoardPlantNode(BoardPlantSetup setup)
@@ -80,12 +89,7 @@ bool BoardPlantNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
             report_.end = NodeEnd::stopped;
             return false;
         }
-        if (!io_->run(exchange_)) {
-            io_->write_safe();
-            report_.daq_failed = true;
-            report_.end = NodeEnd::failed;
-            return false;
-        }
+        if (!exchange_or_fail(*io_, exchange_, report_)) return false;
         const std::int64_t now = monotonic_now_ns();
         const double u = io_->get(u_wire);
         if (!commanded &&
@@ -127,12 +131,7 @@ bool BoardPlantNode::step(bool exchange) noexcept {
             if (sensor_out_[s] >= 0)
                 io_->set(static_cast<std::size_t>(sensor_out_[s]),
                          sensor_value(sensed, static_cast<Sensor>(s)));
-        if (!io_->run(exchange_)) {
-            io_->write_safe();
-            report_.daq_failed = true;
-            report_.end = NodeEnd::failed;
-            return false;
-        }
+        if (!exchange_or_fail(*io_, exchange_, report_)) return false;
     }
     const double u_a = io_->get(u_wire);  // a period caught up holds the last u read
     const daq::ResolvedWire& w = io_->wires()[u_wire];
@@ -226,12 +225,7 @@ bool BoardControllerNode::run_period(std::uint64_t tick) noexcept {
         return false;
     }
     // Out: the command computed last period (the safe value before the first); in: the sensors.
-    if (!io_->run(exchange_)) {
-        io_->write_safe();
-        report_.daq_failed = true;
-        report_.end = NodeEnd::failed;
-        return false;
-    }
+    if (!exchange_or_fail(*io_, exchange_, report_)) return false;
     // The tick's own time, missed ticks included: the reference stays on the wall clock.
     const std::uint64_t k = tick;
     const double t = static_cast<double>(k) * period_s_;
