@@ -191,27 +191,33 @@ struct PlantEnd {
 // The run's message (the failure, or when the controller's safety monitor stopped it); with a
 // recorder, stopped, the CSV settled as --batch does (settle_csv): rows on disk, and a CSV
 // failure wins.
-PlantEnd settle(const rt::PlantNodeReport& report, rt::Recorder* recorder, CsvWriter& csv) {
+PlantEnd settle_recording(rt::Recorder* recorder, CsvWriter& csv, RunOutcome outcome,
+                          std::string message) {
     PlantEnd end;
-    end.message = report.failure;
-    if (report.end == rt::NodeEnd::safety_stop) {
-        end.message = "the controller node's safety monitor stopped the run at t = " +
-                      shortest(report.safety_stop_t_s) + " s";
-    }
+    end.message = std::move(message);
     if (!recorder) return end;
     end.recorded = recorder->stop();
     RunSummary settled;
     settled.csv = true;
     settled.engine.recorder = *end.recorded;
-    settled.outcome = !report.failure.empty()                  ? RunOutcome::NonFinite
-                      : report.end == rt::NodeEnd::safety_stop ? RunOutcome::SafetyStop
-                                                               : RunOutcome::Completed;
+    settled.outcome = outcome;
     settled.message = end.message;
     settle_csv(settled, csv);
     end.csv_ok = settled.outcome != RunOutcome::CsvFailed;
     end.recorded->continuous = settled.engine.recorder.continuous;
     end.message = settled.message;
     return end;
+}
+
+PlantEnd settle(const rt::PlantNodeReport& report, rt::Recorder* recorder, CsvWriter& csv) {
+    if (report.end == rt::NodeEnd::safety_stop) {
+        return settle_recording(recorder, csv, RunOutcome::SafetyStop,
+                                "the controller node's safety monitor stopped the run at t = " +
+                                    shortest(report.safety_stop_t_s) + " s");
+    }
+    return settle_recording(recorder, csv,
+                            report.failure.empty() ? RunOutcome::Completed : RunOutcome::NonFinite,
+                            report.failure);
 }
 
 // What went wrong on the link, in words: the watchdog's trips, a controller that never came.
@@ -297,22 +303,15 @@ int run_board_plant(const RunConfig& config, const QString& csv_path) {
     const std::unique_ptr<rt::Recorder> recorder =
         start_recording(csv, node.ring(), node.rt_status());
     const rt::BoardNodeReport report = node.wait();
-    std::optional<rt::RecorderReport> recorded;
-    std::string message = report.failure;
-    bool csv_ok = true;
-    if (recorder) {
-        recorded = recorder->stop();
-        RunSummary settled;
-        settled.csv = true;
-        settled.engine.recorder = *recorded;
-        settled.message = message;
-        settle_csv(settled, csv);
-        csv_ok = settled.outcome != RunOutcome::CsvFailed;
-        recorded->continuous = settled.engine.recorder.continuous;
-        message = settled.message;
-    }
-    print_line(board_node_json(config, report, true, recorded ? &*recorded : nullptr, csv.rows(),
-                               message));
+    const PlantEnd end =
+        settle_recording(recorder.get(), csv,
+                         report.daq_failed                        ? RunOutcome::DaqFailed
+                         : report.end == rt::NodeEnd::failed      ? RunOutcome::NonFinite
+                         : report.end == rt::NodeEnd::safety_stop ? RunOutcome::SafetyStop
+                                                                  : RunOutcome::Completed,
+                         report.failure);
+    print_line(board_node_json(config, report, true, end.recorded ? &*end.recorded : nullptr,
+                               csv.rows(), end.message));
     if (report.started_after_s < 0 && report.end != rt::NodeEnd::failed)
         error_line(kPlantNode, "u never left 0 A: the plant held its initial state (no CSV row)");
     else if (report.started_after_s >= 0 && !report.phase_locked)
@@ -320,7 +319,7 @@ int run_board_plant(const RunConfig& config, const QString& csv_path) {
                    "u did not change often enough to find the controller's ticks: the plant "
                    "runs unlocked, and may read a command twice or miss one where the two "
                    "clocks' ticks meet");
-    return board_status(kPlantNode, report, csv_ok, message);
+    return board_status(kPlantNode, report, end.csv_ok, end.message);
 }
 
 // The controller node on a board: sensors in, u out.

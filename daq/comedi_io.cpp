@@ -65,11 +65,12 @@ ComediIo::ComediIo(std::unique_ptr<ComediBoard> board, std::vector<ResolvedWire>
     comedi_set_global_oor_behavior(COMEDI_OOR_NAN);
     // The calibration file only where a wire's subdevice is soft-calibrated and the file is
     // there (comedilib leaks a little when it parses no file at all).
-    bool softcal_wanted = false;
-    for (const ResolvedWire& w : wires_) {
-        const int flags = comedi_get_subdevice_flags(handle, static_cast<unsigned>(w.subdevice));
-        softcal_wanted |= flags >= 0 && (flags & SDF_SOFT_CALIBRATED);
-    }
+    auto soft_calibrated_subdevice = [this](const ResolvedWire& w) {
+        return (board_->info().subdevices[static_cast<std::size_t>(w.subdevice)].flags &
+                SDF_SOFT_CALIBRATED) != 0;
+    };
+    const bool softcal_wanted =
+        std::any_of(wires_.begin(), wires_.end(), soft_calibrated_subdevice);
     comedi_calibration_t* calibration = nullptr;
     if (char* path = softcal_wanted ? comedi_get_default_calibration_path(handle) : nullptr) {
         struct stat st {};
@@ -85,8 +86,7 @@ ComediIo::ComediIo(std::unique_ptr<ComediBoard> board, std::vector<ResolvedWire>
         const auto range = static_cast<unsigned>(w.range);
         if (const comedi_range* r = comedi_get_range(handle, sub, channel, range))
             conv_[i].range = *r;
-        const int flags = comedi_get_subdevice_flags(handle, sub);
-        if (calibration && flags >= 0 && (flags & SDF_SOFT_CALIBRATED)) {
+        if (calibration && soft_calibrated_subdevice(w)) {
             const auto direction =
                 w.spec.direction == WireDirection::in ? COMEDI_TO_PHYSICAL : COMEDI_FROM_PHYSICAL;
             conv_[i].softcal = comedi_get_softcal_converter(sub, channel, range, direction,

@@ -27,6 +27,13 @@ Measurement measurement_from_wires(const ComediIo& io, const std::array<int, kSe
     return seen;
 }
 
+void set_sensor_wires(ComediIo& io, const std::array<int, kSensorCount>& out,
+                      const Measurement& m) noexcept {
+    for (int s = 0; s < kSensorCount; ++s)
+        if (out[s] >= 0)
+            io.set(static_cast<std::size_t>(out[s]), sensor_value(m, static_cast<Sensor>(s)));
+}
+
 std::vector<std::size_t> wired(std::span<const int> wires) {
     std::vector<std::size_t> out;
     for (int w : wires)
@@ -46,14 +53,11 @@ ComediSignalPath::ComediSignalPath(std::unique_ptr<ComediIo> io, double alpha)
 }
 
 Measurement ComediSignalPath::sense(const Measurement& truth) {
-    if (io_->failed()) return measurement_from_wires(*io_, {-1, -1, -1, -1, -1, -1, -1}, alpha_);
-    for (int s = 0; s < kSensorCount; ++s)
-        if (sensor_out_[s] >= 0)
-            io_->set(static_cast<std::size_t>(sensor_out_[s]),
-                     sensor_value(truth, static_cast<Sensor>(s)));
+    if (io_->failed()) return measurement_from_wires(*io_, kNoSensorWires, alpha_);
+    set_sensor_wires(*io_, sensor_out_, truth);
     if (!io_->run(sense_exchange_)) {
         io_->write_safe();
-        return measurement_from_wires(*io_, {-1, -1, -1, -1, -1, -1, -1}, alpha_);
+        return measurement_from_wires(*io_, kNoSensorWires, alpha_);
     }
     return measurement_from_wires(*io_, sensor_in_, alpha_);
 }

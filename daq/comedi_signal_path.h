@@ -17,6 +17,11 @@ namespace hil::daq {
 std::array<int, kSensorCount> sensor_wires(const ComediIo& io, WireDirection d) noexcept;
 Measurement measurement_from_wires(const ComediIo& io, const std::array<int, kSensorCount>& in,
                                    double alpha) noexcept;
+// The other way: each sensor with an 'out' wire set to its value in `m`, for the next exchange.
+void set_sensor_wires(ComediIo& io, const std::array<int, kSensorCount>& out,
+                      const Measurement& m) noexcept;
+// No wire for any sensor: measurement_from_wires then reads every sensor NaN.
+inline constexpr std::array<int, kSensorCount> kNoSensorWires{-1, -1, -1, -1, -1, -1, -1};
 // The wire indexes of `wires` that are >= 0, for ComediIo::add_exchange.
 std::vector<std::size_t> wired(std::span<const int> wires);
 

@@ -14,12 +14,6 @@ namespace hil::rt {
 
 namespace {
 
-std::unique_ptr<Waveform> reference_of(SimulationSetup& s) {
-    if (s.reference.kind == WaveKind::Table && s.reference_table)
-        return std::move(s.reference_table);
-    return make_waveform(s.reference);
-}
-
 double seconds_since(std::int64_t start_ns) {
     return static_cast<double>(monotonic_now_ns() - start_ns) * 1e-9;
 }
@@ -72,17 +66,11 @@ bool BoardPlantNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
     stop_ = stop;
     start_ns_ = monotonic_now_ns();
     plant_.begin_period(0.0);  // the rig's period of t = 0, held until the loop starts
-    const Measurement sensed = plant_.sense(plant_.measure(), 0.0);
-    for (int s = 0; s < kSensorCount; ++s)
-        if (sensor_out_[s] >= 0)
-            io_->set(static_cast<std::size_t>(sensor_out_[s]),
-                     sensor_value(sensed, static_cast<Sensor>(s)));
+    daq::set_sensor_wires(*io_, sensor_out_, plant_.sense(plant_.measure(), 0.0));
     const auto u_wire = static_cast<std::size_t>(u_in_);
     const daq::ResolvedWire& w = io_->wires()[u_wire];
     ArrivalPhase ticks(rt.period_ns);
-    bool commanded = false;
     double last_u = io_->get(u_wire);
-    std::int64_t& commanded_ns = commanded_ns_;
     const auto timeout_ns = static_cast<std::int64_t>(lock_timeout_s_ * 1e9);
     while (ticks.count() < lock_changes_) {
         if (stop && stop->load(std::memory_order_relaxed)) {
@@ -92,14 +80,13 @@ bool BoardPlantNode::start(const RtConfig& rt, const std::atomic<bool>* stop) {
         if (!exchange_or_fail(*io_, exchange_, report_)) return false;
         const std::int64_t now = monotonic_now_ns();
         const double u = io_->get(u_wire);
-        if (!commanded &&
-            std::fabs(w.scale.to_volts(u) - w.scale.to_volts(0.0)) >= start_threshold_v_) {
-            commanded = true;
-            commanded_ns = now;
-        }
+        if (commanded_ns_ < 0 &&
+            std::fabs(w.scale.to_volts(u) - w.scale.to_volts(0.0)) >= start_threshold_v_)
+            commanded_ns_ = now;
+        const bool commanded = commanded_ns_ >= 0;
         if (commanded && u != last_u) ticks.add(now);
         last_u = u;
-        if (commanded && now - commanded_ns > timeout_ns) break;  // u does not change: unlocked
+        if (commanded && now - commanded_ns_ > timeout_ns) break;  // u does not change: unlocked
         std::this_thread::sleep_for(std::chrono::microseconds(50));
     }
     report_.held_periods =
@@ -127,10 +114,7 @@ bool BoardPlantNode::step(bool exchange) noexcept {
     const Measurement sensed = plant_.sense(truth, t);
     const auto u_wire = static_cast<std::size_t>(u_in_);
     if (exchange) {
-        for (int s = 0; s < kSensorCount; ++s)
-            if (sensor_out_[s] >= 0)
-                io_->set(static_cast<std::size_t>(sensor_out_[s]),
-                         sensor_value(sensed, static_cast<Sensor>(s)));
+        daq::set_sensor_wires(*io_, sensor_out_, sensed);
         if (!exchange_or_fail(*io_, exchange_, report_)) return false;
     }
     const double u_a = io_->get(u_wire);  // a period caught up holds the last u read

@@ -2,8 +2,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
 
+#include "core/simulation.h"
 #include "daq/channel.h"
 #include "daq/udp_link.h"
 
@@ -47,6 +50,15 @@ inline constexpr unsigned kFlagViolated = 1;  // a rule is violated in the perio
 inline constexpr unsigned kFlagCentre = 2;    // centre_valve: u = 0 at the valve from now on
 inline constexpr unsigned kFlagStop = 4;      // stop: the run ends at the period answered
 inline constexpr daq::ValueRange kFlagRange{0.0, 7.0};
+
+// The reference a plant node records its error against, taken out of its setup: the table
+// (a trajectory file) where there is one, else the shape (a Table shape without samples holds
+// θ_d = 0).
+inline std::unique_ptr<Waveform> reference_of(SimulationSetup& s) {
+    if (s.reference.kind == WaveKind::Table && s.reference_table)
+        return std::move(s.reference_table);
+    return make_waveform(s.reference);
+}
 
 // Where a node is and who its peer is, and what they share (from the config).
 struct NodeAddress {

@@ -16,12 +16,6 @@ namespace hil::rt {
 
 namespace {
 
-std::unique_ptr<Waveform> reference_of(SimulationSetup& s) {
-    if (s.reference.kind == WaveKind::Table && s.reference_table)
-        return std::move(s.reference_table);
-    return make_waveform(s.reference);  // a Table shape without samples holds θ_d = 0
-}
-
 double seconds(std::int64_t period, double period_s) {
     return period < 0 ? -1.0 : static_cast<double>(period) * period_s;
 }
