@@ -13,6 +13,10 @@ add_library(hil_app STATIC
   config_save.cpp
   config_rig.cpp
   config_comedi.cpp
+  config_replay.cpp
+  identify.cpp
+  identify_command.cpp
+  recording_file.cpp
   comedi_report.cpp
   config_sensing.cpp
   trajectory_file.cpp

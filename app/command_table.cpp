@@ -166,6 +166,17 @@ const CommandInfo kCommands[] = {
      "  --robust     a sweep spec whose points each run judges (docs/sweeps-tuning.md)\n"
      "  --out        the config with the tuned gains",
      tune_command},
+    {"identify",
+     {},
+     "fit the plant's parameters to a recording (multiple shooting), with 95 % intervals",
+     "hilbench identify RECORDING.csv [--config BASE.json] [--params LIST] [--validate OTHER.csv]\n"
+     "                  [--out FITTED.json] [--report REPORT.json] [--segment S]\n"
+     "                  [--column NAME=THEIRS[:SCALE] ...] [--sigma COLUMN=VALUE ...]\n"
+     "                  [--max-iterations N] [--jobs N|all] [--set key.path=value ...]\n"
+     "  --params     default beta_e,F_N,mu_c,c_li,k_v; also offset.CHANNEL and delay[:N]\n"
+     "  --validate   a second recording simulated with the fitted parameters\n"
+     "  exit 1: not converged (the report holds the last iterate); docs/identify.md",
+     identify_command},
     {"plot",
      {},
      "a sweep's results drawn offscreen into a PNG or PDF",

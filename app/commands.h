@@ -20,6 +20,7 @@ int controller_node_command(const QStringList& args);
 int sweep_command(const QStringList& args);
 int merge_command(const QStringList& args);
 int tune_command(const QStringList& args);
+int identify_command(const QStringList& args);
 int daq_command(const QStringList& args);  // daq probe, daq check
 
 }  // namespace hil::app

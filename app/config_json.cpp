@@ -15,6 +15,7 @@
 
 #include "config_comedi.h"
 #include "config_overrides.h"
+#include "config_replay.h"
 #include "config_sensing.h"
 #include "config_wave.h"
 #include "core/format.h"
@@ -122,6 +123,8 @@ void read_daq(ObjectReader& parent, DaqConfig& d) {
     const QJsonObject daq = parent.object(u"daq"_s);
     ObjectReader r(daq, "daq", parent.errors());
     d.backend = r.choice(u"backend"_s, daq::Backend::Ideal);
+    d.csv_measured = r.choice(u"csv_values"_s, d.csv_measured ? u"measured"_s : u"truth"_s,
+                              {u"truth"_s, u"measured"_s}) == u"measured"_s;
     if (d.backend == daq::Backend::Comedi) {
         read_comedi(r, d.comedi);
         r.finish("the comedi DAQ backend");
@@ -343,6 +346,7 @@ void read_controller_section(ObjectReader& top, ConfigErrors& errors, const QStr
         c.stimulus =
             read_wave(r, "stimulus", c.stimulus, {"_A", "A", 1.0, kStimulusRange}, base_dir);
     }
+    if (info.uses_replay) read_replay(r, c, base_dir);
     if (info.uses_model) read_overrides(r, "model_overrides", c);
     if (info.uses_derivatives) {
         c.derivatives.kind = r.choice(u"derivatives"_s, c.derivatives.kind);
@@ -398,6 +402,7 @@ void check_whole_config(ConfigErrors& errors, RunConfig& c) {
         }
     }
     if (errors.empty()) {
+        check_replay_covers(c, errors);
         check_reference_reach(c, errors);
         const std::string step =
             c.check_time_step

@@ -3,6 +3,7 @@
 
 #include "config_comedi.h"
 #include "config_json.h"
+#include "config_replay.h"
 #include "config_sensing.h"
 #include "config_wave.h"
 #include "core/units.h"
@@ -16,6 +17,7 @@ namespace {
 
 QJsonObject daq_json(const DaqConfig& d) {
     QJsonObject o{{"backend", qt_name(d.backend)}};
+    if (d.csv_measured) o["csv_values"] = "measured";
     if (d.backend == daq::Backend::Ideal) return o;
     if (d.backend == daq::Backend::Comedi) {
         o["comedi"] = comedi_json(d.comedi);
@@ -89,6 +91,7 @@ QJsonObject config_to_json(const RunConfig& c) {
         controller["gains"] = gains;
     }
     if (info.uses_stimulus) controller["stimulus"] = wave_json(c.stimulus, "_A", 1.0);
+    if (info.uses_replay) controller["replay"] = replay_json(c.replay);
     if (info.uses_derivatives && c.derivatives.kind != DerivativeKind::BackwardDifference) {
         controller["derivatives"] = qt_name(c.derivatives.kind);  // only when not the default
         controller["command_filter"] =

@@ -99,20 +99,25 @@ void CsvWriter::write_header(const ControllerInfo* active) {
 void CsvWriter::add_columns_for(const RunConfig& config) {
     if (uses_real_rig(config)) add_rig_columns(has_sensor_fault(config));
     if (config.observer.kind != ObserverKind::None) add_estimate_columns(config.plant_model);
+    if (config.daq.csv_measured) write_measured_values();
 }
 
 void CsvWriter::write(const Sample& s) {
     char* const line = line_.data();
     char* out = put(line, s.t_s, true);
-    out = put(out, s.theta_rad * kDegPerRad);
+    const Measurement state =
+        measured_values_ ? s.measured
+                         : Measurement{s.theta_rad, s.theta_dot_rad_s, s.p_L_pa,     s.p1_pa,
+                                       s.p2_pa,     s.x_v_m,           s.x_v_dot_m_s};
+    out = put(out, state.theta_rad * kDegPerRad);
     out = put(out, s.theta_ref_rad * kDegPerRad);
-    out = put(out, s.error_rad * kDegPerRad);
-    out = put(out, s.theta_dot_rad_s);
-    out = put(out, s.p_L_pa);
-    out = put(out, s.p1_pa);
-    out = put(out, s.p2_pa);
-    out = put(out, s.x_v_m);
-    out = put(out, s.x_v_dot_m_s);
+    out = put(out, (state.theta_rad - s.theta_ref_rad) * kDegPerRad);
+    out = put(out, state.theta_dot_rad_s);
+    out = put(out, state.p_L_pa);
+    out = put(out, state.p1_pa);
+    out = put(out, state.p2_pa);
+    out = put(out, state.x_v_m);
+    out = put(out, state.x_v_dot_m_s);
     out = put(out, s.u_a);
     for (int slot : internal_slots_) {
         out = put(out, slot < 0 ? std::numeric_limits<double>::quiet_NaN()

@@ -52,6 +52,8 @@ class CsvWriter {
     // The optional columns a config asks for (rig, measured θ, estimates): what both the batch
     // run and the window's run call.
     void add_columns_for(const RunConfig& config);
+    // daq.csv_values "measured": θ .. ẋ_v and error_deg from Sample::measured (what the DAQ read).
+    void write_measured_values() { measured_values_ = true; }
     void write(const Sample& sample);
     // Flushes and closes; false (with *error: the path, the errno's text, the rows kept and
     // lost) if anything failed to reach the file.
@@ -86,6 +88,7 @@ class CsvWriter {
         internal_slots_;  // per internal-signal column: its Sample::internal index or -1
     bool rig_columns_ = false;
     bool measured_theta_ = false;
+    bool measured_values_ = false;
     bool estimate_columns_ = false;
     bool reduced_ = false;
 };

@@ -28,6 +28,9 @@ struct DaqConfig {
     int hold_periods = 3;                    // udp: ... before the held command decays to 0
     double decay_s = 0.010;                  // udp: that decay's time constant
     daq::ComediSpec comedi;                  // comedi: the device and its wires
+    // daq.csv_values "measured": the CSV's state columns hold what the controller read through
+    // the DAQ (a rig's recording: noise, quantization, delay), not the model's state.
+    bool csv_measured = false;
 };
 
 // How a paced run is scheduled (the RT worker's settings).

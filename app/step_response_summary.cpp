@@ -10,7 +10,8 @@ bool reports_step_metrics(const RunConfig& config) {
     const WaveShape& shape = config.reference.shape;
     // open_loop_sine holds θ_d = 0 as a "step" of 0°: no step, and no controller following it.
     return (shape.kind == WaveKind::Step || shape.kind == WaveKind::Square) &&
-           shape.amplitude != 0.0 && config.controller != ControllerKind::OpenLoop;
+           shape.amplitude != 0.0 && config.controller != ControllerKind::OpenLoop &&
+           config.controller != ControllerKind::Replay;
 }
 
 std::string step_metrics_json(const StepResponse& m) {

@@ -9,6 +9,7 @@ add_library(hil_core STATIC
   controllers/pid.cpp
   controllers/backstepping.cpp
   controllers/open_loop.cpp
+  controllers/replay.cpp
   controllers/controller_table.cpp
   live_reference.cpp
   sensor.cpp
@@ -26,6 +27,7 @@ add_library(hil_core STATIC
   run_config.cpp
   faults.cpp
   safety_monitor.cpp
+  identification.cpp
 )
 add_library(hil::core ALIAS hil_core)
 target_include_directories(hil_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -14,7 +14,7 @@ namespace hil {
 
 // Which controller a run uses. The values are the rows of the controller table
 // (core/controllers/controller_info.h); a row registered later may use any other value.
-enum class ControllerKind { Pid, Backstepping, OpenLoop };
+enum class ControllerKind { Pid, Backstepping, OpenLoop, Replay };
 
 // The controller names, from the controller table.
 EnumNames<ControllerKind> enum_names(ControllerKind);

@@ -50,6 +50,7 @@ std::unique_ptr<Controller> make_controller(const SimConfig& config) {
     setup.period_s = config.control_period_s;
     if (info.uses_stimulus) setup.stimulus = make_waveform(config.stimulus);
     if (info.uses_derivatives) setup.derivatives = config.derivatives;
+    if (info.uses_replay) setup.replay = config.replay.track;
     return info.make(std::move(setup));
 }
 

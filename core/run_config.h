@@ -24,6 +24,14 @@ struct WaveConfig {
     TableWave table;         // WaveKind::Table: the samples, loaded by the caller
 };
 
+// controller.replay: the recording whose u_A column a replay controller plays back.
+struct ReplayConfig {
+    std::string path;  // as given (for saving)
+    std::string column = "u_A";
+    std::shared_ptr<const ReplayTrack> track;  // loaded by the config reader
+    int last_line = 0;                         // the file's line of the track's last row
+};
+
 // The paper's reference: θ_d = 10° sin(2π · 1 Hz · t).
 inline WaveConfig paper_reference() {
     WaveConfig w;
@@ -50,6 +58,7 @@ struct SimConfig {
     // The controller's own model: the plant's parameters with these replaced.
     std::vector<std::pair<std::string, double>> controller_model_overrides;
     WaveConfig stimulus;                       // open loop only, in A
+    ReplayConfig replay;                       // replay only
     DerivativeOptions derivatives;             // backstepping: controller.derivatives
     WaveConfig reference = paper_reference();  // in rad
     FilterConfigs filters{};  // controller.filters: per sensor channel, none by default

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "measurement.h"
+
 namespace hil {
 
 // Room for a controller's internal signals in a Sample (fixed: the ring stays plain data).
@@ -43,6 +45,7 @@ struct Sample {
     double tau_ext_nm = 0.0;          // external joint torque held over this period
     double p_s_plant_pa = 0.0;        // the supply the plant's valve sees
     double theta_measured_rad = 0.0;  // θ as the controller saw it (sensor faults, DAQ)
+    Measurement measured;             // every sensor as the controller read it
     std::uint32_t faults_active = 0;  // bit i: faults[i] in effect
     bool safety = false;              // a safety rule is violated this period
     // With an observer: its estimate of the plant state at t_k (two-chamber order θ, θ̇, p1,

@@ -69,6 +69,7 @@ PeriodStatus Simulation::run_period(Sample& out) {
     fill_sample(out, period_index_, t, truth, control);
     out.settings_generation = settings_generation_;
     fill_rig_columns(out, plant_, seen.theta_rad);
+    out.measured = seen;
     if (const EkfObserver* observer = control_.sensing().observer()) {
         out.estimated = true;
         const PlantState estimate = observer->estimate();

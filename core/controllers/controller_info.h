@@ -12,6 +12,8 @@
 
 namespace hil {
 
+struct ReplayTrack;
+
 // One gain of a controller: how it is named, shown, bounded and where it lives.
 struct GainInfo {
     std::string_view key;     // config key under controller.gains (ASCII)
@@ -44,8 +46,9 @@ struct ControllerSetup {
     GainValues gains{};
     PlantParameters model;  // the controller's own model of the plant
     double period_s = 1e-3;
-    std::unique_ptr<Waveform> stimulus;  // uses_stimulus only
-    DerivativeOptions derivatives;       // uses_derivatives only
+    std::unique_ptr<Waveform> stimulus;         // uses_stimulus only
+    DerivativeOptions derivatives;              // uses_derivatives only
+    std::shared_ptr<const ReplayTrack> replay;  // uses_replay only
 };
 
 // One row of the controller table: everything the config, the window, the CSV, the summary
@@ -63,6 +66,7 @@ struct ControllerInfo {
     bool uses_stimulus = false;  // reads controller.stimulus (the open loop's u)
     // reads controller.derivatives and controller.command_filter
     bool uses_derivatives = false;
+    bool uses_replay = false;  // reads controller.replay (a recording's u)
 };
 
 // The table: the built-in controllers, then any registered.

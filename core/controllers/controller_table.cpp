@@ -6,6 +6,7 @@
 #include "core/controllers/backstepping.h"
 #include "core/controllers/open_loop.h"
 #include "core/controllers/pid.h"
+#include "core/controllers/replay.h"
 
 namespace hil {
 
@@ -13,7 +14,7 @@ namespace {
 
 struct Table {
     std::vector<ControllerInfo> rows{pid_controller(), backstepping_controller(),
-                                     open_loop_controller()};
+                                     open_loop_controller(), replay_controller()};
     std::vector<EnumName<ControllerKind>> names;
     Table() { rename(); }
     void rename() {

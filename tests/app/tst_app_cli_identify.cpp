@@ -1,0 +1,159 @@
+// controller.type "replay" and `hilbench identify` through the real binary: a recorded run played
+// back through the same plant, the recordings a replay or a fit refuses, and a fit of the
+// excitation preset's recording (16-bit card, 1 mV of noise) whose intervals hold the truth.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "cli_runner.h"
+#include "test_files.h"
+
+namespace {
+
+const QStringList kTruth{
+    "--set", "plant.parameters.beta_e=5e8", "--set", "plant.parameters.F_N=15",
+    "--set", "plant.parameters.c_li=2e-13", "--set", "plant.parameters.k_v=0.03"};
+
+QString replay_config(const QString& dir, const QString& recording, double duration) {
+    const QJsonObject config{
+        {"controller",
+         QJsonObject{{"type", "replay"},
+                     {"replay", QJsonObject{{"path", recording}, {"column", "u_A"}}}}},
+        {"simulation", QJsonObject{{"duration_s", duration}, {"t_ss_s", 0}}}};
+    return write_file(dir + "/replay.json", QJsonDocument(config).toJson());
+}
+
+// A recording's text with t_s, u_A and theta_deg, rows given as "t,u,theta".
+QString recording(const QString& path, const QStringList& rows) {
+    return write_file(path, ("t_s,u_A,theta_deg\n" + rows.join('\n') + "\n").toUtf8());
+}
+
+}  // namespace
+
+class TestCliIdentify : public QObject {
+    Q_OBJECT
+
+  private slots:
+    void replay_reproduces_the_recording() {
+        QTemporaryDir dir;
+        const QString first = dir.filePath("pid.csv"), again = dir.filePath("again.csv");
+        const CliResult run = run_hilbench({"--batch", ":/presets/paper_pid.json", "--csv", first});
+        QCOMPARE(run.exit_code, 0);
+        const CliResult replay =
+            run_hilbench({"--batch", replay_config(dir.path(), first, 5.0), "--csv", again});
+        QVERIFY2(replay.exit_code == 0, qPrintable(replay.err));
+        const Csv a = read_csv(first), b = read_csv(again);
+        QCOMPARE(b.rows.size(), a.rows.size());
+        const qsizetype theta = a.header.indexOf("theta_deg"), u = a.header.indexOf("u_A");
+        double worst = 0.0;
+        for (qsizetype k = 0; k < a.rows.size(); ++k) {
+            QCOMPARE(b.rows[k][u], a.rows[k][u]);  // the same command, to the last digit
+            worst = std::max(worst,
+                             std::abs(b.rows[k][theta].toDouble() - a.rows[k][theta].toDouble()));
+        }
+        QVERIFY2(worst <= 1e-9, qPrintable(QString::number(worst)));
+    }
+
+    void replay_refuses_what_it_cannot_play() {
+        QTemporaryDir dir;
+        struct Case {
+            QStringList rows;
+            const char* said;
+        } cases[] = {
+            {{"0,0,0", "0.001,0,0", "0.002,0,0"}, "shorter than the run"},
+            {{"0,0,0", "0.001,0,0", "0.001,0,0", "0.002,0,0"},
+             ":4: t_s = 0.001 s does not increase"},
+            {{"0,0,0", "0.001,0,0", "0.003,0,0", "0.004,0,0"}, ":4: t_s is not uniform"},
+            {{"0,0,0", "0.001,nan,0", "0.002,0,0"}, ":3: u_A \"nan\" is not a finite number"},
+            {{"0,0,0", "0.001,0.5,0", "0.002,0,0"}, ":3: u_A = 0.5 A is beyond the plant's rated"},
+        };
+        for (const Case& c : cases) {
+            const QString rec = recording(dir.filePath("rec.csv"), c.rows);
+            const CliResult r = run_hilbench({"--batch", replay_config(dir.path(), rec, 1.0)});
+            QCOMPARE(r.exit_code, 2);
+            QVERIFY2(r.err.contains(c.said), qPrintable(r.err));
+            QVERIFY2(r.err.contains("controller.replay"), qPrintable(r.err));
+        }
+    }
+
+    void identify_refuses_bad_input() {
+        QTemporaryDir dir;
+        const QString good = dir.filePath("good.csv");
+        QCOMPARE(run_hilbench({"--batch", ":/presets/paper_pid.json", "--set",
+                               "simulation.duration_s=2", "--csv", good})
+                     .exit_code,
+                 0);
+        const QString no_theta =
+            write_file(dir.filePath("no_theta.csv"), "t_s,u_A\n0,0\n0.001,0\n");
+        const QString uneven = recording(dir.filePath("uneven.csv"),
+                                         {"0,0,0", "0.001,0,0", "0.0025,0,0", "0.0035,0,0"});
+        struct Case {
+            QStringList args;
+            const char* said;
+        } cases[] = {
+            {{no_theta}, "no column theta_deg"},
+            {{uneven}, ":4: t_s is not uniform"},
+            {{good, "--params", "beta_e,zeta"}, "--params zeta: not a plant parameter"},
+            {{good, "--params", "i_max"}, "i_max is not estimable"},
+            {{good, "--params", "offset.q"}, "--params offset.q: unknown offset"},
+            {{good, "--segment", "5"}, "too short for one segment of 5 s"},
+            {{good, "--column", "theta_deg"}, "expected NAME=THEIR_COLUMN[:SCALE]"},
+            {{good, "--sigma", "theta_deg=-1"}, "expected COLUMN=VALUE with a positive value"},
+            {{}, "identify needs RECORDING.csv"},
+        };
+        for (const Case& c : cases) {
+            const CliResult r = run_hilbench(QStringList{"identify"} + c.args);
+            QCOMPARE(r.exit_code, 2);
+            QVERIFY2(r.err.contains(c.said), qPrintable(c.args.join(' ') + ": " + r.err));
+        }
+    }
+
+    // The truth as the start: the minimum is found and its 95 % intervals hold the truth, the
+    // residuals of θ are white. (From Table 3's values the fit finds a wrong minimum today:
+    // docs/identify.md, "Limits".)
+    void identify_finds_the_truth_within_its_intervals() {
+        QTemporaryDir dir;
+        const QString rec = dir.filePath("rig.csv"), report = dir.filePath("report.json"),
+                      fitted = dir.filePath("fitted.json");
+        const QStringList card{"--set", "daq.backend=sim",         "--set", "daq.ai_noise_V=0.001",
+                               "--set", "daq.csv_values=measured", "--set", "daq.seed=3",
+                               "--set", "simulation.duration_s=6"};
+        QCOMPARE(run_hilbench(
+                     QStringList{"--batch", ":/presets/identify_excitation.json", "--csv", rec} +
+                     kTruth + card)
+                     .exit_code,
+                 0);
+        const CliResult r =
+            run_hilbench(QStringList{"identify", rec, "--config", "identify_excitation", "--report",
+                                     report, "--out", fitted} +
+                             kTruth,
+                         300000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QVERIFY(r.err.contains("iteration"));  // progress on stderr
+        const QJsonObject out = QJsonDocument::fromJson(file_bytes(report)).object();
+        QCOMPARE(out["status"].toString(), QString("converged"));
+        const std::map<QString, double> truth{
+            {"beta_e", 5e8}, {"F_N", 15}, {"mu_c", 1.0}, {"c_li", 2e-13}, {"k_v", 0.03}};
+        for (const QJsonValue& v : out["estimates"].toArray()) {
+            const QJsonObject e = v.toObject();
+            const double lo = e["ci95"].toArray()[0].toDouble(),
+                         hi = e["ci95"].toArray()[1].toDouble();
+            const double t = truth.at(e["name"].toString());
+            QVERIFY2(lo <= t && t <= hi,
+                     qPrintable(e["name"].toString() + QString(" [%1, %2]").arg(lo).arg(hi)));
+        }
+        const QJsonObject theta = out["fit"].toArray()[0].toObject();
+        QCOMPARE(theta["column"].toString(), QString("theta_deg"));
+        QVERIFY(theta["nrmse_fit_percent"].toDouble() > 95.0);
+        QVERIFY(theta["autocorrelation_outside_fraction"].toDouble() <= 0.5);
+        const QJsonObject config = QJsonDocument::fromJson(file_bytes(fitted)).object();
+        QVERIFY(config["description"].toString().contains("rig.csv"));
+        QVERIFY(config["plant"].toObject()["parameters"].toObject().contains("beta_e"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliIdentify)
+#include "tst_app_cli_identify.moc"
