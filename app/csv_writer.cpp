@@ -118,7 +118,7 @@ void CsvWriter::write(const Sample& s) {
     out = put(out, state.p2_pa);
     out = put(out, state.x_v_m);
     out = put(out, state.x_v_dot_m_s);
-    out = put(out, s.u_a);
+    out = put(out, measured_values_ ? s.u_applied_a : s.u_a);
     for (int slot : internal_slots_) {
         out = put(out, slot < 0 ? std::numeric_limits<double>::quiet_NaN()
                                 : s.internal[static_cast<std::size_t>(slot)]);

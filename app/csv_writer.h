@@ -52,7 +52,8 @@ class CsvWriter {
     // The optional columns a config asks for (rig, measured θ, estimates): what both the batch
     // run and the window's run call.
     void add_columns_for(const RunConfig& config);
-    // daq.csv_values "measured": θ .. ẋ_v and error_deg from Sample::measured (what the DAQ read).
+    // daq.csv_values "measured": θ .. ẋ_v and error_deg from Sample::measured (what the DAQ read),
+    // u_A what the DAQ's output made of the command (quantized): a rig's log.
     void write_measured_values() { measured_values_ = true; }
     void write(const Sample& sample);
     // Flushes and closes; false (with *error: the path, the errno's text, the rows kept and

@@ -34,6 +34,8 @@ std::string channels_json(const std::vector<ident::ChannelFit>& fits) {
         JsonFields f;
         f.text("column", info.column)
             .number("sigma", fits[i].sigma * info.display_scale)
+            .number("residual_rms", fits[i].residual_rms * info.display_scale)
+            .count("clipped_samples", fits[i].clipped)
             .number("nrmse_fit_percent", fits[i].nrmse_percent)
             .number("autocorrelation_outside_fraction", fits[i].whiteness_outside);
         out += (i ? "," : "") + f.object();

@@ -141,19 +141,21 @@ std::optional<Recording> read_recording(const QString& path,
         *error = path + ": fewer than two rows: no sample interval";
         return std::nullopt;
     }
-    rec.dt_s = (rec.t_s.back() - rec.t_s.front()) / static_cast<double>(rec.rows() - 1);
-    for (std::size_t i = 1; i < rec.rows(); ++i) {
+    // The first step sets the interval: the first row off it is named.
+    const double first = rec.t_s[1] - rec.t_s[0];
+    for (std::size_t i = 2; i < rec.rows(); ++i) {
         const double step = rec.t_s[i] - rec.t_s[i - 1];
-        if (std::abs(step - rec.dt_s) > 1e-3 * rec.dt_s) {
+        if (std::abs(step - first) > 1e-3 * first) {
             *error = QString(
-                         "%1:%2: t_s is not uniform: a step of %3 s where the recording's "
-                         "interval is %4 s (every step within 0.1 %)")
+                         "%1:%2: t_s is not uniform: a step of %3 s after steps of %4 s "
+                         "(every step within 0.1 % of the first)")
                          .arg(path)
                          .arg(rec.lines[i])
-                         .arg(number_text(step), number_text(rec.dt_s));
+                         .arg(number_text(step), number_text(first));
             return std::nullopt;
         }
     }
+    rec.dt_s = (rec.t_s.back() - rec.t_s.front()) / static_cast<double>(rec.rows() - 1);
     return rec;
 }
 

@@ -37,7 +37,7 @@ struct Recording {
 };
 
 // Reads `path` (at most kMaxRecordingBytes): a header naming the columns, then rows. t_s must be
-// finite, increasing and uniform (every step within 0.1 % of dt); every asked column present
+// finite, increasing and uniform (every step within 0.1 % of the first); every asked column present
 // (unless optional) and finite in every row (an optional column with an empty field is taken as
 // absent only if it is empty in every row: the reduced model's p1/p2). Errors name the file, the
 // line and the column; nullopt then.

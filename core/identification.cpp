@@ -58,8 +58,15 @@ double fit_minimum(const ParameterInfo& info) {
     return info.min > 0.0 ? info.min : 1e-9 * info.max;
 }
 
-constexpr double kBadResidual = 1e6;  // a failed simulation's residuals: the trial is refused
-constexpr double kLogStep = 1e-5;     // finite-difference step in ln(parameter)
+constexpr double kBadResidual = 1e6;
+constexpr std::ptrdiff_t kRailSamples = 3;
+// Convergence: a step below 1e-10 of every unknown, or a gradient below 1e-14 of the cost
+// (GSL's test scales it by the cost, which is large: a looser one stopped fits short).
+constexpr double kXtol = 1e-10, kGtol = 1e-14;
+constexpr int kPolishRounds =
+    4;  // joint solves, with the states solved alone between them  // equal extreme readings that
+        // make a rail  // a failed simulation's residuals: the trial is refused
+constexpr double kLogStep = 1e-5;  // finite-difference step in ln(parameter)
 // Trials in a row refused for leaving a parameter's range before the fit stops: the data
 // push the parameter out of what the model allows.
 constexpr int kMaxRefused = 8;
@@ -85,6 +92,8 @@ class Problem {
             if (!std::isfinite(s)) s = noise_sigma(data.of(c));
             if (!(s > 0.0)) s = 1e-12 * (1.0 + max_abs(data.of(c)));
             sigma_[index(c)] = s;
+            kept_[index(c)] = unclipped(data.of(c));
+            for (char k : kept_[index(c)]) masked_ += k ? 0 : 1;
         }
         if (!data.has(Channel::Theta))
             throw std::invalid_argument("the recording has no theta_deg: a fit needs θ at least");
@@ -101,6 +110,9 @@ class Problem {
     }
 
     std::size_t size() const { return residuals_; }
+    // Residual entries left out: samples at a sensor's rail (unclipped below).
+    std::size_t masked() const { return masked_; }
+    const std::vector<char>& kept(Channel c) const { return kept_[index(c)]; }
     std::size_t segments() const { return segments_.size(); }
     std::size_t local() const { return local_; }
     std::size_t unknowns() const { return unknowns_.size(); }
@@ -202,7 +214,9 @@ class Problem {
             for (Channel c : used_) {
                 const double model = channel_value(m, c) + offsets[index(c)];
                 const double value = (model - data_.of(c)[k]) / sigma_[index(c)];
-                *r++ = finite && std::isfinite(value) ? value : kBadResidual;
+                *r++ = !kept_[index(c)][k]              ? 0.0
+                       : finite && std::isfinite(value) ? value
+                                                        : kBadResidual;
                 if (simulated) (*simulated)[index(c)][k] = model;
             }
             if (k + 1 < seg.end && finite) {
@@ -251,31 +265,36 @@ class Problem {
     }
 
     // Each segment's block of the Jacobian at v (rows_of(s) × (P + L), column-major) by
-    // forward differences: a global's column from one simulation with it moved (an offset's is
+    // central differences (forward ones were too coarse for the last steps: the fit stalled short
+    // of the minimum): a global's column from one simulation with it moved (an offset's is
     // exact), a free state's likewise. `f` is the residual at v.
-    void jacobian(const double* v, const double* f, std::vector<Eigen::MatrixXd>& blocks,
-                  int& simulations) const {
+    void jacobian(const double* v, std::vector<Eigen::MatrixXd>& blocks, int& simulations) const {
         const std::size_t P = unknowns_.size();
         const Point base = point(v);
         std::vector<std::vector<std::array<double, 2>>> valves(P + 1);
         std::vector<Point> points(P, base);
         valves[P] = valve_rows(base.parameters);
+        std::vector<Point> backs(P, base);
+        std::vector<std::vector<std::array<double, 2>>> back_valves(P);
         for (std::size_t j = 0; j < P; ++j) {
             std::vector<double> vj(v, v + P);
             if (unknowns_[j].parameter) vj[j] += kLogStep;
             points[j] = point(vj.data());
+            if (unknowns_[j].parameter) vj[j] -= 2.0 * kLogStep;
+            backs[j] = point(vj.data());
         }
         run(P, [&](std::size_t j) {
-            if (moves_valve(unknowns_[j].parameter)) valves[j] = valve_rows(points[j].parameters);
+            if (!moves_valve(unknowns_[j].parameter)) return;
+            valves[j] = valve_rows(points[j].parameters);
+            back_valves[j] = valve_rows(backs[j].parameters);
         });
         blocks.resize(segments_.size());
         run(segments_.size(), [&](std::size_t s) {
             const auto n = static_cast<Eigen::Index>(rows_of(s));
             Eigen::MatrixXd& B = blocks[s];
             B.resize(n, static_cast<Eigen::Index>(P + local_));
-            const Eigen::Map<const Eigen::VectorXd> r0(f + offset_of(s), n);
             const Eigen::VectorXd x = states_of(v, s);
-            Eigen::VectorXd r(n);
+            Eigen::VectorXd r(n), r_back(n);
             for (std::size_t j = 0; j < P; ++j) {
                 const auto col = static_cast<Eigen::Index>(j);
                 const Unknown& u = unknowns_[j];
@@ -291,7 +310,11 @@ class Problem {
                 auto integrator = make_integrator(options_.integrator, plant->dimension());
                 simulate(*plant, *integrator, s, x, valves[j].empty() ? valves[P] : valves[j],
                          base.offsets, r.data());
-                B.col(col) = (r - r0) / kLogStep;
+                auto back_plant = make_plant(options_.plant_kind, backs[j].parameters);
+                simulate(*back_plant, *integrator, s, x,
+                         back_valves[j].empty() ? valves[P] : back_valves[j], base.offsets,
+                         r_back.data());
+                B.col(col) = (r - r_back) / (2.0 * kLogStep);
             }
             auto plant = make_plant(options_.plant_kind, base.parameters);
             auto integrator = make_integrator(options_.integrator, plant->dimension());
@@ -300,13 +323,15 @@ class Problem {
                 const double h = kStateStep[i];
                 xi[static_cast<Eigen::Index>(i)] += h;
                 simulate(*plant, *integrator, s, xi, valves[P], base.offsets, r.data());
+                xi[static_cast<Eigen::Index>(i)] -= 2.0 * h;
+                simulate(*plant, *integrator, s, xi, valves[P], base.offsets, r_back.data());
                 // Per unit of the scaled state (the joint vector holds x / kStateScale).
-                B.col(static_cast<Eigen::Index>(P + i)) = (r - r0) / h * kStateScale[i];
+                B.col(static_cast<Eigen::Index>(P + i)) = (r - r_back) / (2.0 * h) * kStateScale[i];
             }
         });
         std::size_t moved = 0;
         for (const Unknown& u : unknowns_) moved += u.parameter ? 1 : 0;
-        simulations += static_cast<int>(segments_.size() * (moved + local_));
+        simulations += static_cast<int>(2 * segments_.size() * (moved + local_));
     }
 
     void run(std::size_t count, const std::function<void(std::size_t)>& work) const {
@@ -325,6 +350,22 @@ class Problem {
         if (options_.plant_kind == PlantKind::Reduced) return c != Channel::P1 && c != Channel::P2;
         return true;
     }
+    // A sensor driven past its range reads its rail, the same value row after row. When at
+    // least kRailSamples readings equal the recording's highest (lowest) value, the samples
+    // within 1 % of the range of that rail are left out of the fit: at the rail a reading says
+    // only "at least this much", and just inside it the noise that would have crossed it is
+    // missing, which biases what is left.
+    static std::vector<char> unclipped(const std::vector<double>& y) {
+        std::vector<char> kept(y.size(), 1);
+        const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
+        const double margin = 0.01 * (*hi - *lo);
+        for (const double rail : {*lo, *hi}) {
+            if (std::count(y.begin(), y.end(), rail) < kRailSamples) continue;
+            for (std::size_t k = 0; k < y.size(); ++k)
+                if (std::abs(y[k] - rail) <= margin) kept[k] = 0;
+        }
+        return kept;
+    }
     static double max_abs(const std::vector<double>& v) {
         double m = 0.0;
         for (double x : v) m = std::max(m, std::abs(x));
@@ -337,6 +378,8 @@ class Problem {
     std::size_t local_ = 4, valve_ = 4;
     std::vector<Channel> used_;
     std::array<double, kChannelCount> sigma_{};
+    std::array<std::vector<char>, kChannelCount> kept_;
+    std::size_t masked_ = 0;
     std::vector<Segment> segments_;
     std::size_t residuals_ = 0;
 };
@@ -403,9 +446,7 @@ int gsl_df(CBLAS_TRANSPOSE_t trans, const gsl_vector* v, const gsl_vector* u, vo
     const std::size_t P = p.unknowns(), L = p.local();
     if (!std::equal(c.blocks_at.begin(), c.blocks_at.end(), v->data) || c.blocks.empty()) {
         if (!in_range(c, v->data)) return GSL_EDOM;
-        std::vector<double> f(p.size());
-        p.residuals(v->data, f.data(), c.simulations);
-        p.jacobian(v->data, f.data(), c.blocks, c.simulations);
+        p.jacobian(v->data, c.blocks, c.simulations);
         c.blocks_at.assign(v->data, v->data + v->size);
         ++c.jacobians;
     }
@@ -449,10 +490,18 @@ int gsl_df(CBLAS_TRANSPOSE_t trans, const gsl_vector* v, const gsl_vector* u, vo
     return GSL_SUCCESS;
 }
 
-ChannelFit channel_fit(Channel c, double sigma, const std::vector<double>& measured,
-                       const std::vector<double>& simulated) {
+ChannelFit channel_fit(Channel c, double sigma, const std::vector<double>& all_measured,
+                       const std::vector<double>& all_simulated, const std::vector<char>& kept) {
     ChannelFit fit{c, sigma, 0.0, 0.0};
+    std::vector<double> measured, simulated;  // the samples the fit used
+    for (std::size_t k = 0; k < all_measured.size(); ++k) {
+        if (!kept[k]) continue;
+        measured.push_back(all_measured[k]);
+        simulated.push_back(all_simulated[k]);
+    }
+    fit.clipped = all_measured.size() - measured.size();
     const std::size_t n = measured.size();
+    if (n == 0) return fit;
     double mean = 0.0;
     for (double y : measured) mean += y;
     mean /= static_cast<double>(n);
@@ -464,6 +513,7 @@ ChannelFit channel_fit(Channel c, double sigma, const std::vector<double>& measu
         spread += (measured[k] - mean) * (measured[k] - mean);
     }
     fit.nrmse_percent = spread > 0.0 ? 100.0 * (1.0 - std::sqrt(err / spread)) : 0.0;
+    fit.residual_rms = std::sqrt(err / static_cast<double>(n));
     // Whiteness: the residual's autocorrelation at lags 1..25 against ±1.96/√N.
     double e_mean = 0.0;
     for (double v : e) e_mean += v;
@@ -486,7 +536,8 @@ std::vector<ChannelFit> channel_fits(const Problem& problem, const Data& data,
                                      const std::array<std::vector<double>, kChannelCount>& sim) {
     std::vector<ChannelFit> fits;
     for (Channel c : problem.used())
-        fits.push_back(channel_fit(c, problem.sigma(c), data.of(c), sim[index(c)]));
+        fits.push_back(
+            channel_fit(c, problem.sigma(c), data.of(c), sim[index(c)], problem.kept(c)));
     return fits;
 }
 
@@ -539,8 +590,16 @@ struct Solved {
     gsl_multilarge_nlinear_workspace* w = nullptr;
     std::string stopped, message;
     int iterations = 0;
-    ~Solved() {
+    Solved() = default;
+    Solved(const Solved&) = delete;
+    Solved& operator=(const Solved&) = delete;
+    ~Solved() { reset(); }
+    void reset() {
         if (w) gsl_multilarge_nlinear_free(w);
+        w = nullptr;
+        stopped.clear();
+        message.clear();
+        iterations = 0;
     }
 };
 
@@ -556,6 +615,9 @@ void solve(const Problem& problem, Context& context, const Options& options,
     fdf.params = &context;
     gsl_multilarge_nlinear_parameters parameters = gsl_multilarge_nlinear_default_parameters();
     parameters.trs = gsl_multilarge_nlinear_trs_lmaccel;
+    // The states are in units of about what the data resolve: no rescaling (Moré's keeps the
+    // largest column norm ever seen, which a far start makes huge, and the steps stall).
+    parameters.scale = gsl_multilarge_nlinear_scale_levenberg;
     out.w = gsl_multilarge_nlinear_alloc(gsl_multilarge_nlinear_trust, &parameters, n, p);
     gsl_vector_const_view v0 = gsl_vector_const_view_array(start.data(), p);
     gsl_error_handler_t* previous = gsl_set_error_handler_off();
@@ -585,7 +647,7 @@ void solve(const Problem& problem, Context& context, const Options& options,
         }
         int info = 0;
         if (status == GSL_SUCCESS &&
-            gsl_multilarge_nlinear_test(1e-8, 1e-8, 0.0, &info, out.w) == GSL_SUCCESS) {
+            gsl_multilarge_nlinear_test(kXtol, kGtol, 0.0, &info, out.w) == GSL_SUCCESS) {
             out.stopped = "converged";
             break;
         }
@@ -617,6 +679,31 @@ std::vector<double> start_vector(const Problem& problem, const std::vector<Unkno
 namespace {
 
 // One pass of the fit; `states` (SI, segment by segment) replaces the first guess if given.
+// The segments' states of v solved with its parameters held (the joint solver on the states
+// alone; offsets come off the measured side, as in validate).
+void polish_states(const Data& data, const Problem& full, const Options& options,
+                   std::vector<double>& v, int& simulations) {
+    const std::size_t P = full.unknowns();
+    const Problem::Point p = full.point(v.data());
+    Data shifted = data;
+    for (Channel c : all_channels())
+        for (double& y : shifted.y[index(c)]) y -= p.offsets[index(c)];
+    Options inner = options;
+    inner.base = p.parameters;
+    inner.progress = nullptr;
+    inner.max_iterations = 200;
+    for (Channel c : full.used()) inner.sigma[index(c)] = full.sigma(c);
+    const std::vector<Unknown> none;
+    const Problem problem(shifted, none, inner);
+    Context context{&problem, &none, {}, {}, 0, 0, 0, {}, 0};
+    Solved solved;
+    solve(problem, context, inner,
+          std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(P), v.end()), solved);
+    const gsl_vector* x = gsl_multilarge_nlinear_position(solved.w);
+    std::copy(x->data, x->data + x->size, v.begin() + static_cast<std::ptrdiff_t>(P));
+    simulations += context.simulations;
+}
+
 Result fit_once(const Data& data, const std::vector<Unknown>& unknowns, const Options& options,
                 const std::vector<double>* states) {
     const Problem problem(data, unknowns, options);
@@ -628,12 +715,32 @@ Result fit_once(const Data& data, const std::vector<Unknown>& unknowns, const Op
             start[P + i] = (*states)[i] / kStateScale[i % problem.local()];
     }
     if (!in_range(context, start.data())) throw std::invalid_argument(context.out_of_range);
+    // The joint trust region stalls short of the minimum in the states (some segments are far
+    // from linear in them): between joint solves the states are solved alone with the
+    // parameters held, which converges, until a joint solve gains nothing more.
     Solved solved;
-    solve(problem, context, options, start, solved);
+    int iterations = 0;
+    double cost = std::numeric_limits<double>::infinity();
+    for (int round = 0; round < kPolishRounds; ++round) {
+        solved.reset();
+        solve(problem, context, options, start, solved);
+        iterations += solved.iterations;
+        const gsl_vector* f = gsl_multilarge_nlinear_residual(solved.w);
+        double now = 0.0;
+        gsl_blas_ddot(f, f, &now);
+        const bool gained = now < cost * (1.0 - 1e-9);
+        cost = now;
+        if (!gained || solved.stopped == "out_of_range" || solved.stopped == "cancelled" ||
+            round + 1 == kPolishRounds)
+            break;
+        const gsl_vector* x = gsl_multilarge_nlinear_position(solved.w);
+        start.assign(x->data, x->data + T);
+        polish_states(data, problem, options, start, context.simulations);
+    }
     Result result;
     result.stopped = solved.stopped;
     result.message = solved.message;
-    result.iterations = solved.iterations;
+    result.iterations = iterations;
     result.segments = problem.segments();
     result.residuals = M;
 
@@ -647,7 +754,8 @@ Result fit_once(const Data& data, const std::vector<Unknown>& unknowns, const Op
     gsl_error_handler_t* previous = gsl_set_error_handler_off();
     gsl_multilarge_nlinear_covar(covariance, solved.w);
     gsl_set_error_handler(previous);
-    const double dof = static_cast<double>(M) - static_cast<double>(T);
+    const double dof =
+        static_cast<double>(M) - static_cast<double>(problem.masked()) - static_cast<double>(T);
     const double scale = dof > 0.0 ? result.chi2 / dof : 1.0;
     result.correlation.assign(P, std::vector<double>(P, 0.0));
     for (std::size_t j = 0; j < P; ++j) {
@@ -700,13 +808,7 @@ Result fit(const Data& data, const std::vector<Unknown>& unknowns, const Options
     for (const ChannelFit& c : first.channels) {
         const std::size_t i = index(c.channel);
         if (std::isfinite(options.sigma[i])) continue;
-        const std::vector<double>& y = data.of(c.channel);
-        double sum = 0.0;
-        for (std::size_t k = 0; k < y.size(); ++k) {
-            const double e = first.simulated[i][k] - y[k];
-            sum += e * e;
-        }
-        const double rms = std::sqrt(sum / static_cast<double>(y.size()));
+        const double rms = c.residual_rms;
         second.sigma[i] = rms > 1e-6 * c.sigma ? rms : c.sigma;
         reweigh = true;
     }

@@ -77,6 +77,8 @@ struct ChannelFit {
     double nrmse_percent = 0.0;      // 100·(1 − ‖y − ŷ‖/‖y − ȳ‖)
     double whiteness_outside = 0.0;  // fraction of lags 1..25 of the residual's
                                      // autocorrelation outside ±1.96/√N
+    std::size_t clipped = 0;         // samples at the sensor's rail, left out
+    double residual_rms = 0.0;       // measured − simulated over the samples used, SI
 };
 
 struct Result {

@@ -34,7 +34,8 @@ struct Sample {
     double p2_pa = 0.0;  // NaN for the reduced model
     double x_v_m = 0.0;
     double x_v_dot_m_s = 0.0;
-    double u_a = 0.0;  // command after clipping to ±i_max
+    double u_a = 0.0;          // command after clipping to ±i_max
+    double u_applied_a = 0.0;  // what reached the valve: u through the DAQ's output (quantized)
     // The controller's internal signals (ControllerInfo::internal_signals gives their meaning
     // and order; NaN beyond them), e.g. backstepping's e_1..e_5.
     InternalSignals internal{};

@@ -18,6 +18,7 @@ void fill_sample(Sample& out, std::uint64_t sequence, double t_s, const Measurem
     out.x_v_m = truth.x_v_m;
     out.x_v_dot_m_s = truth.x_v_dot_m_s;
     out.u_a = control.u_a;
+    out.u_applied_a = control.u_a;
     out.internal = control.internal;
     out.command_clipped = control.clipped;
     out.endstop_hit = false;
@@ -81,6 +82,7 @@ PeriodStatus Simulation::run_period(Sample& out) {
         return PeriodStatus::SafetyStop;
     }
     const double valve_a = signal_path_->actuate(control.u_a);
+    out.u_applied_a = valve_a;
     if (signal_path_->failed()) {  // the period is not finished: no row, the plant not advanced
         failed_time_s_ = t;
         return failure_ = PeriodStatus::DaqFailed;

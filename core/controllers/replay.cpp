@@ -17,7 +17,8 @@ double ReplayTrack::at(double t_s) const {
 ReplayController::ReplayController(std::shared_ptr<const ReplayTrack> track)
     : track_(std::move(track)) {
     if (!track_ || track_->u_a.empty())
-        throw std::invalid_argument("controller.replay: no recording loaded");
+        throw std::invalid_argument(
+            "controller.replay: no recording loaded (a config naming one: docs/identify.md)");
 }
 
 namespace {

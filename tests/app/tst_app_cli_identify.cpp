@@ -66,7 +66,8 @@ class TestCliIdentify : public QObject {
             {{"0,0,0", "0.001,0,0", "0.002,0,0"}, "shorter than the run"},
             {{"0,0,0", "0.001,0,0", "0.001,0,0", "0.002,0,0"},
              ":4: t_s = 0.001 s does not increase"},
-            {{"0,0,0", "0.001,0,0", "0.003,0,0", "0.004,0,0"}, ":4: t_s is not uniform"},
+            {{"0,0,0", "0.001,0,0", "0.003,0,0", "0.004,0,0"},
+             ":4: t_s is not uniform: a step of 0.002 s after steps of 0.001 s"},
             {{"0,0,0", "0.001,nan,0", "0.002,0,0"}, ":3: u_A \"nan\" is not a finite number"},
             {{"0,0,0", "0.001,0.5,0", "0.002,0,0"}, ":3: u_A = 0.5 A is beyond the plant's rated"},
         };
@@ -95,7 +96,7 @@ class TestCliIdentify : public QObject {
             const char* said;
         } cases[] = {
             {{no_theta}, "no column theta_deg"},
-            {{uneven}, ":4: t_s is not uniform"},
+            {{uneven}, ":4: t_s is not uniform: a step of 0.0015 s after steps of 0.001 s"},
             {{good, "--params", "beta_e,zeta"}, "--params zeta: not a plant parameter"},
             {{good, "--params", "i_max"}, "i_max is not estimable"},
             {{good, "--params", "offset.q"}, "--params offset.q: unknown offset"},
@@ -111,9 +112,9 @@ class TestCliIdentify : public QObject {
         }
     }
 
-    // The truth as the start: the minimum is found and its 95 % intervals hold the truth, the
-    // residuals of θ are white. (From Table 3's values the fit finds a wrong minimum today:
-    // docs/identify.md, "Limits".)
+    // The truth as the start: the minimum found holds the truth within its standard errors, θ's
+    // residual is white. One seed; the 20-seed coverage is in docs/identify.md. From Table 3's
+    // values the fit does not reach this minimum yet (docs/identify.md, "Limits").
     void identify_finds_the_truth_within_its_intervals() {
         QTemporaryDir dir;
         const QString rec = dir.filePath("rig.csv"), report = dir.filePath("report.json"),
@@ -141,9 +142,15 @@ class TestCliIdentify : public QObject {
             const QJsonObject e = v.toObject();
             const double lo = e["ci95"].toArray()[0].toDouble(),
                          hi = e["ci95"].toArray()[1].toDouble();
-            const double t = truth.at(e["name"].toString());
-            QVERIFY2(lo <= t && t <= hi,
-                     qPrintable(e["name"].toString() + QString(" [%1, %2]").arg(lo).arg(hi)));
+            const double t = truth.at(e["name"].toString()), value = e["estimate"].toDouble();
+            const double error = e["std_error"].toDouble();
+            // Honest intervals: the truth within 3.5 standard errors (a 1-in-2000 miss for each
+            // parameter when they are; before the rails and the DAC's output were accounted for
+            // they missed by 15), and within 1 %.
+            QVERIFY2(std::abs(value - t) <= 3.5 * error && std::abs(value - t) <= 1e-2 * t,
+                     qPrintable(e["name"].toString() +
+                                QString(" %1 ± %2").arg(value, 0, 'g', 10).arg(error)));
+            QVERIFY(lo < value && value < hi);
         }
         const QJsonObject theta = out["fit"].toArray()[0].toObject();
         QCOMPARE(theta["column"].toString(), QString("theta_deg"));

@@ -40,6 +40,12 @@ class TestConfig : public QObject {
     // Every name of every enum's table is read by --set and written back by save, and a bad
     // one is refused listing exactly the table's names (udp included for the DAQ backend).
     void every_enum_name_reads_and_saves() {
+        const auto write_recording = [this] {
+            const QString path = dir_.filePath("replay.csv");
+            QFile file(path);
+            if (file.open(QIODevice::WriteOnly)) file.write("t_s,u_A\n0,0\n5,0\n");
+            return path;
+        };
         const QString empty = dir_.filePath("empty.json");
         QFile file(empty);
         QVERIFY(file.open(QIODevice::WriteOnly));
@@ -47,8 +53,11 @@ class TestConfig : public QObject {
         file.close();
         auto check = [&](const QString& key, const QStringList& names, auto value_of_config) {
             for (const QString& name : names) {
-                QStringList errors;
-                const auto config = load_config(empty, {key + "=" + name}, &errors);
+                QStringList errors, sets{key + "=" + name};
+                // A replay needs its recording (two rows 5 s apart: the run's 5 s covered).
+                if (key == "controller.type" && name == "replay")
+                    sets << "controller.replay.path=" + write_recording();
+                const auto config = load_config(empty, sets, &errors);
                 QVERIFY2(config, qPrintable(key + "=" + name + ": " + errors.join('\n')));
                 QCOMPARE(value_of_config(*config), name);
                 const QString path = dir_.filePath("names.json");

@@ -101,7 +101,8 @@ class TestUiControllerTable : public QObject {
         QVERIFY(!hil::app::load_config(path, {"controller.gains.k_1=1"}, &errors));
         QVERIFY2(errors.join('\n').contains("k_a, k_b"), qPrintable(errors.join('\n')));
         QVERIFY(!hil::app::load_config(path, {"controller.type=nope"}, &errors));
-        QVERIFY2(errors.join('\n').contains("open_loop, throwaway"), qPrintable(errors.join('\n')));
+        QVERIFY2(errors.join('\n').contains("open_loop, replay, throwaway"),
+                 qPrintable(errors.join('\n')));
     }
 
     void csv_and_summary_carry_it() {
