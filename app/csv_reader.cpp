@@ -1,6 +1,7 @@
 #include "csv_reader.h"
 
 #include <QStringDecoder>
+#include <charconv>
 
 #include "input_file.h"
 #include "json_strict.h"
@@ -110,6 +111,13 @@ std::optional<CsvText> read_csv_file(const QString& path, qint64 max_bytes, QStr
         return std::nullopt;
     }
     return parse_csv(*bytes, path, error, stop);
+}
+
+bool read_number(const QString& field, double& value) {
+    const QByteArray text = field.trimmed().toLatin1();
+    const char* end = text.data() + text.size();
+    const auto [ptr, status] = std::from_chars(text.data(), end, value);
+    return !text.isEmpty() && status == std::errc() && ptr == end;
 }
 
 }  // namespace hil::app

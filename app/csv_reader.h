@@ -39,6 +39,10 @@ bool scan_csv(const QByteArray& bytes, const QString& name,
 // Every row at once.
 std::optional<CsvText> parse_csv(const QByteArray& bytes, const QString& name, QString* error,
                                  const std::atomic<bool>* stop = nullptr);
+// One field as a number: C's syntax, '.' decimals whatever the locale, surrounding blanks
+// allowed, nothing else ("nan" and "inf" parse: callers that need finite values check).
+bool read_number(const QString& field, double& value);
+
 std::optional<CsvText> read_csv_file(const QString& path, qint64 max_bytes, QString* error,
                                      const std::atomic<bool>* stop = nullptr);
 

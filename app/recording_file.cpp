@@ -1,6 +1,5 @@
 #include "recording_file.h"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -9,17 +8,6 @@
 #include "json_reader.h"
 
 namespace hil::app {
-
-namespace {
-
-bool read_number(const QString& field, double& value) {
-    const QByteArray text = field.trimmed().toLatin1();
-    const char* end = text.data() + text.size();
-    const auto [ptr, status] = std::from_chars(text.data(), end, value);
-    return !text.isEmpty() && status == std::errc() && ptr == end;
-}
-
-}  // namespace
 
 std::optional<ColumnMapping> parse_column_mapping(const QString& text, QString* error) {
     const qsizetype eq = text.indexOf('=');

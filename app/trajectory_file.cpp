@@ -1,7 +1,6 @@
 #include "trajectory_file.h"
 
 #include <algorithm>
-#include <charconv>
 #include <string>
 
 #include "csv_reader.h"
@@ -9,17 +8,6 @@
 #include "json_reader.h"
 
 namespace hil::app {
-
-namespace {
-
-bool read_number(const QString& field, double& value) {
-    const QByteArray text = field.trimmed().toLatin1();
-    const char* end = text.data() + text.size();
-    const auto [ptr, status] = std::from_chars(text.data(), end, value);
-    return !text.isEmpty() && status == std::errc() && ptr == end;
-}
-
-}  // namespace
 
 bool parse_trajectory(const QByteArray& bytes, const QString& name, const TrajectoryUnits& units,
                       TableWave& out, QString* error) {
