@@ -58,14 +58,12 @@ double fit_minimum(const ParameterInfo& info) {
     return info.min > 0.0 ? info.min : 1e-9 * info.max;
 }
 
-constexpr double kBadResidual = 1e6;
-constexpr std::ptrdiff_t kRailSamples = 3;
+constexpr double kBadResidual = 1e6;        // a failed simulation's residuals: refused
+constexpr std::ptrdiff_t kRailSamples = 3;  // equal extreme readings that make a rail
 // Convergence: a step below 1e-10 of every unknown, or a gradient below 1e-14 of the cost
 // (GSL's test scales it by the cost, which is large: a looser one stopped fits short).
 constexpr double kXtol = 1e-10, kGtol = 1e-14;
-constexpr int kPolishRounds =
-    4;  // joint solves, with the states solved alone between them  // equal extreme readings that
-        // make a rail  // a failed simulation's residuals: the trial is refused
+constexpr int kPolishRounds = 4;   // joint solves, with the states solved alone between them
 constexpr double kLogStep = 1e-5;  // finite-difference step in ln(parameter)
 // Trials in a row refused for leaving a parameter's range before the fit stops: the data
 // push the parameter out of what the model allows.
@@ -266,8 +264,8 @@ class Problem {
 
     // Each segment's block of the Jacobian at v (rows_of(s) × (P + L), column-major) by
     // central differences (forward ones were too coarse for the last steps: the fit stalled short
-    // of the minimum): a global's column from one simulation with it moved (an offset's is
-    // exact), a free state's likewise. `f` is the residual at v.
+    // of the minimum): a global's column from two simulations with it moved either way (an
+    // offset's is exact), a free state's likewise.
     void jacobian(const double* v, std::vector<Eigen::MatrixXd>& blocks, int& simulations) const {
         const std::size_t P = unknowns_.size();
         const Point base = point(v);
@@ -665,32 +663,38 @@ void solve(const Problem& problem, Context& context, const Options& options,
     }
 }
 
-std::vector<double> start_vector(const Problem& problem, const std::vector<Unknown>& unknowns,
-                                 const PlantParameters& base) {
+std::vector<double> start_vector(const Problem& problem, const std::vector<Unknown>& unknowns) {
     std::vector<double> v(problem.total());
     for (std::size_t j = 0; j < unknowns.size(); ++j) v[j] = problem.to_z(j, unknowns[j].start);
     problem.start_states(problem.point(v.data()).parameters, v.data());
-    (void)base;
     return v;
 }
 
-}  // namespace
+// With the parameters and offsets held, offsets are no unknowns: they come off the measured
+// side, (model + c − y) = (model − (y − c)).
+Data without_offsets(const Data& data, const std::array<double, kChannelCount>& offsets) {
+    Data shifted = data;
+    for (Channel c : all_channels())
+        for (double& y : shifted.y[index(c)]) y -= offsets[index(c)];
+    return shifted;
+}
 
-namespace {
+// A fit's options for the states alone, the parameters held at `parameters`.
+Options held_at(const Options& options, const PlantParameters& parameters) {
+    Options held = options;
+    held.base = parameters;
+    held.progress = nullptr;
+    return held;
+}
 
-// One pass of the fit; `states` (SI, segment by segment) replaces the first guess if given.
 // The segments' states of v solved with its parameters held (the joint solver on the states
-// alone; offsets come off the measured side, as in validate).
+// alone).
 void polish_states(const Data& data, const Problem& full, const Options& options,
                    std::vector<double>& v, int& simulations) {
     const std::size_t P = full.unknowns();
     const Problem::Point p = full.point(v.data());
-    Data shifted = data;
-    for (Channel c : all_channels())
-        for (double& y : shifted.y[index(c)]) y -= p.offsets[index(c)];
-    Options inner = options;
-    inner.base = p.parameters;
-    inner.progress = nullptr;
+    const Data shifted = without_offsets(data, p.offsets);
+    Options inner = held_at(options, p.parameters);
     inner.max_iterations = 200;
     for (Channel c : full.used()) inner.sigma[index(c)] = full.sigma(c);
     const std::vector<Unknown> none;
@@ -704,12 +708,13 @@ void polish_states(const Data& data, const Problem& full, const Options& options
     simulations += context.simulations;
 }
 
+// One pass of the fit; `states` (SI, segment by segment) replaces the first guess if given.
 Result fit_once(const Data& data, const std::vector<Unknown>& unknowns, const Options& options,
                 const std::vector<double>* states) {
     const Problem problem(data, unknowns, options);
     const std::size_t P = unknowns.size(), M = problem.size(), T = problem.total();
     Context context{&problem, &unknowns, {}, {}, 0, 0, 0, {}, 0};
-    std::vector<double> start = start_vector(problem, unknowns, options.base);
+    std::vector<double> start = start_vector(problem, unknowns);
     if (states) {
         for (std::size_t i = 0; i < states->size(); ++i)
             start[P + i] = (*states)[i] / kStateScale[i % problem.local()];
@@ -840,20 +845,15 @@ Result fit(const Data& data, const std::vector<Unknown>& unknowns, const Options
 
 Validation validate(const Data& data, const PlantParameters& parameters,
                     const std::array<double, kChannelCount>& offsets, const Options& options) {
-    Options fixed = options;
-    fixed.base = parameters;
-    fixed.progress = nullptr;
+    const Options fixed = held_at(options, parameters);
     const std::vector<Unknown> none;
     Validation v;
-    // Offsets are unknowns of a fit; here they are given: they come off the measured side.
-    Data shifted = data;
-    for (Channel c : all_channels())
-        for (double& y : shifted.y[index(c)]) y -= offsets[index(c)];
+    const Data shifted = without_offsets(data, offsets);
     // Multiple shooting: each segment's free states fitted, the parameters held.
     const Problem problem(shifted, none, fixed);
     Context context{&problem, &none, {}, {}, 0, 0, 0, {}, 0};
     Solved solved;
-    solve(problem, context, fixed, start_vector(problem, none, parameters), solved);
+    solve(problem, context, fixed, start_vector(problem, none), solved);
     const gsl_vector* x = gsl_multilarge_nlinear_position(solved.w);
     std::vector<double> f(problem.size());
     size_traces(problem, data.rows(), v.shooting_simulated);
