@@ -39,21 +39,20 @@ std::optional<IdentifyArgs> parse_identify_args(const QStringList& args) {
     IdentifyArgs a;
     a.request.jobs = all_cores();
     QString recording;
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        if (!arg.startsWith('-')) {
+    const CliArgs parsed =
+        parse_cli(args, {{},
+                         {"--config", "--params", "--validate", "--out", "--report", "--column",
+                          "--segment", "--sigma", "--max-iterations", "--jobs", "--set"}});
+    for (const CliItem& item : parsed.items) {
+        const QString &arg = item.name, &value = item.value;
+        if (item.is_positional()) {
             if (!recording.isEmpty()) {
-                error_line("only one RECORDING may be given; got " + recording + " and " + arg);
+                error_line("only one RECORDING may be given; got " + recording + " and " + value);
                 return std::nullopt;
             }
-            recording = arg;
+            recording = value;
             continue;
         }
-        if (i + 1 >= args.size()) {
-            error_line(arg + " needs a value (or is not an option of identify)");
-            return std::nullopt;
-        }
-        const QString value = args[++i];
         bool ok = false;
         if (arg == "--config") {
             a.config = !QFileInfo::exists(value) && preset_names().contains(value)
@@ -113,21 +112,21 @@ std::optional<IdentifyArgs> parse_identify_args(const QStringList& args) {
             }
             a.request.max_iterations = n;
         } else if (arg == "--jobs") {
-            const auto jobs = parse_jobs(value);
-            if (!jobs) {
-                error_line("--jobs " + value + ": expected a whole number in [1, 1024] or all");
-                return std::nullopt;
-            }
+            const auto jobs = jobs_arg(value);
+            if (!jobs) return std::nullopt;
             a.request.jobs = *jobs;
-        } else if (arg == "--set") {
+        } else {  // --set
             a.sets.append(value);
-        } else {
-            error_line("unknown option " + arg +
-                       " for identify (allowed: --config, --params, --validate, --out, "
-                       "--report, --column, --segment, --sigma, --max-iterations, "
-                       "--jobs, --set)");
-            return std::nullopt;
         }
+    }
+    if (parsed.error) {
+        if (parsed.error->kind == CliError::MissingValue)
+            error_line(parsed.error->arg + " needs a value");
+        else
+            error_line("unknown option " + parsed.error->arg +
+                       " for identify (allowed: --config, --params, --validate, --out, "
+                       "--report, --column, --segment, --sigma, --max-iterations, --jobs, --set)");
+        return std::nullopt;
     }
     if (recording.isEmpty()) {
         error_line(

@@ -57,6 +57,12 @@ std::optional<int> parse_jobs(const QString& text) {
     return static_cast<int>(*v);
 }
 
+std::optional<int> jobs_arg(const QString& text) {
+    const auto jobs = parse_jobs(text);
+    if (!jobs) error_line("--jobs " + text + ": expected a whole number in [1, 1024] or all");
+    return jobs;
+}
+
 std::optional<Shard> parse_shard(const QString& text) {
     const QStringList parts = text.split('/');
     if (parts.size() != 2) return std::nullopt;
@@ -82,11 +88,8 @@ std::optional<SweepArgs> parse_sweep_args(const QStringList& args) {
         if (arg == "--jobs") {
             const auto text = value("--jobs");
             if (!text) return std::nullopt;
-            jobs = parse_jobs(*text);
-            if (!jobs) {
-                error_line("--jobs " + *text + ": expected a whole number in [1, 1024] or all");
-                return std::nullopt;
-            }
+            jobs = jobs_arg(*text);
+            if (!jobs) return std::nullopt;
         } else if (arg == "--shard") {
             const auto text = value("--shard");
             if (!text) return std::nullopt;

@@ -25,6 +25,8 @@ std::optional<SweepArgs> parse_sweep_args(const QStringList& args);
 
 // "all" or a whole number in [1, 1024].
 std::optional<int> parse_jobs(const QString& text);
+// The same for the value of a --jobs option: nullopt after saying what is wrong.
+std::optional<int> jobs_arg(const QString& text);
 // "I/N" with 0 <= I < N <= 1000000.
 std::optional<Shard> parse_shard(const QString& text);
 

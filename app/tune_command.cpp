@@ -126,11 +126,8 @@ std::optional<TuneArgs> parse_tune_args(const QStringList& args) {
         } else if (arg == "--step") {
             if (!number_arg(arg, value, 0.01, 5, &a.options.step)) return std::nullopt;
         } else if (arg == "--jobs") {
-            const auto jobs = parse_jobs(value);
-            if (!jobs) {
-                error_line("--jobs " + value + ": expected a whole number in [1, 1024] or all");
-                return std::nullopt;
-            }
+            const auto jobs = jobs_arg(value);
+            if (!jobs) return std::nullopt;
             a.options.jobs = *jobs;
         } else if (arg == "--out") {
             if (value.isEmpty() || QFileInfo(value).isDir()) {
