@@ -1,7 +1,6 @@
 #include "config_replay.h"
 
 #include <QDir>
-#include <cmath>
 
 #include "core/controllers/replay.h"
 #include "recording_file.h"
@@ -31,22 +30,14 @@ void read_replay(ObjectReader& controller, RunConfig& c, const QString& base_dir
         controller.errors().add(r.path_of("path"), error);
         return;
     }
-    const double i_max = c.plant.i_max;
-    const std::vector<double>& u = rec->values[0];
-    for (std::size_t i = 0; i < u.size(); ++i) {
-        if (std::abs(u[i]) > i_max) {
-            controller.errors().add(
-                r.path_of("column"),
-                QString("%1:%2: %3 = %4 A is beyond the plant's rated current ±%5 A "
-                        "(plant.parameters.i_max)")
-                    .arg(rec->name)
-                    .arg(rec->lines[i])
-                    .arg(column, number_text(u[i]), number_text(i_max)));
-            return;
-        }
+    if (const QString beyond =
+            current_beyond(*rec, 0, column, c.plant.i_max, "plant.parameters.i_max");
+        !beyond.isEmpty()) {
+        controller.errors().add(r.path_of("column"), beyond);
+        return;
     }
     auto track = std::make_shared<ReplayTrack>();
-    track->u_a = u;
+    track->u_a = rec->values[0];
     track->dt_s = rec->dt_s;
     c.replay.track = std::move(track);
     c.replay.last_line = rec->lines.back();

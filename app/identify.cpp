@@ -221,20 +221,11 @@ std::optional<ident::Data> read_identify_data(const QString& path,
         asked.push_back({ident::channel_info(c).column, c == Channel::Theta});
     const auto rec = read_recording(path, asked, columns, error);
     if (!rec) return std::nullopt;
+    *error = current_beyond(*rec, 0, "u_A", i_max, "plant.parameters.i_max of the base config");
+    if (!error->isEmpty()) return std::nullopt;
     ident::Data data;
     data.dt_s = rec->dt_s;
     data.u_a = rec->values[0];
-    for (std::size_t i = 0; i < data.u_a.size(); ++i) {
-        if (std::abs(data.u_a[i]) > i_max) {
-            *error = QString(
-                         "%1:%2: u_A = %3 A is beyond the plant's rated current ±%4 A "
-                         "(plant.parameters.i_max of the base config)")
-                         .arg(path)
-                         .arg(rec->lines[i])
-                         .arg(number_text(data.u_a[i]), number_text(i_max));
-            return std::nullopt;
-        }
-    }
     for (Channel c : ident::all_channels()) {
         auto& y = data.y[static_cast<std::size_t>(c)];
         y = rec->values[1 + static_cast<std::size_t>(c)];
@@ -278,16 +269,11 @@ std::optional<IdentifyOutcome> identify(
     options.sigma = request.sigma;
     options.max_iterations = request.max_iterations;
     options.stop = stop;
-    const int jobs = std::max(1, request.jobs);
-    options.parallel = [jobs, stop](std::size_t count,
-                                    const std::function<void(std::size_t)>& work) {
-        if (jobs == 1 || count == 1) {
-            for (std::size_t k = 0; k < count; ++k) work(k);
-        } else {
+    if (const int jobs = request.jobs; jobs > 1) {  // one job: the fit's own loop
+        options.parallel = [jobs](std::size_t count, const std::function<void(std::size_t)>& work) {
             run_pool(count, jobs, nullptr, work);
-        }
-        (void)stop;
-    };
+        };
+    }
     // The sensor delay is scanned: a fit per delay, the lowest χ² per residual kept.
     std::optional<ident::Result> best;
     for (int d = 0; d <= plan->max_delay; ++d) {

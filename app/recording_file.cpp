@@ -147,4 +147,17 @@ std::optional<Recording> read_recording(const QString& path,
     return rec;
 }
 
+QString current_beyond(const Recording& rec, std::size_t column, const QString& name, double i_max,
+                       const QString& where) {
+    const std::vector<double>& u = rec.values[column];
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        if (std::abs(u[i]) > i_max)
+            return QString("%1:%2: %3 = %4 A is beyond the plant's rated current ±%5 A (%6)")
+                .arg(rec.name)
+                .arg(rec.lines[i])
+                .arg(name, number_text(u[i]), number_text(i_max), where);
+    }
+    return {};
+}
+
 }  // namespace hil::app

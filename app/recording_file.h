@@ -46,4 +46,9 @@ std::optional<Recording> read_recording(const QString& path,
                                         const std::vector<ColumnMapping>& mappings, QString* error,
                                         const std::atomic<bool>* stop = nullptr);
 
+// The first row of values[column] beyond the plant's rated current ±i_max, in words naming the
+// file, the line, the column `name` and `where` i_max comes from; empty when none is.
+QString current_beyond(const Recording& rec, std::size_t column, const QString& name, double i_max,
+                       const QString& where);
+
 }  // namespace hil::app
