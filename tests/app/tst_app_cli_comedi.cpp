@@ -418,12 +418,13 @@ class TestCliComedi : public QObject {
         QVERIFY(file_bytes(csv).contains("(driver hil_emulator, board emu-plant-16)"));
         const qint64 held = pj["held_periods"].toInteger();
         qInfo(
-            "Figure 6 on two emulated boards: ss max %.4g deg (controller), %.4g deg (plant); "
+            "Figure 6 on two emulated boards: rms %.4g deg, ss max %.4g deg (controller), %.4g "
+            "deg (plant); "
             "plant held %lld periods, joined at %lld, phase %lld ns; missed %lld/%lld; insnlist "
             "p99 %g ns (controller)",
-            cj["ss_max_error_deg"].toDouble(), pj["ss_max_error_deg"].toDouble(), held, first,
-            pj["phase_ns"].toInteger(), cj["missed_periods"].toInteger(),
-            pj["missed_periods"].toInteger(),
+            cj["rms_error_deg"].toDouble(), cj["ss_max_error_deg"].toDouble(),
+            pj["ss_max_error_deg"].toDouble(), held, first, pj["phase_ns"].toInteger(),
+            cj["missed_periods"].toInteger(), pj["missed_periods"].toInteger(),
             cj["comedi"].toObject()["latency_ns"].toObject()["p99"].toDouble());
         // Holding, it polled the board every 50 µs; then it ticked half a period after the
         // controller's ticks (within T/8), one insnlist a period.
@@ -433,14 +434,23 @@ class TestCliComedi : public QObject {
         // Table 6 within 0.2° when both loops kept their deadlines. Two free-running loops
         // on wires cannot wait for each other: a tick missed on this shared machine repeats or
         // skips a sample, which backstepping's backward differences turn into an error spike
-        // (1.4° seen after two missed plant ticks). Such a run is said, not judged.
+        // (1.4° seen after two missed plant ticks). So does a tick that is not missed but
+        // late by more than the other node's phase: it reads the other's next sample (0.256°
+        // seen in CI after one controller tick 0.91 ms late). Such a run is said, not judged.
         const qint64 missed = cj["missed_periods"].toInteger() + pj["missed_periods"].toInteger();
         QCOMPARE(pj["caught_up_periods"].toInteger(), pj["missed_periods"].toInteger());
-        if (missed == 0) {
+        const double latest_ns = std::max(cj["latency_ns"].toObject()["max"].toDouble(),
+                                          pj["latency_ns"].toObject()["max"].toDouble());
+        // The loop tracks whatever the timing: rms 0.25-0.61° seen, a broken loop is degrees off.
+        QVERIFY2(cj["rms_error_deg"].toDouble() < 1.0, qPrintable(c.out));
+        if (missed == 0 && latest_ns < 250'000) {  // T/4: inside the phase's T/2 ± T/8
             QVERIFY2(cj["ss_max_error_deg"].toDouble() < 0.2, qPrintable(c.out));
             QVERIFY2(pj["ss_max_error_deg"].toDouble() < 0.2, qPrintable(p.out));
         } else {
-            qWarning("the nodes missed %lld ticks between them: tracking not judged", missed);
+            qWarning(
+                "the nodes missed %lld ticks between them, the latest tick was %.0f us "
+                "late: tracking not judged",
+                missed, latest_ns / 1000.0);
         }
         QCOMPARE(pj["comedi"].toObject()["outputs_safe"].toBool(), true);
         QCOMPARE(cj["comedi"].toObject()["outputs_safe"].toBool(), true);
