@@ -13,6 +13,7 @@ add_library(hil_app STATIC
   config_save.cpp
   config_rig.cpp
   config_comedi.cpp
+  config_adaptation.cpp
   config_replay.cpp
   identify.cpp
   identify_command.cpp
@@ -27,6 +28,7 @@ add_library(hil_app STATIC
   run_summary.cpp
   step_response_summary.cpp
   rig_summary.cpp
+  adaptation_summary.cpp
   batch_run.cpp
   batch_command.cpp
   paper_command.cpp

@@ -6,6 +6,7 @@
 #include <system_error>
 #include <thread>
 
+#include "adaptation_summary.h"
 #include "comedi_report.h"
 #include "csv_writer.h"
 #include "daq/comedi_signal_path.h"
@@ -53,7 +54,8 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
     const bool want_csv = !csv_path.empty();
     // A step reference's response is measured off the RT thread, from the recorder's samples.
     const bool want_step = reports_step_metrics(config);
-    options.record = want_csv || want_step;
+    AdaptationAccumulator adaptation(config);
+    options.record = want_csv || want_step || adaptation.active();
     options.external_stop = interrupt;
     rt::RunEngine engine(make_wired_setup(config), options);
     CsvWriter csv;
@@ -89,6 +91,7 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         RunSummary s =
             summarize_run(config, paced, std::move(result), want_csv ? &csv : nullptr, stopped);
         if (want_step) s.step = step.result();
+        if (adaptation.active()) s.adaptation = adaptation.json();
         settle_board(s, engine);
         return s;
     };
@@ -96,8 +99,9 @@ RunSummary run_batch(const RunConfig& config, const std::string& csv_path, bool 
         if (want_csv && paced) csv.comment("# " + engine.rt_status().text());
         if (want_csv) csv.write_header(&controller_info(config.controller));
         try {
-            engine.attach_recorder([&csv, &step, want_csv, want_step](const Sample& sample) {
+            engine.attach_recorder([&](const Sample& sample) {
                 if (want_step) step.add(sample);
+                if (adaptation.active()) adaptation.add(sample);
                 if (want_csv) csv.write(sample);
             });
         } catch (const std::system_error& error) {

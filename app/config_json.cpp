@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 
+#include "config_adaptation.h"
 #include "config_comedi.h"
 #include "config_overrides.h"
 #include "config_replay.h"
@@ -348,6 +349,7 @@ void read_controller_section(ObjectReader& top, ConfigErrors& errors, const QStr
     }
     if (info.uses_replay) read_replay(r, c, base_dir);
     if (info.uses_model) read_overrides(r, "model_overrides", c);
+    if (info.uses_adaptation) read_adaptation(r, c);
     if (info.uses_derivatives) {
         c.derivatives.kind = r.choice(u"derivatives"_s, c.derivatives.kind);
         if (r.has(u"command_filter"_s)) command_filter = r.object(u"command_filter"_s);

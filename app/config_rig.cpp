@@ -178,6 +178,12 @@ void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
             c.disturbance.torque = read_wave(r, "torque", c.disturbance.torque,
                                              {"_Nm", "N·m", 1.0, kTorqueRange}, base_dir);
         }
+        if (r.has(u"payload"_s)) {
+            c.disturbance.payload_on = true;
+            c.disturbance.payload.shape.amplitude = 0.0;
+            c.disturbance.payload = read_wave(r, "payload", c.disturbance.payload,
+                                              {"_kg", "kg", 1.0, kPayloadRange}, base_dir);
+        }
         if (r.has(u"supply_pressure"_s)) {
             c.disturbance.supply_on = true;
             WaveConfig& w = c.disturbance.supply;
@@ -203,7 +209,7 @@ void read_rig(ObjectReader& top, RunConfig& c, const QString& base_dir) {
                 }
             }
         }
-        r.finish("the disturbances (allowed: torque, supply_pressure)");
+        r.finish("the disturbances (allowed: torque, supply_pressure, payload)");
     }
     if (top.has(u"faults"_s)) {
         const QJsonArray list = top.array(u"faults"_s);
@@ -228,6 +234,8 @@ void write_rig(const RunConfig& c, QJsonObject& top) {
         disturbance["torque"] = wave_json(c.disturbance.torque, "_Nm", 1.0);
     if (c.disturbance.supply_on)
         disturbance["supply_pressure"] = wave_json(c.disturbance.supply, "_Pa", 1.0);
+    if (c.disturbance.payload_on)
+        disturbance["payload"] = wave_json(c.disturbance.payload, "_kg", 1.0);
     if (!disturbance.isEmpty()) top["disturbance"] = disturbance;
     if (c.faults.count) {
         QJsonArray list;

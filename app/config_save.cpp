@@ -1,6 +1,7 @@
 // RunConfig → JSON: the inverse of parse_config, so a saved config reads back the same run.
 #include <QJsonDocument>
 
+#include "config_adaptation.h"
 #include "config_comedi.h"
 #include "config_json.h"
 #include "config_replay.h"
@@ -92,6 +93,7 @@ QJsonObject config_to_json(const RunConfig& c) {
     }
     if (info.uses_stimulus) controller["stimulus"] = wave_json(c.stimulus, "_A", 1.0);
     if (info.uses_replay) controller["replay"] = replay_json(c.replay);
+    if (info.uses_adaptation) controller["adaptation"] = adaptation_json(c.adaptation);
     if (info.uses_derivatives && c.derivatives.kind != DerivativeKind::BackwardDifference) {
         controller["derivatives"] = qt_name(c.derivatives.kind);  // only when not the default
         controller["command_filter"] =

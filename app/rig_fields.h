@@ -14,6 +14,7 @@ namespace hil::app {
 // The real rig's fields one at a time (config_rig.cpp), for the window's Faults panel: the same
 // ranges, checks and messages as the config reader, never a second copy of them.
 inline constexpr Range kTorqueRange{-1e4, 1e4};            // disturbance.torque, N·m
+inline constexpr Range kPayloadRange{0.0, 200.0};          // disturbance.payload, kg
 inline constexpr Range kFaultTimeRange{0.0, 86400.0};      // at_s, until_s, arm_after_s
 inline constexpr Range kFaultsSeedRange{0, 2147483647.0};  // faults_seed
 

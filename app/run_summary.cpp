@@ -108,6 +108,7 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
         .count("endstop_hits", m.endstop_hits)
         .number("clipped_time_s", m.clipped_time_s);
     if (s.step) j.raw("step_metrics", step_metrics_json(*s.step));
+    if (s.adaptation) j.raw("adaptation", *s.adaptation);
     j.count("periods", s.engine.periods)
         .number("sim_time_s", s.sim_time_s)
         .number("wall_time_s", s.engine.wall_time_s)

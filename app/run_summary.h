@@ -51,6 +51,8 @@ struct RunSummary {
     // A step or square reference's step response (app/step_response_summary.h), from every recorded
     // sample; reported as "step_metrics".
     std::optional<StepResponse> step;
+    // An adaptive controller's estimates (app/adaptation_summary.h), reported as "adaptation".
+    std::optional<std::string> adaptation;
     // A run on a Comedi board: which board, its wires' counters, the insnlists' cost.
     std::optional<daq::ComediReport> comedi;
     const RunMetrics& metrics() const { return engine.metrics; }

@@ -7,6 +7,7 @@ add_library(hil_core STATIC
   integrator.cpp
   reference.cpp
   controllers/pid.cpp
+  controllers/adaptive_backstepping.cpp
   controllers/backstepping.cpp
   controllers/open_loop.cpp
   controllers/replay.cpp

@@ -32,7 +32,8 @@ void CommandFilteredBackstepping::reset() noexcept {
 
 double CommandFilteredBackstepping::update(const Measurement& y, const ReferenceSample& r,
                                            const std::array<double, 5>& k, const PlantParameters& p,
-                                           const DerivedParameters& q) noexcept {
+                                           const DerivedParameters& q,
+                                           const BacksteppingOffsets& offsets) noexcept {
     const double T = period_s_;
     const double theta = y.theta_rad, theta_dot = y.theta_dot_rad_s;
     const double h = moment_arm(p, theta);
@@ -47,14 +48,16 @@ double CommandFilteredBackstepping::update(const Measurement& y, const Reference
 
     // Step 3: load pressure, g_2 = A_1 h / J.
     const double g2 = q.A_1 * h / q.J;
-    const double load_torque = gravity_torque(p, theta) + friction_torque(p, theta_dot);
+    const double load_torque =
+        gravity_torque(p, theta) + friction_torque(p, theta_dot) - offsets.torque_nm;
     const double alpha2 = (-k[1] * e2 + alpha1_dot + load_torque / q.J) / g2;
     s.raw[0] = alpha2 - xi_[2];
     const CommandFilter::Output x3 = filters_[0].update(s.raw[0]);
     const double e3 = y.p_L_pa - x3.value;
 
     // Step 4: spool position, g_3 = ψ_3 g with the root's argument floored as in section 4.
-    const double n = -k[2] * e3 + x3.derivative + q.phi_3 * h * theta_dot;
+    const double n =
+        -k[2] * e3 + x3.derivative + q.phi_3 * h * theta_dot - offsets.pressure_rate_pa_s;
     const double a3 = q.alpha * q.alpha * q.alpha;
     const double floor_pa = 0.01 * p.p_s / (1.0 + a3);
     const double root_argument =
@@ -80,6 +83,7 @@ double CommandFilteredBackstepping::update(const Measurement& y, const Reference
     s.filtered = {x3.value, x4.value, x5.value};
     s.derivative = {x3.derivative, x4.derivative, x5.derivative};
     s.errors = {e1, e2, e3, e4, e5};
+    s.terms = {alpha1_dot, (g3 * x4.value - q.phi_3 * h * theta_dot) / p.beta_e};
     for (std::size_t i = 0; i < 5; ++i) s.compensated[i] = s.errors[i] - xi_[i];
 
     // The compensating signals, ξ̇_i = −k_i ξ_i + g_i (x_{i+1,c} − x⁰_{i+1,c}), to the next sample

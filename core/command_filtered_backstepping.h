@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "backstepping_terms.h"
 #include "command_filter.h"
 #include "derivative_options.h"
 #include "measurement.h"
@@ -24,6 +25,7 @@ class CommandFilteredBackstepping {
         std::array<double, 5> errors{};       // e_1, ẽ_2 .. ẽ_5 (ẽ_i = x_i − x_ic)
         std::array<double, 5> xi{};           // ξ_1 (≡ 0) .. ξ_5 before this update's step
         std::array<double, 5> compensated{};  // v_i = ẽ_i − ξ_i
+        BacksteppingTerms terms;              // for the adaptive design's regressors
     };
 
     CommandFilteredBackstepping(const CommandFilterConfig& config, double period_s);
@@ -31,7 +33,8 @@ class CommandFilteredBackstepping {
     // The command u (A, before the loop's clip) for the gains k_1..k_5. The last compensating
     // signal sees u clipped to the model's ±i_max (Farrell's treatment of a magnitude limit).
     double update(const Measurement& y, const ReferenceSample& r, const std::array<double, 5>& k,
-                  const PlantParameters& p, const DerivedParameters& q) noexcept;
+                  const PlantParameters& p, const DerivedParameters& q,
+                  const BacksteppingOffsets& offsets = {}) noexcept;
     void reset() noexcept;
     const Signals& last_signals() const noexcept { return signals_; }
 

@@ -14,13 +14,13 @@ namespace hil {
 
 // Which controller a run uses. The values are the rows of the controller table
 // (core/controllers/controller_info.h); a row registered later may use any other value.
-enum class ControllerKind { Pid, Backstepping, OpenLoop, Replay };
+enum class ControllerKind { Pid, Backstepping, OpenLoop, Replay, AdaptiveBackstepping };
 
 // The controller names, from the controller table.
 EnumNames<ControllerKind> enum_names(ControllerKind);
 
 // A controller's gains, in the order of its GainInfo table's `member`s (unused slots 0).
-inline constexpr std::size_t kMaxGains = 8;
+inline constexpr std::size_t kMaxGains = 16;
 using GainValues = std::array<double, kMaxGains>;
 
 // What may change in a controller while it runs (through the loop's mailbox): plain data.

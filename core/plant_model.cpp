@@ -35,8 +35,14 @@ double PlantModel::joint_acceleration(double theta, double theta_dot, double h,
                                       double piston_force_n) const {
     double torque = h * piston_force_n - gravity_torque(parameters_, theta) -
                     friction_torque(parameters_, theta_dot);
-    // Added only when present: without τ_ext the arithmetic is the plain model's, to the bit.
+    // Added only when present: without τ_ext or a payload the arithmetic is the plain model's,
+    // to the bit.
     if (inputs_.tau_ext_nm != 0.0) torque += inputs_.tau_ext_nm;
+    if (inputs_.payload_kg != 0.0) {
+        const double dm = inputs_.payload_kg, L = parameters_.L;
+        torque -= 0.5 * dm * parameters_.g * L * std::cos(theta);
+        return torque / (derived_.J + dm * L * L / 4.0);
+    }
     return torque / derived_.J;
 }
 

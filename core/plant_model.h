@@ -37,6 +37,8 @@ struct PlantInputs {
     double supply_pa = std::numeric_limits<double>::quiet_NaN();  // p_s,plant; NaN: the p_s
     double k_q_scale = 1.0;                                       // partial blockage f
     bool spool_stuck = false;                                     // x_v held, ẋ_v = 0
+    // Δm, kg added to the arm, spread as the arm's own mass: J + Δm L²/4, τ_g + ½ Δm g L cos θ
+    double payload_kg = 0.0;
 };
 
 // The joint as a system of first-order ODEs, x' = f(x, u), with the end stops applied

@@ -9,7 +9,7 @@ PlantStage::PlantStage(PlantKind kind, const PlantParameters& parameters,
     : plant_(make_plant(kind, parameters)),
       integrator_(make_integrator(integrator, plant_->dimension())),
       state_(plant_->initial_state()),
-      disturbance_(std::move(rig.torque_nm), std::move(rig.supply_pa)),
+      disturbance_(std::move(rig.torque_nm), std::move(rig.supply_pa), std::move(rig.payload_kg)),
       faults_(rig.faults, rig.faults_seed, period_s, plant_->derived().alpha,
               kind == PlantKind::TwoChamber),
       rig_on_(!disturbance_.empty() || !faults_.empty()) {}
@@ -30,6 +30,7 @@ void PlantStage::begin_period(double t_s) {
     if (faults_.spool_stuck_began()) state_[plant_->dimension() - 1] = 0.0;
     PlantInputs inputs;
     inputs.tau_ext_nm = disturbance_.torque_nm(t_s);
+    inputs.payload_kg = disturbance_.payload_kg(t_s);
     inputs.supply_pa = faults_.supply_pa(disturbance_.supply_pa(t_s, p.p_s), p.p_t, t_s);
     inputs.k_q_scale = faults_.k_q_scale();
     inputs.spool_stuck = faults_.spool_stuck();

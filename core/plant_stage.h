@@ -23,11 +23,12 @@ enum class PeriodStatus {
 
 // What the real rig adds around the ideal plant (docs/model.md §6). Empty: the ideal rig.
 struct RigSetup {
-    std::unique_ptr<Waveform> torque_nm;  // τ_ext(t); null: none
-    std::unique_ptr<Waveform> supply_pa;  // p_s,plant(t) before faults; null: the parameter p_s
+    std::unique_ptr<Waveform> torque_nm;   // τ_ext(t); null: none
+    std::unique_ptr<Waveform> supply_pa;   // p_s,plant(t) before faults; null: the parameter p_s
+    std::unique_ptr<Waveform> payload_kg;  // mass added to the arm (t); null: none
     FaultList faults;
     std::uint64_t faults_seed = 1;
-    bool empty() const { return !torque_nm && !supply_pa && faults.count == 0; }
+    bool empty() const { return !torque_nm && !supply_pa && !payload_kg && faults.count == 0; }
 };
 
 // The plant half of the loop: the model, its integrator and state, the end-stop contact,

@@ -14,8 +14,8 @@ PlantParameters controller_model(const SimConfig& config) {
 }
 
 bool uses_real_rig(const SimConfig& c) {
-    return c.disturbance.torque_on || c.disturbance.supply_on || c.faults.count > 0 ||
-           c.safety.enabled;
+    return c.disturbance.torque_on || c.disturbance.supply_on || c.disturbance.payload_on ||
+           c.faults.count > 0 || c.safety.enabled;
 }
 
 bool has_sensor_fault(const SimConfig& c) {
@@ -51,6 +51,7 @@ std::unique_ptr<Controller> make_controller(const SimConfig& config) {
     if (info.uses_stimulus) setup.stimulus = make_waveform(config.stimulus);
     if (info.uses_derivatives) setup.derivatives = config.derivatives;
     if (info.uses_replay) setup.replay = config.replay.track;
+    if (info.uses_adaptation) setup.adaptation = config.adaptation;
     return info.make(std::move(setup));
 }
 
@@ -92,6 +93,8 @@ SimulationSetup make_setup(const SimConfig& config) {
         setup.rig.torque_nm = make_waveform(config.disturbance.torque);
     if (config.disturbance.supply_on)
         setup.rig.supply_pa = make_waveform(config.disturbance.supply);
+    if (config.disturbance.payload_on)
+        setup.rig.payload_kg = make_waveform(config.disturbance.payload);
     setup.rig.faults = config.faults;
     setup.rig.faults_seed = config.faults_seed;
     setup.safety = config.safety;

@@ -45,6 +45,8 @@ struct DisturbanceConfig {
     WaveConfig torque;  // N·m
     bool supply_on = false;
     WaveConfig supply;  // Pa (step or csv)
+    bool payload_on = false;
+    WaveConfig payload;  // kg added to the arm (§6.1)
 };
 
 // A simulated run: the model, the controller, the references, faults and the integrator. What
@@ -57,10 +59,11 @@ struct SimConfig {
     ControllerGains gains;  // every controller's; the run uses those of `controller`
     // The controller's own model: the plant's parameters with these replaced.
     std::vector<std::pair<std::string, double>> controller_model_overrides;
-    WaveConfig stimulus;                       // open loop only, in A
-    ReplayConfig replay;                       // replay only
-    DerivativeOptions derivatives;             // backstepping: controller.derivatives
-    WaveConfig reference = paper_reference();  // in rad
+    WaveConfig stimulus;            // open loop only, in A
+    ReplayConfig replay;            // replay only
+    DerivativeOptions derivatives;  // backstepping: controller.derivatives
+    AdaptationBounds adaptation = default_adaptation_bounds();  // controller.adaptation
+    WaveConfig reference = paper_reference();                   // in rad
     FilterConfigs filters{};  // controller.filters: per sensor channel, none by default
     ObserverConfig observer;  // observer: none by default
     DisturbanceConfig disturbance;

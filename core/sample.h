@@ -10,7 +10,7 @@
 namespace hil {
 
 // Room for a controller's internal signals in a Sample (fixed: the ring stays plain data).
-inline constexpr std::size_t kMaxInternalSignals = 8;
+inline constexpr std::size_t kMaxInternalSignals = 16;
 using InternalSignals = std::array<double, kMaxInternalSignals>;
 
 // No internal signals: every slot NaN.

@@ -24,6 +24,14 @@ void BacksteppingController::apply(const ControllerSettings& settings) {
     derived_ = derive(settings.model);
 }
 
+void BacksteppingController::set_estimates(const PlantParameters& model,
+                                           const DerivedParameters& derived,
+                                           const BacksteppingOffsets& offsets) noexcept {
+    model_ = model;
+    derived_ = derived;
+    offsets_ = offsets;
+}
+
 void BacksteppingController::reset() {
     previous_x3d_ = previous_x4d_ = previous_x5d_ = 0.0;
     first_ = true;
@@ -39,7 +47,7 @@ double BacksteppingController::update(const Measurement& y, const ReferenceSampl
                  k_4 = gains_[G::k_4], k_5 = gains_[G::k_5];
     const double theta = y.theta_rad, theta_dot = y.theta_dot_rad_s;
     if (command_filter_) {
-        const double u = filtered_.update(y, r, {k_1, k_2, k_3, k_4, k_5}, p, q);
+        const double u = filtered_.update(y, r, {k_1, k_2, k_3, k_4, k_5}, p, q, offsets_);
         errors_ = filtered_.last_signals().errors;
         return u;
     }
@@ -52,13 +60,14 @@ double BacksteppingController::update(const Measurement& y, const ReferenceSampl
     const double x2d_dot = -k_1 * (theta_dot - r.theta_dot_rad_s) + r.theta_ddot_rad_s2;
 
     // Step 3: load pressure.
-    const double load_torque = gravity_torque(p, theta) + friction_torque(p, theta_dot);
+    const double load_torque =
+        gravity_torque(p, theta) + friction_torque(p, theta_dot) - offsets_.torque_nm;
     const double x3d = (-k_2 * e2 + x2d_dot + load_torque / q.J) / (q.A_1 * h / q.J);
     const double e3 = y.p_L_pa - x3d;
     const double x3d_dot = first_ ? 0.0 : (x3d - previous_x3d_) / period_s_;
 
     // Step 4: spool position; the root's argument is floored to keep x_4d finite near p_s.
-    const double n = -k_3 * e3 + x3d_dot + q.phi_3 * h * theta_dot;
+    const double n = -k_3 * e3 + x3d_dot + q.phi_3 * h * theta_dot - offsets_.pressure_rate_pa_s;
     const double a3 = q.alpha * q.alpha * q.alpha;
     const double floor_pa = 0.01 * p.p_s / (1.0 + a3);
     const double root_argument =
@@ -82,6 +91,7 @@ double BacksteppingController::update(const Measurement& y, const ReferenceSampl
     previous_x5d_ = x5d;
     first_ = false;
     errors_ = {e1, e2, e3, e4, e5};
+    terms_ = {x2d_dot, (q.psi_3 * g * x4d - q.phi_3 * h * theta_dot) / p.beta_e};
     return u;
 }
 

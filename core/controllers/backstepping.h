@@ -25,6 +25,15 @@ class BacksteppingController final : public Controller {
     double update(const Measurement& y, const ReferenceSample& reference, double t_s) override;
     void reset() override;
     void apply(const ControllerSettings& settings) override;
+    // The adaptive design's estimates (adaptive_backstepping.h): a model with the estimated
+    // m, friction and β_e, and its derived values, plus the additive terms; kept until the next
+    // call or apply(). Allocates nothing.
+    void set_estimates(const PlantParameters& model, const DerivedParameters& derived,
+                       const BacksteppingOffsets& offsets) noexcept;
+    // What the last update's adaptation regresses on.
+    const BacksteppingTerms& terms() const {
+        return command_filter_ ? filtered_.last_signals().terms : terms_;
+    }
     std::span<const double> internal() const override { return errors_; }
     const std::array<double, 5>& errors() const { return errors_; }
     // The command-filtered design's signals (filters, ξ, v) when it runs, else null.
@@ -40,6 +49,8 @@ class BacksteppingController final : public Controller {
     double previous_x3d_ = 0.0, previous_x4d_ = 0.0, previous_x5d_ = 0.0;
     bool first_ = true;
     std::array<double, 5> errors_{};
+    BacksteppingOffsets offsets_;
+    BacksteppingTerms terms_;
     bool command_filter_;
     CommandFilteredBackstepping filtered_;
 };

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/adaptation.h"
 #include "core/controller.h"
 #include "core/derivative_options.h"
 #include "core/range.h"
@@ -32,6 +33,8 @@ struct SignalInfo {
     std::string_view display_unit;  // in the plots, e.g. "deg"
     double display_scale;           // plotted value = SI value × display_scale
     bool plotted;                   // false: shown elsewhere already (e_1 is the error plot)
+    bool adapted =
+        false;  // an adaptive estimate: its final, range and time at a bound are summed up
 };
 
 // A named set of gains one click away in the window (the paper's tables).
@@ -46,9 +49,10 @@ struct ControllerSetup {
     GainValues gains{};
     PlantParameters model;  // the controller's own model of the plant
     double period_s = 1e-3;
-    std::unique_ptr<Waveform> stimulus;         // uses_stimulus only
-    DerivativeOptions derivatives;              // uses_derivatives only
-    std::shared_ptr<const ReplayTrack> replay;  // uses_replay only
+    std::unique_ptr<Waveform> stimulus;                         // uses_stimulus only
+    DerivativeOptions derivatives;                              // uses_derivatives only
+    std::shared_ptr<const ReplayTrack> replay;                  // uses_replay only
+    AdaptationBounds adaptation = default_adaptation_bounds();  // uses_adaptation only
 };
 
 // One row of the controller table: everything the config, the window, the CSV, the summary
@@ -66,7 +70,8 @@ struct ControllerInfo {
     bool uses_stimulus = false;  // reads controller.stimulus (the open loop's u)
     // reads controller.derivatives and controller.command_filter
     bool uses_derivatives = false;
-    bool uses_replay = false;  // reads controller.replay (a recording's u)
+    bool uses_replay = false;      // reads controller.replay (a recording's u)
+    bool uses_adaptation = false;  // reads controller.adaptation (its estimates' bounds)
 };
 
 // The table: the built-in controllers, then any registered.

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/controllers/adaptive_backstepping.h"
 #include "core/controllers/backstepping.h"
 #include "core/controllers/open_loop.h"
 #include "core/controllers/pid.h"
@@ -14,7 +15,8 @@ namespace {
 
 struct Table {
     std::vector<ControllerInfo> rows{pid_controller(), backstepping_controller(),
-                                     open_loop_controller(), replay_controller()};
+                                     open_loop_controller(), replay_controller(),
+                                     adaptive_backstepping_controller()};
     std::vector<EnumName<ControllerKind>> names;
     Table() { rename(); }
     void rename() {
@@ -58,8 +60,10 @@ void register_controller(const ControllerInfo& info) {
     std::size_t slots = 0;
     for (const GainInfo& gain : info.gains) slots = std::max(slots, gain.member + 1);
     if (slots > kMaxGains || info.internal_signals.size() > kMaxInternalSignals || !info.make) {
-        throw std::invalid_argument("controller '" + std::string(info.json_name) +
-                                    "': at most 8 gains and 8 internal signals, and a make");
+        throw std::invalid_argument("controller '" + std::string(info.json_name) + "': at most " +
+                                    std::to_string(kMaxGains) + " gains and " +
+                                    std::to_string(kMaxInternalSignals) +
+                                    " internal signals, and a make");
     }
     table().rows.push_back(info);
     table().rename();

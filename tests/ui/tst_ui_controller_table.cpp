@@ -101,7 +101,7 @@ class TestUiControllerTable : public QObject {
         QVERIFY(!hil::app::load_config(path, {"controller.gains.k_1=1"}, &errors));
         QVERIFY2(errors.join('\n').contains("k_a, k_b"), qPrintable(errors.join('\n')));
         QVERIFY(!hil::app::load_config(path, {"controller.type=nope"}, &errors));
-        QVERIFY2(errors.join('\n').contains("open_loop, replay, throwaway"),
+        QVERIFY2(errors.join('\n').contains("open_loop, replay, adaptive_backstepping, throwaway"),
                  qPrintable(errors.join('\n')));
     }
 
@@ -120,7 +120,9 @@ class TestUiControllerTable : public QObject {
         QFile file(csv);
         QVERIFY(file.open(QIODevice::ReadOnly));
         const QString header = QString::fromUtf8(file.readLine()).trimmed();
-        QVERIFY2(header.endsWith(",u_A,e1_rad,e2_rad_s,e3_Pa,e4_m,e5_m_s,z_rad,command_clipped,"
+        QVERIFY2(header.endsWith(",u_A,e1_rad,e2_rad_s,e3_Pa,e4_m,e5_m_s,m_hat_kg,fn_mu_v_hat_Nm,"
+                                 "fn_mu_c_hat_Nm_s,tau_d_hat_Nm,beta_e_hat_Pa,delta_hat_Pa_s,z_rad,"
+                                 "command_clipped,"
                                  "endstop_hit"),
                  qPrintable(header));
         const int z = csv_column(csv, "z_rad"), e1 = csv_column(csv, "e1_rad");
