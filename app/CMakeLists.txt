@@ -34,6 +34,7 @@ add_library(hil_app STATIC
   paper_command.cpp
   presets_command.cpp
   bench_command.cpp
+  study_adaptation.cpp
   study_command.cpp
   timer_test_command.cpp
   timer_test_load.cpp
@@ -56,11 +57,13 @@ add_library(hil_app STATIC
 add_library(hil::app ALIAS hil_app)
 target_link_libraries(hil_app PUBLIC hil::nodes)  # plant-node, controller-node
 target_link_libraries(hil_app PUBLIC hil::core hil::daq hil::rt_worker Qt6::Core)
-# The presets are compiled in (":/presets/NAME.json"), so the binary runs from anywhere.
+# The presets and sweep specs are compiled in (":/presets/NAME.json", ":/sweeps/NAME.json"), so
+# the binary runs from anywhere (study adaptation runs wearer_spread).
 # qt_add_resources on a static library makes an object library that every consumer links.
 file(GLOB preset_files ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
+file(GLOB sweep_files ${PROJECT_SOURCE_DIR}/resources/sweeps/*.json)
 qt_add_resources(hil_app presets PREFIX / BASE ${PROJECT_SOURCE_DIR}/resources
-  FILES ${preset_files})
+  FILES ${preset_files} ${sweep_files})
 
 # The command table (every command's row and handler) sits above ui: the window's commands are
 # rows too. hilbench is main() over it; tst_app_commands checks the table itself.

@@ -7,6 +7,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "config_json.h"
+#include "core/controllers/replay.h"
 #include "core/simulation.h"
 #include "daq/comedi_board.h"
 #include "daq_setup.h"
@@ -103,7 +104,7 @@ int bench_command(const QStringList& args) {
         "Cost of one 1 ms control period (controller + %s RK4 sub-steps + metrics-free step),\n"
         "best of %d runs of %ld periods each:\n\n",
         "10", repeats, periods);
-    std::printf("%-12s %-13s %12s %14s\n", "plant", "controller", "us/period", "x real time");
+    std::printf("%-12s %-21s %12s %14s\n", "plant", "controller", "us/period", "x real time");
     double target_us = 0.0;
     for (PlantKind plant : {PlantKind::TwoChamber, PlantKind::Reduced}) {
         for (const ControllerInfo& row : controller_table()) {
@@ -112,10 +113,15 @@ int bench_command(const QStringList& args) {
             config.plant_model = plant;
             config.controller = controller;
             config.stimulus.shape.amplitude = 1e-4;
+            if (row.uses_replay) {  // a recording of the stimulus's size, as long as the run
+                auto track = std::make_shared<ReplayTrack>();
+                track->u_a.assign(static_cast<std::size_t>(periods), 1e-4);
+                config.replay.track = std::move(track);
+            }
             const double us = microseconds_per_period(config, periods, repeats);
             if (plant == PlantKind::TwoChamber && controller == ControllerKind::Backstepping)
                 target_us = us;
-            std::printf("%-12s %-13s %12.3f %14.0f\n", std::string(name_of(plant)).c_str(),
+            std::printf("%-12s %-21s %12.3f %14.0f\n", std::string(name_of(plant)).c_str(),
                         std::string(name_of(controller)).c_str(), us, 1000.0 / us);
         }
     }

@@ -96,9 +96,12 @@ const CommandInfo kCommands[] = {
      bench_command},
     {"study",
      {},
-     "steady-state and rms error against the AI noise, for each derivative option",
-     "hilbench study noise [--set key.path=value ...]\n"
-     "  Table 6 through the USB cards at AI noise 0..3 mV (docs/noise-robust-control.md)",
+     "studies that print their tables: the noise robustness, fixed against adaptive backstepping",
+     "hilbench study noise|adaptation [--set key.path=value ...]\n"
+     "  noise       Table 6 through the USB cards at AI noise 0..3 mV "
+     "(docs/noise-robust-control.md)\n"
+     "  adaptation  fixed and adaptive backstepping on the same cases "
+     "(docs/adaptive-backstepping.md)",
      study_command},
     {"timer-test",
      {},

@@ -13,6 +13,8 @@ int paper_command(const QStringList& args);
 int bench_command(const QStringList& args);  // bench --sweep goes on to bench_sweep
 int bench_sweep(const QStringList& args);
 int study_command(const QStringList& args);
+// `study adaptation` (study_adaptation.cpp), with the --set lines for every run.
+int study_adaptation(const QStringList& extra);
 int timer_test_command(const QStringList& args);
 int presets_command(const QStringList& args);
 int plant_node_command(const QStringList& args);

@@ -40,8 +40,8 @@ constexpr double kNoiseMv[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
 }  // namespace
 
 int study_command(const QStringList& args) {
-    if (args.isEmpty() || args[0] != "noise") {
-        std::fprintf(stderr, "hilbench: study takes a study name: noise (got %s)\n",
+    if (args.isEmpty() || (args[0] != "noise" && args[0] != "adaptation")) {
+        std::fprintf(stderr, "hilbench: study takes a study name: noise or adaptation (got %s)\n",
                      qPrintable(args.join(' ')));
         return kExitBadInput;
     }
@@ -50,11 +50,12 @@ int study_command(const QStringList& args) {
         if (args[i] == "--set" && i + 1 < args.size()) {
             extra.append(args[++i]);
         } else {
-            std::fprintf(stderr, "hilbench: study noise takes --set key=value ...; got %s\n",
-                         qPrintable(args[i]));
+            std::fprintf(stderr, "hilbench: study %s takes --set key=value ...; got %s\n",
+                         qPrintable(args[0]), qPrintable(args[i]));
             return kExitBadInput;
         }
     }
+    if (args[0] == "adaptation") return study_adaptation(extra);
     const QString preset = preset_path("paper_backstepping_2_usb_daq");
     std::printf(
         "Noise study: %s (Table 6, usb-5817+usb-5817+usb-5820), 5 s, ss = t >= 2 s;\n"

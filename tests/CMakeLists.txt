@@ -49,7 +49,7 @@ add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh
 hil_set_labels(format_check unit)
 
 # core's suites link core alone: the physics is tested without the config layer or I/O.
-foreach(suite kinematics plant integrators controllers references faults estimation)
+foreach(suite kinematics plant integrators controllers references faults estimation adaptive)
   hil_add_test(core_${suite} hil::core core/tst_core_${suite}.cpp)
 endforeach()
 
@@ -104,6 +104,7 @@ hil_add_cli_test(app_cli_unlucky app/tst_app_cli_unlucky.cpp)
 hil_add_cli_test(app_cli_physics app/tst_app_cli_physics.cpp)
 hil_add_cli_test(app_cli_robust app/tst_app_cli_robust.cpp)
 hil_add_cli_test(app_cli_identify app/tst_app_cli_identify.cpp)
+hil_add_cli_test(app_cli_adaptive app/tst_app_cli_adaptive.cpp)
 hil_add_test(app_cli_args hil::app app/tst_app_cli_args.cpp)
 hil_add_cli_test(app_cli_faults app/tst_app_cli_faults.cpp)
 hil_add_cli_test(app_cli_estimation app/tst_app_cli_estimation.cpp)

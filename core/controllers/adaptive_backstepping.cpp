@@ -12,6 +12,11 @@ namespace {
 
 using E = AdaptiveEstimate;
 
+// Above this |e_1| the loop is in a transient (a start, a saturation just left): its errors are
+// the valve's and the pressures' lag, not the parameters', and learning from them winds the
+// estimates to their bounds (seen: m̂ at 200 kg within 0.75 s of a start).
+constexpr double kLearnBelowRad = 0.05 * kRadPerDeg;
+
 // The gains' slots: k_1..k_5 as backstepping's, then Γ per estimate.
 constexpr std::size_t kGammaSlot = 5;
 
@@ -77,19 +82,20 @@ void AdaptiveBacksteppingController::apply(const ControllerSettings& settings) {
     law_.apply(settings);
 }
 
-void AdaptiveBacksteppingController::use_estimates(const Measurement& y, const ReferenceSample& r) {
-    // The mechanical estimates enter as Yao's desired compensation (DCAL, Yao 1997): the model
-    // terms they replace are evaluated on the reference, (m̂ − m) L²/4 θ̈_d + F̂_v tanh(k θ̇_d)
-    // + F̂_c θ̇_d − τ̂_d instead of the model's friction at the measured θ̇, so the regressors
-    // carry neither the sensors' noise nor the feedback's transients. J, gravity and k_2's
-    // feedback stay the model's: m̂ is the inertia's alone, as ½ m g L cos θ barely changes
-    // over a swing and would drift with τ̂_d, collinear. β̂_e replaces β_e in φ_3 and ψ_3
-    // (proportional to it, docs/model.md §1.3).
+void AdaptiveBacksteppingController::use_estimates(const ReferenceSample& r) {
+    // The mechanical estimates' departures from the model enter as Yao's desired compensation
+    // (DCAL, Yao 1997): evaluated on the reference, (m̂ − m) L²/4 θ̈_d + (F̂_v − F_N μ_v)
+    // tanh(k θ̇_d) + (F̂_c − F_N μ_c) θ̇_d − τ̂_d, so the regressors carry neither the sensors'
+    // noise nor the feedback's transients, and with the estimates at the model the law is
+    // backstepping's to the bit. J and gravity stay the model's: m̂ is the inertia's alone, as
+    // ½ m g L cos θ barely changes over a swing and an m̂ in it would drift with τ̂_d, collinear.
+    // β̂_e replaces β_e in φ_3 and ψ_3 (proportional to it, docs/model.md §1.3).
     const PlantParameters& p = model_;
-    const double desired = (estimates_[E::m] - p.m) * p.L * p.L / 4.0 * r.theta_ddot_rad_s2 +
-                           estimates_[E::fn_mu_v] * std::tanh(p.k * r.theta_dot_rad_s) +
-                           estimates_[E::fn_mu_c] * r.theta_dot_rad_s - estimates_[E::tau_d];
-    const double torque_offset = friction_torque(p, y.theta_dot_rad_s) - desired;
+    const double departure =
+        (estimates_[E::m] - p.m) * p.L * p.L / 4.0 * r.theta_ddot_rad_s2 +
+        (estimates_[E::fn_mu_v] - p.F_N * p.mu_v) * std::tanh(p.k * r.theta_dot_rad_s) +
+        (estimates_[E::fn_mu_c] - p.F_N * p.mu_c) * r.theta_dot_rad_s - estimates_[E::tau_d];
+    const double torque_offset = -departure;  // the law subtracts its offset from the load
     PlantParameters with_beta = p;
     DerivedParameters q = derived_;
     with_beta.beta_e = estimates_[E::beta_e];
@@ -101,7 +107,7 @@ void AdaptiveBacksteppingController::use_estimates(const Measurement& y, const R
 
 double AdaptiveBacksteppingController::update(const Measurement& y, const ReferenceSample& r,
                                               double t_s) {
-    use_estimates(y, r);
+    use_estimates(r);
     const double u = law_.update(y, r, t_s);
     const std::array<double, 5>& e = law_.errors();
     const BacksteppingTerms& terms = law_.terms();
@@ -121,7 +127,7 @@ double AdaptiveBacksteppingController::update(const Measurement& y, const Refere
     // While the valve is saturated the loop does not get the u the laws assume: the errors then
     // say nothing about the parameters, and learning from them winds the estimates up.
     // The first sample has no derivatives yet (docs/model.md §4.4): its errors are no evidence.
-    const bool saturated = std::abs(u) > p.i_max || first_;
+    const bool saturated = std::abs(u) > p.i_max || first_ || std::abs(e[0]) > kLearnBelowRad;
     first_ = false;
     // Discontinuous projection (Yao 2000): a step that would leave [min, max] stops at the bound.
     for (std::size_t i = 0; i < kAdaptiveEstimates && !saturated; ++i) {
@@ -139,7 +145,7 @@ namespace {
 using G = BacksteppingGain;
 // Γ's defaults, chosen on the study's cases (docs/adaptive-backstepping.md): β_e and Δ learn
 // nothing there that helps (any Γ > 0 measured worse), so they start off.
-constexpr double kDefaultGamma[kAdaptiveEstimates] = {100.0, 30.0, 300.0, 3000.0, 0.0, 0.0};
+constexpr double kDefaultGamma[kAdaptiveEstimates] = {3000.0, 300.0, 3000.0, 3000.0, 0.0, 0.0};
 constexpr Range kGammaRange{0.0, 1e12};
 
 constexpr GainInfo kGains[] = {

@@ -34,7 +34,7 @@ class AdaptiveBacksteppingController final : public Controller {
 
   private:
     // Hands the law its model and offsets with the estimates in.
-    void use_estimates(const Measurement& y, const ReferenceSample& r);
+    void use_estimates(const ReferenceSample& r);
 
     GainValues gains_;
     PlantParameters model_;

@@ -71,8 +71,23 @@ class TestEngineNoAllocation : public QObject {
         QVERIFY(!counter::is_rt_thread());  // the mark is the RT thread's alone
     }
 
+    // Backstepping, and the adaptive design (its estimates learning, through the command
+    // filters too) with its gains changing live.
+    void runningEngineAllocatesNothing_data() {
+        QTest::addColumn<hil::ControllerKind>("controller");
+        QTest::addColumn<bool>("command_filter");
+        QTest::newRow("backstepping") << hil::ControllerKind::Backstepping << false;
+        QTest::newRow("adaptive") << hil::ControllerKind::AdaptiveBackstepping << false;
+        QTest::newRow("adaptive, command filter")
+            << hil::ControllerKind::AdaptiveBackstepping << true;
+    }
+
     void runningEngineAllocatesNothing() {
-        const hil::RunConfig config = wired_config();
+        QFETCH(hil::ControllerKind, controller);
+        QFETCH(bool, command_filter);
+        hil::RunConfig config = wired_config();
+        config.controller = controller;
+        if (command_filter) config.derivatives.kind = hil::DerivativeKind::CommandFilter;
         hil::rt::RunEngine engine(hil::app::make_wired_setup(config), paced_options());
         Observed seen;
         engine.start();
