@@ -37,7 +37,8 @@ std::string AdaptationAccumulator::json() const {
         one.number("final", e.final)
             .number("min_seen", e.min_seen)
             .number("max_seen", e.max_seen)
-            .number("at_bound_s", static_cast<double>(e.at_bound) * period_s_);
+            .number("at_bound_s", static_cast<double>(e.at_bound) * period_s_)
+            .flag("moved", e.max_seen != e.min_seen);
         all.raw(e.column, one.object());
     }
     return all.object();

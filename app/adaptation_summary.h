@@ -10,15 +10,16 @@ namespace hil::app {
 
 // The summary's "adaptation" object: for each adapted estimate of the run's controller
 // (SignalInfo::adapted, e.g. adaptive backstepping's m_hat_kg), its final value, the least and
-// greatest it took and the time it spent at a bound of controller.adaptation, from every
+// greatest it took, the time it spent at a bound of controller.adaptation, and whether it moved
+// at all (false: the run did not excite it, its regressor stayed 0, or its Γ is 0), from every
 // recorded sample (off the real-time thread, like the step response).
 class AdaptationAccumulator {
   public:
     explicit AdaptationAccumulator(const RunConfig& config);
     bool active() const { return !estimates_.empty(); }
     void add(const Sample& sample);
-    std::string json()
-        const;  // {"m_hat_kg":{"final":..,"min_seen":..,"max_seen":..,"at_bound_s":..},..}
+    // {"m_hat_kg":{"final":..,"min_seen":..,"max_seen":..,"at_bound_s":..,"moved":..},..}
+    std::string json() const;
 
   private:
     struct Estimate {

@@ -186,7 +186,9 @@ const CommandInfo kCommands[] = {
      "hilbench plot RESULTS.csv --x KEY [--y METRIC] [--group KEY] [--log] [--bins N]\n"
      "              [--size WxH] [--title TEXT] -o FIG.png|FIG.pdf\n"
      "  --x a grid key: METRIC against it (lines, one per --group value; a heat map with one\n"
-     "  other grid key); a Monte Carlo key: one point per run; a metric: its histogram",
+     "  other grid key); a Monte Carlo key: one point per run; a metric: its histogram\n"
+     "hilbench plot RUN.csv --x t_s --y COLUMN[,COLUMN...] -o FIG.png|FIG.pdf\n"
+     "  a run's CSV (--csv): its columns against time, one line each",
      nullptr,
      plot_window_command},
     {"help",

@@ -1,6 +1,8 @@
 // `hilbench study adaptation`: fixed and adaptive backstepping side by side on the cases of
 // docs/adaptive-backstepping.md, each case one preset and its --set lines (printed, so any cell
 // reruns with --batch), and the estimates at the end of a 10 s heavy run against the plant's.
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <algorithm>
 #include <cmath>
@@ -31,6 +33,7 @@ const QStringList kNoisyCards{"daq.ai_noise_V=0.001", R"(observer={"type":"ekf"}
 const QString kPayload =
     R"(disturbance={"payload":{"type":"step","step_time_s":2.5,"initial_kg":0,"amplitude_kg":2}})";
 constexpr double kPayloadAt = 2.5;
+const QString kStep = R"(reference={"type":"step","amplitude_deg":10,"step_time_s":0.5})";
 
 struct Outcome {
     bool ok = false;
@@ -188,6 +191,21 @@ int study_adaptation(const QStringList& extra) {
                 qPrintable(seconds(recovered[0])), qPrintable(seconds(recovered[1])),
                 "recovers within 1 s");
 
+    // Excitation: a step reference leaves θ̇_d = θ̈_d = 0 but at the step, so the estimates whose
+    // regressors they are cannot learn; the summary says which did not move.
+    const Outcome step = run_case(table6, kHeavy + extra + QStringList{kAdaptive, kStep});
+    if (!step.ok || !step.summary.adaptation) {
+        std::fprintf(stderr, "hilbench: study adaptation: step: %s\n", qPrintable(step.error));
+        return kExitFailure;
+    }
+    QStringList still;
+    const QJsonObject moved =
+        QJsonDocument::fromJson(QByteArray::fromStdString(*step.summary.adaptation)).object();
+    for (auto it = moved.begin(); it != moved.end(); ++it)
+        if (!it.value().toObject()["moved"].toBool()) still << it.key();
+    std::printf("%-44s %s\n", "heavy case, 10 deg step at 0.5 s: not excited",
+                qPrintable(still.join(", ")));
+
     // What the estimates learnt: 10 s of the heavy case, against the plant's values.
     const Outcome heavy =
         run_case(table6, kHeavy + extra + QStringList{kAdaptive, "simulation.duration_s=10"});
@@ -207,6 +225,8 @@ int study_adaptation(const QStringList& extra) {
                     qPrintable(row.sets.join("  ")));
     std::printf("  %-40s :/sweeps/wearer_spread.json (hilbench sweep)\n", "wearer_spread");
     std::printf("  %-40s %s %s\n", "payload", qPrintable(table6), qPrintable(kPayload));
+    std::printf("  %-40s %s %s  %s\n", "step", qPrintable(table6), qPrintable(kHeavy.join("  ")),
+                qPrintable(kStep));
     std::fflush(stdout);
     return kExitOk;
 }

@@ -31,7 +31,11 @@ QString unit_of(const QString& key) {
     static const QMap<QString, QString> exact{
         {"endstop_hits", "periods"}, {"periods", "periods"}, {"ring_overruns", "rows"}};
     if (exact.contains(key)) return exact.value(key);
-    static const QList<QPair<QString, QString>> suffixes{{"_deg2_s", "deg²·s"},
+    static const QList<QPair<QString, QString>> suffixes{{"_Nm_s", "N·m·s/rad"},
+                                                         {"_Pa_s", "Pa/s"},
+                                                         {"_Nm", "N·m"},
+                                                         {"_kg", "kg"},
+                                                         {"_deg2_s", "deg²·s"},
                                                          {"_deg_s2", "deg·s²"},
                                                          {"_rad_s", "rad/s"},
                                                          {"_deg", "deg"},
@@ -161,6 +165,41 @@ FigureSummary draw_lines(QCustomPlot& plot, const QString& x_key, const QString&
         const double pad = std::max(extent.max - extent.min, std::abs(extent.max) * 0.1) * 0.06;
         plot.yAxis->setRange(extent.min - pad, extent.max + pad);
     }
+    return out;
+}
+
+FigureSummary draw_series(QCustomPlot& plot, const QString& x_key, const QStringList& y_keys,
+                          const std::vector<double>& x, const std::vector<std::vector<double>>& y) {
+    FigureSummary out;
+    out.min = HUGE_VAL;
+    out.max = -HUGE_VAL;
+    for (std::size_t c = 0; c < y.size(); ++c) {
+        QVector<double> xs, ys;
+        for (std::size_t k = 0; k < x.size(); ++k) {
+            if (!std::isfinite(y[c][k])) continue;  // an empty field: not that run's column
+            xs.append(x[k]);
+            ys.append(y[c][k]);
+            out.min = std::min(out.min, y[c][k]);
+            out.max = std::max(out.max, y[c][k]);
+        }
+        QCPGraph* graph = plot.addGraph();
+        graph->setData(xs, ys, true);
+        graph->setPen(QPen(palette()[int(c) % palette().size()], 2));
+        graph->setName(axis_label(y_keys[qsizetype(c)]));
+        ++out.series;
+    }
+    plot.legend->setVisible(true);
+    plot.axisRect()->insetLayout()->take(plot.legend);
+    plot.plotLayout()->addElement(1, 0, plot.legend);
+    plot.plotLayout()->setRowStretchFactor(1, 0.001);
+    plot.legend->setFillOrder(QCPLegend::foColumnsFirst);
+    plot.legend->setBorderPen(Qt::NoPen);
+    plot.xAxis->setLabel(axis_label(x_key));
+    plot.yAxis->setLabel(y_keys.size() == 1 ? axis_label(y_keys[0])
+                                            : QString("each in its unit (legend)"));
+    plot.rescaleAxes();
+    const double pad = std::max(out.max - out.min, std::abs(out.max) * 0.1) * 0.06;
+    plot.yAxis->setRange(out.min - pad, out.max + pad);
     return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QString>
+#include <QStringList>
 #include <vector>
 
 class QCustomPlot;
@@ -25,6 +26,11 @@ FigureSummary draw_lines(QCustomPlot& plot, const QString& x_key, const QString&
                          const QString& group_key, const std::vector<double>& x,
                          const std::vector<double>& y, const std::vector<double>& group,
                          bool connect, bool log_y);
+
+// A run's CSV (one row a period): each y column a line against x, a legend entry each; empty
+// fields (NaN) are left out.
+FigureSummary draw_series(QCustomPlot& plot, const QString& x_key, const QStringList& y_keys,
+                          const std::vector<double>& x, const std::vector<std::vector<double>>& y);
 
 // A cell per (x, y) grid point coloured by the mean of z there, its value written in it; the
 // cells sit on an index grid labelled with the values, so uneven steps stay readable.

@@ -12,7 +12,9 @@
 #include <optional>
 
 #include "app/cli_args.h"
+#include "app/csv_reader.h"
 #include "app/exit_status.h"
+#include "app/input_file.h"
 #include "app/json_fields.h"
 #include "app/output_file.h"
 #include "app/stop_signals.h"
@@ -286,6 +288,80 @@ void print_figure(const PlotArgs& a, const Figure& figure, const Columns& column
     std::printf("%s\n", out.object().c_str());
 }
 
+// Whether `path` is a run's CSV (its first line that is not a comment starts with t_s), not a
+// sweep's results.
+bool is_run_csv(const QString& path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return false;
+    for (int lines = 0; lines < 64 && !file.atEnd(); ++lines) {
+        const QByteArray line = file.readLine(1 << 16).trimmed();
+        if (line.isEmpty() || line.startsWith('#')) continue;
+        return line.startsWith("t_s,");
+    }
+    return false;
+}
+
+// A run's CSV: --y's columns (comma-separated) as lines against --x; the exit status.
+int plot_run(const PlotArgs& a) {
+    QString error;
+    const auto csv = app::read_csv_file(a.results, app::kMaxRecordingBytes, &error,
+                                        &app::stop_signal_received());
+    if (!csv) {
+        error_line(error);
+        return app::kExitBadInput;
+    }
+    const QStringList& header = csv->rows.front().fields;
+    const QStringList y_keys = a.y.split(',', Qt::SkipEmptyParts);
+    if (!a.y_given || !a.group.isEmpty() || a.log) {
+        error_line(a.results +
+                   " is a run's CSV: give --y COLUMN[,COLUMN...] to draw against --x "
+                   "(no --group, no --log)");
+        return app::kExitBadInput;
+    }
+    for (const QString& key : QStringList{a.x} + y_keys) {
+        if (!header.contains(key)) {
+            error_line(key + ": not a column of " + a.results + " (columns: " + header.join(", ") +
+                       ")");
+            return app::kExitBadInput;
+        }
+    }
+    std::vector<double> x;
+    std::vector<std::vector<double>> y(std::size_t(y_keys.size()));
+    for (std::size_t r = 1; r < csv->rows.size(); ++r) {
+        const app::CsvRow& row = csv->rows[r];
+        double v = 0.0;
+        if (!app::read_number(row.fields.value(header.indexOf(a.x)), v) || !std::isfinite(v)) {
+            error_line(
+                QString("%1:%2: %3 is not a finite number").arg(a.results).arg(row.line).arg(a.x));
+            return app::kExitBadInput;
+        }
+        x.push_back(v);
+        for (qsizetype c = 0; c < y_keys.size(); ++c) {
+            const QString field = row.fields.value(header.indexOf(y_keys[c]));
+            y[std::size_t(c)].push_back(app::read_number(field, v) ? v : std::nan(""));
+        }
+    }
+    if (x.empty()) {
+        error_line(a.results + ": no rows to plot");
+        return app::kExitFailure;
+    }
+    QCustomPlot plot;
+    plot.resize(a.width, a.height);
+    const FigureSummary drawn = draw_series(plot, a.x, y_keys, x, y);
+    add_title(plot, a);
+    if (const int status = save(plot, a); status != app::kExitOk) return status;
+    app::JsonFields out;
+    out.text("status", "ok")
+        .text("kind", "series")
+        .count("rows", x.size())
+        .count("series", std::uint64_t(drawn.series))
+        .number("min", drawn.min)
+        .number("max", drawn.max)
+        .text("out", a.out.toStdString());
+    std::printf("%s\n", out.object().c_str());
+    return app::kExitOk;
+}
+
 }  // namespace
 
 int plot_command(int argc, char** argv) {
@@ -296,6 +372,7 @@ int plot_command(int argc, char** argv) {
     if (!a) return app::kExitBadInput;
     QString error;
     app::install_stop_signals();
+    if (is_run_csv(a->results)) return plot_run(*a);
     const auto table = app::read_results(a->results, &error, &app::stop_signal_received());
     if (!table) {
         error_line(error);
