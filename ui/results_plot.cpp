@@ -288,13 +288,14 @@ void print_figure(const PlotArgs& a, const Figure& figure, const Columns& column
     std::printf("%s\n", out.object().c_str());
 }
 
-// Whether `path` is a run's CSV (its first line that is not a comment starts with t_s), not a
+// Whether the file is a run's CSV (its first line that is not a comment starts with t_s), not a
 // sweep's results.
-bool is_run_csv(const QString& path) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) return false;
-    for (int lines = 0; lines < 64 && !file.atEnd(); ++lines) {
-        const QByteArray line = file.readLine(1 << 16).trimmed();
+bool is_run_csv(const QByteArray& bytes) {
+    for (qsizetype from = 0; from < bytes.size();) {
+        qsizetype end = bytes.indexOf('\n', from);
+        if (end < 0) end = bytes.size();
+        const QByteArray line = bytes.mid(from, end - from).trimmed();
+        from = end + 1;
         if (line.isEmpty() || line.startsWith('#')) continue;
         return line.startsWith("t_s,");
     }
@@ -302,10 +303,9 @@ bool is_run_csv(const QString& path) {
 }
 
 // A run's CSV: --y's columns (comma-separated) as lines against --x; the exit status.
-int plot_run(const PlotArgs& a) {
+int plot_run(const PlotArgs& a, const QByteArray& bytes) {
     QString error;
-    const auto csv = app::read_csv_file(a.results, app::kMaxRecordingBytes, &error,
-                                        &app::stop_signal_received());
+    const auto csv = app::parse_csv(bytes, a.results, &error, &app::stop_signal_received());
     if (!csv) {
         error_line(error);
         return app::kExitBadInput;
@@ -372,7 +372,13 @@ int plot_command(int argc, char** argv) {
     if (!a) return app::kExitBadInput;
     QString error;
     app::install_stop_signals();
-    if (is_run_csv(a->results)) return plot_run(*a);
+    // Through the input gate first (a FIFO or a huge file is refused, never waited on).
+    const auto bytes = app::read_input_file(a->results, app::kMaxRecordingBytes, &error);
+    if (!bytes) {
+        error_line(error);
+        return app::kExitBadInput;
+    }
+    if (is_run_csv(*bytes)) return plot_run(*a, *bytes);
     const auto table = app::read_results(a->results, &error, &app::stop_signal_received());
     if (!table) {
         error_line(error);

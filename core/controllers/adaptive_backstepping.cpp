@@ -170,12 +170,12 @@ constexpr SignalInfo kSignals[] = {
     {"e3_Pa", "e_3", "MPa", 1e-6, true},
     {"e4_m", "e_4", "mm", 1e3, true},
     {"e5_m_s", "e_5", "mm/s", 1e3, true},
-    {"m_hat_kg", "m̂", "kg", 1.0, true, true},
-    {"fn_mu_v_hat_Nm", "F_N·μ_v ^", "N·m", 1.0, true, true},
-    {"fn_mu_c_hat_Nm_s", "F_N·μ_c ^", "N·m·s/rad", 1.0, true, true},
-    {"tau_d_hat_Nm", "τ̂_d", "N·m", 1.0, true, true},
-    {"beta_e_hat_Pa", "β̂_e", "MPa", 1e-6, true, true},
-    {"delta_hat_Pa_s", "Δ̂", "MPa/s", 1e-6, true, true},
+    {"m_hat_kg", "m est", "kg", 1.0, true, true},
+    {"fn_mu_v_hat_Nm", "F_N·μ_v est", "N·m", 1.0, true, true},
+    {"fn_mu_c_hat_Nm_s", "F_N·μ_c est", "N·m·s/rad", 1.0, true, true},
+    {"tau_d_hat_Nm", "τ_d est", "N·m", 1.0, true, true},
+    {"beta_e_hat_Pa", "β_e est", "MPa", 1e-6, true, true},
+    {"delta_hat_Pa_s", "Δ est", "MPa/s", 1e-6, true, true},
 };
 
 constexpr GainPreset kPresets[] = {

@@ -111,6 +111,33 @@ class TstAppPlot : public QObject {
         QCOMPARE(last_json_line(p.out)["kind"].toString(), QString("points"));
     }
 
+    // A run's CSV: its columns against time, one line each; the extremes are the CSV's own.
+    void a_run_csv_is_drawn_against_time() {
+        const QString run = path("adaptive.csv");
+        QCOMPARE(run_hilbench({"--batch", ":/presets/paper_backstepping_2.json", "--set",
+                               "controller.type=adaptive_backstepping", "--csv", run})
+                     .exit_code,
+                 0);
+        const CliResult r = run_hilbench({"plot", run, "--x", "t_s", "--y", "m_hat_kg,tau_d_hat_Nm",
+                                          "-o", path("estimates.png")});
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        const QJsonObject s = last_json_line(r.out);
+        QCOMPARE(s["kind"].toString(), QString("series"));
+        QCOMPARE(s["rows"].toInt(), 5000);
+        QCOMPARE(s["series"].toInt(), 2);
+        QList<double> both =
+            read_csv(run).column("m_hat_kg") + read_csv(run).column("tau_d_hat_Nm");
+        QCOMPARE(s["max"].toDouble(), *std::max_element(both.begin(), both.end()));
+        QCOMPARE(s["min"].toDouble(), *std::min_element(both.begin(), both.end()));
+        QVERIFY(colours(QImage(path("estimates.png"))) > 3);
+        const CliResult bad =
+            run_hilbench({"plot", run, "--x", "t_s", "--y", "m_hat", "-o", path("no.png")});
+        QCOMPARE(bad.exit_code, 2);
+        QVERIFY2(bad.err.contains("m_hat: not a column") && bad.err.contains("m_hat_kg"),
+                 qPrintable(bad.err));
+        QVERIFY(!QFile::exists(path("no.png")));
+    }
+
     void unknown_columns_and_bad_options_exit_2_naming_what_is_there() {
         const struct {
             QStringList args;
