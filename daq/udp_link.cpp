@@ -94,6 +94,16 @@ UdpLink::UdpLink(const UdpLinkConfig& config) : config_(config), session_(config
     }
     local_port_ = ntohs(bound.sin_port);
     local.sin_port = bound.sin_port;
+    // Connected before its twin exists: the kernel then hands this socket the peer's datagrams
+    // (the best match) from the first one on. The twin, bound to the same port, gets the rest.
+    // (Bound first, a peer already sending, as a plant started before its controller is, had
+    // one of its datagrams land in the twin and counted foreign: seen in node_split_netns.)
+    const std::string peer = config_.remote_address + ":" + std::to_string(config_.remote_port);
+    if (::connect(fd_, reinterpret_cast<const sockaddr*>(&remote), sizeof remote) != 0) {
+        const std::system_error error = socket_error("cannot connect " + where + " to " + peer);
+        ::close(fd_);
+        throw error;
+    }
     try {
         foreign_fd_ =
             bound_socket(local, config_.local_address + ":" + std::to_string(local_port_));
@@ -101,15 +111,12 @@ UdpLink::UdpLink(const UdpLinkConfig& config) : config_(config), session_(config
         ::close(fd_);
         throw;
     }
-    // Connected: the kernel hands this socket only the peer's datagrams (the best match); the
-    // unconnected twin gets the rest. With SO_REUSEADDR cleared on both, no third socket can
-    // bind the port (and so none can take the peer's datagrams).
-    const std::string peer = config_.remote_address + ":" + std::to_string(config_.remote_port);
-    if (::connect(fd_, reinterpret_cast<const sockaddr*>(&remote), sizeof remote) != 0 ||
-        !set_flag(fd_, SOL_SOCKET, SO_REUSEADDR, 0) ||
+    // With SO_REUSEADDR cleared on both, no third socket can bind the port (and so none can
+    // take the peer's datagrams).
+    if (!set_flag(fd_, SOL_SOCKET, SO_REUSEADDR, 0) ||
         !set_flag(foreign_fd_, SOL_SOCKET, SO_REUSEADDR, 0) ||
         !set_flag(fd_, SOL_SOCKET, SO_TIMESTAMPNS, 1)) {
-        const std::system_error error = socket_error("cannot connect " + where + " to " + peer);
+        const std::system_error error = socket_error("cannot set the options of " + where);
         ::close(fd_);
         ::close(foreign_fd_);
         throw error;

@@ -28,6 +28,7 @@ add_library(hil_ui STATIC
   plot_panel_signals.cpp
   latency_chart.cpp
   status_panel.cpp
+  dialog_folder.cpp
   recent_files.cpp
   dock_scroll.cpp
   main_window.cpp

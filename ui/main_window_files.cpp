@@ -14,6 +14,7 @@
 #include "core/controllers/controller_info.h"
 #include "ui/about_box.h"
 #include "ui/controller_panel.h"
+#include "ui/dialog_folder.h"
 #include "ui/exact_spin_box.h"
 #include "ui/main_window.h"
 #include "ui/plot_panel.h"
@@ -154,10 +155,13 @@ bool MainWindow::edits_may_go(const QString& what) {
 
 void MainWindow::open_dialog() {
     if (!edits_may_go("opening another config")) return;
-    const QString path =
-        QFileDialog::getOpenFileName(this, "Open config", QFileInfo(config_path_).absolutePath(),
-                                     "Run configs (*.json);;All files (*)");
+    const QString from = config_path_.isEmpty() || config_path_.startsWith(':')
+                             ? dialog_folder("config")
+                             : QFileInfo(config_path_).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(this, "Open config", from,
+                                                      "Run configs (*.json);;All files (*)");
     if (path.isEmpty()) return;
+    remember_dialog_folder("config", path);
     QString error;
     if (!open_config(path, &error)) show_banner(error, Severity::Error, BannerOwner::Files);
 }
@@ -165,8 +169,11 @@ void MainWindow::open_dialog() {
 bool MainWindow::save_dialog(bool ask) {
     QString path = config_path_;
     if (ask || path.isEmpty()) {
-        path = QFileDialog::getSaveFileName(this, "Save config", path.isEmpty() ? "run.json" : path,
-                                            "Run configs (*.json)");
+        path = QFileDialog::getSaveFileName(
+            this, "Save config",
+            path.isEmpty() || path.startsWith(':') ? dialog_start("config", "run.json") : path,
+            "Run configs (*.json)");
+        remember_dialog_folder("config", path);
     }
     if (path.isEmpty()) return false;
     QString error;
@@ -187,8 +194,10 @@ void MainWindow::export_dialog(const QString& what) {
     const QString filter = what == "csv"   ? "CSV (*.csv)"
                            : what == "pdf" ? "PDF (*.pdf)"
                                            : "PNG (*.png)";
-    const QString path = QFileDialog::getSaveFileName(this, "Export", "run." + what, filter);
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Export", dialog_start("export", "run." + what), filter);
     if (path.isEmpty()) return;
+    remember_dialog_folder("export", path);
     QString error;
     const bool ok = what == "csv" ? export_csv(path, &error) : export_plots(path, &error);
     if (ok) {

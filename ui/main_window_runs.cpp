@@ -11,6 +11,7 @@
 
 #include "app/exit_status.h"
 #include "app/output_file.h"
+#include "ui/dialog_folder.h"
 #include "ui/main_window.h"
 #include "ui/run_history.h"
 #include "ui/runs_panel.h"
@@ -85,9 +86,11 @@ bool MainWindow::export_run(int index, const QString& path, QString* error) {
 
 void MainWindow::export_run_dialog(int index) {
     if (index < 0 || index >= history_->size()) return;
-    const QString path = QFileDialog::getSaveFileName(
-        this, "Export " + history_->runs()[index].label, "run.csv", "CSV (*.csv)");
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Export " + history_->runs()[index].label,
+                                     dialog_start("export", "run.csv"), "CSV (*.csv)");
     if (path.isEmpty()) return;
+    remember_dialog_folder("export", path);
     QString error;
     if (export_run(index, path, &error)) {
         action_succeeded(BannerOwner::Files, "exported " + path);

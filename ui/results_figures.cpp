@@ -87,6 +87,16 @@ struct Stats {
     double mean() const { return sum / count; }
 };
 
+// The legend in a row of its own under the axes, so it never hides a point.
+void legend_below(QCustomPlot& plot) {
+    plot.legend->setVisible(true);
+    plot.axisRect()->insetLayout()->take(plot.legend);
+    plot.plotLayout()->addElement(1, 0, plot.legend);
+    plot.plotLayout()->setRowStretchFactor(1, 0.001);
+    plot.legend->setFillOrder(QCPLegend::foColumnsFirst);
+    plot.legend->setBorderPen(Qt::NoPen);
+}
+
 }  // namespace
 
 QString axis_label(const QString& key) {
@@ -145,13 +155,7 @@ FigureSummary draw_lines(QCustomPlot& plot, const QString& x_key, const QString&
         }
         ++out.series;
     }
-    // The legend in a row of its own under the axes, so it never hides a point.
-    plot.legend->setVisible(true);
-    plot.axisRect()->insetLayout()->take(plot.legend);
-    plot.plotLayout()->addElement(1, 0, plot.legend);
-    plot.plotLayout()->setRowStretchFactor(1, 0.001);
-    plot.legend->setFillOrder(QCPLegend::foColumnsFirst);
-    plot.legend->setBorderPen(Qt::NoPen);
+    legend_below(plot);
     plot.xAxis->setLabel(axis_label(x_key));
     plot.yAxis->setLabel(axis_label(y_key));
     plot.rescaleAxes();
@@ -188,12 +192,7 @@ FigureSummary draw_series(QCustomPlot& plot, const QString& x_key, const QString
         graph->setName(axis_label(y_keys[qsizetype(c)]));
         ++out.series;
     }
-    plot.legend->setVisible(true);
-    plot.axisRect()->insetLayout()->take(plot.legend);
-    plot.plotLayout()->addElement(1, 0, plot.legend);
-    plot.plotLayout()->setRowStretchFactor(1, 0.001);
-    plot.legend->setFillOrder(QCPLegend::foColumnsFirst);
-    plot.legend->setBorderPen(Qt::NoPen);
+    legend_below(plot);
     plot.xAxis->setLabel(axis_label(x_key));
     plot.yAxis->setLabel(y_keys.size() == 1 ? axis_label(y_keys[0])
                                             : QString("each in its unit (legend)"));

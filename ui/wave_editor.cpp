@@ -7,6 +7,7 @@
 #include <QLineEdit>
 #include <QToolButton>
 
+#include "ui/dialog_folder.h"
 #include "ui/enum_combo.h"
 #include "ui/exact_spin_box.h"
 #include "ui/units.h"
@@ -71,8 +72,10 @@ WaveEditor::WaveEditor(const Units& units, QWidget* parent)
     row->addWidget(browse);
     form_->addRow("File", file_row_);
     connect(browse, &QToolButton::clicked, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, "Trajectory CSV", file_->text(),
+        const QString from = file_->text().isEmpty() ? dialog_folder("trajectory") : file_->text();
+        const QString path = QFileDialog::getOpenFileName(this, "Trajectory CSV", from,
                                                           "CSV (*.csv);;All files (*)");
+        remember_dialog_folder("trajectory", path);
         if (!path.isEmpty()) {
             file_->setText(path);
             emit changed();

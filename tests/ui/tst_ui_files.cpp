@@ -1,14 +1,19 @@
 // Files: the run's CSV (every row, via the recorder), plot exports, and configs saved from the
 // window that re-open the same and run by `hilbench --batch` to the same summary.
+#include <QAction>
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
+#include <QFileDialog>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSettings>
+#include <QTimer>
 
 #include "cli_runner.h"
 #include "test_files.h"
@@ -189,6 +194,53 @@ class TestUiFiles : public QObject {
         const QByteArray bytes = read_all(pdf);
         QVERIFY(bytes.startsWith("%PDF"));
         QVERIFY(bytes.size() > 5000);
+    }
+
+    // A file dialog opens where the user last took a file of its kind (kept across windows),
+    // never in the process's working folder; the first time, the home folder.
+    void file_dialogs_open_where_the_user_last_was() {
+        const QString configs = dir_.filePath("configs"), exports = dir_.filePath("exports");
+        QVERIFY(QDir().mkpath(configs) && QDir().mkpath(exports));
+        QString seen;
+        // Answers the next file dialog: notes its folder, then picks `choose` (or cancels).
+        auto answer = [&seen](const QString& choose) {
+            QTimer::singleShot(300, [&seen, choose] {
+                auto* d = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+                QVERIFY(d);
+                seen = d->directory().absolutePath();
+                if (choose.isEmpty()) return d->reject();
+                // As a user does: the file's path typed into the name field, then Enter.
+                auto* name = d->findChild<QLineEdit*>("fileNameEdit");
+                QVERIFY(name);
+                name->setText(choose);
+                QTest::keyClick(name, Qt::Key_Return);
+            });
+        };
+        auto trigger = [](MainWindow& w, const QString& text) {
+            for (QAction* a : w.findChildren<QAction*>())
+                if (a->text() == text) return a->trigger();
+            QFAIL(qPrintable("no action " + text));
+        };
+        {
+            MainWindow w(false);
+            w.show();
+            answer(configs + "/a.json");
+            trigger(w, "Save config &as…");
+            QCOMPARE(seen, QDir::homePath());
+            QVERIFY(QFile::exists(configs + "/a.json"));
+            answer(exports + "/plots.png");
+            trigger(w, "Export plots as &PNG…");
+            QCOMPARE(seen, QDir::homePath());
+        }
+        MainWindow again(false);  // a new window, as after a restart
+        again.show();
+        answer({});
+        trigger(again, "&Open config…");
+        QCOMPARE(seen, configs);
+        answer({});
+        trigger(again, "Export plots as P&DF…");
+        QCOMPARE(seen, exports);
+        QVERIFY(seen != QDir::currentPath());
     }
 };
 
