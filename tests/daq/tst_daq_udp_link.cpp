@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <QtTest>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -225,6 +226,32 @@ class TestUdpLink : public QObject {
         poll_until(link, 12);
         QCOMPARE(link.counters().out_of_window, std::uint64_t{3});
         QCOMPARE(link.newest_sequence(), std::uint64_t{150});
+    }
+
+    // A peer already sending when the link opens (a plant started before its controller): none
+    // of its datagrams is counted foreign. Bound before it was connected, the link's twin
+    // socket took those that came in between: node_split_netns saw one.
+    void aPeerSendingBeforeTheLinkOpensIsNeverForeign() {
+        const RawSender peer;
+        const std::uint16_t port = two_free_ports().first;
+        std::atomic<bool> stop{false};
+        std::thread blast([&] {
+            const std::vector<std::uint8_t> bytes = datagram(1, {0.5});
+            while (!stop.load(std::memory_order_relaxed)) peer.send(port, bytes);
+        });
+        std::uint64_t foreign = 0, read = 0;
+        for (int k = 0; k < 200; ++k) {
+            UdpLinkConfig config = receiver(1, peer);
+            config.local_port = port;
+            UdpLink link(config);
+            link.poll();
+            foreign += link.counters().foreign;
+            read += datagrams_read(link.counters());
+        }
+        stop.store(true);
+        blast.join();
+        QVERIFY2(read > 0, "the peer's datagrams must reach the links");
+        QCOMPARE(foreign, std::uint64_t{0});
     }
 
     void noOtherSocketCanTakeThePort() {
