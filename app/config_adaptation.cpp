@@ -6,12 +6,6 @@ namespace hil::app {
 
 using namespace Qt::StringLiterals;
 
-namespace {
-
-QString text_of(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
-
-}  // namespace
-
 void read_adaptation(ObjectReader& controller, RunConfig& c) {
     const QJsonObject object = controller.object(u"adaptation"_s);
     ObjectReader r(object, controller.path_of("adaptation"), controller.errors());
@@ -20,12 +14,12 @@ void read_adaptation(ObjectReader& controller, RunConfig& c) {
     const std::span<const EstimateInfo> estimates = adaptive_estimates();
     for (std::size_t i = 0; i < estimates.size(); ++i) {
         const EstimateInfo& e = estimates[i];
-        const QString key = text_of(e.key);
+        const QString key = qt_text(e.key);
         Range& bounds = c.adaptation.range[i];
         if (r.has(key)) {
             const QJsonObject one = r.object(key);
             ObjectReader b(one, r.path_of(key), r.errors());
-            const QString unit = text_of(e.unit);
+            const QString unit = qt_text(e.unit);
             bounds.min = b.number(u"min"_s, bounds.min, e.default_bounds, unit);
             bounds.max = b.number(u"max"_s, bounds.max, e.default_bounds, unit);
             b.finish("an estimate's bounds (allowed: min, max)");
@@ -40,12 +34,12 @@ void read_adaptation(ObjectReader& controller, RunConfig& c) {
             r.errors().add(r.path_of(key),
                            QString("the controller's model starts %1 at %2 %3, outside its bounds "
                                    "[%4, %5]: widen them or change the model")
-                               .arg(key, number_text(start[i]), text_of(e.unit),
+                               .arg(key, number_text(start[i]), qt_text(e.unit),
                                     number_text(bounds.min), number_text(bounds.max)));
         }
     }
     QStringList names;
-    for (const EstimateInfo& e : estimates) names << text_of(e.key);
+    for (const EstimateInfo& e : estimates) names << qt_text(e.key);
     r.finish("the adaptation's bounds (allowed: " + names.join(", ") + ")");
 }
 
@@ -53,7 +47,7 @@ QJsonObject adaptation_json(const AdaptationBounds& bounds) {
     QJsonObject out;
     const std::span<const EstimateInfo> estimates = adaptive_estimates();
     for (std::size_t i = 0; i < estimates.size(); ++i) {
-        out[text_of(estimates[i].key)] =
+        out[qt_text(estimates[i].key)] =
             QJsonObject{{"min", bounds.range[i].min}, {"max", bounds.range[i].max}};
     }
     return out;

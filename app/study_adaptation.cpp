@@ -26,7 +26,7 @@ namespace {
 constexpr const char* kFixed = "controller.type=backstepping";
 constexpr const char* kAdaptive = "controller.type=adaptive_backstepping";
 
-// The heavy leg and the stiff cylinder of issue 25; the controller keeps Table 3's model.
+// A heavy leg (m 16 kg) and a stiff cylinder (F_N 40 N); the controller keeps Table 3's model.
 const QStringList kHeavy{"plant.parameters.m=16", "plant.parameters.F_N=40",
                          "controller.model_overrides.m=6.4", "controller.model_overrides.F_N=10"};
 const QStringList kNoisyCards{"daq.ai_noise_V=0.001", R"(observer={"type":"ekf"})"};
@@ -39,7 +39,6 @@ struct Outcome {
     bool ok = false;
     RunSummary summary;
     QString error;
-    double recovery_s = NAN;  // payload case: see recovery()
 };
 
 Outcome run_case(const QString& preset, const QStringList& sets, const std::string& csv = {}) {
@@ -63,17 +62,15 @@ double recovery(const QString& csv_path, double t_ss, double t_step, QString* er
     if (!csv || csv->rows.empty()) return NAN;
     const QStringList& header = csv->rows.front().fields;
     const qsizetype t_col = header.indexOf("t_s"), e_col = header.indexOf("error_deg");
+    // The rows are in time order: `before` is complete when the first row after the step comes.
     double before = 0.0, last_out = t_step, t_end = 0.0, t = 0.0, e = 0.0;
-    std::vector<std::pair<double, double>> after;
     for (std::size_t i = 1; i < csv->rows.size(); ++i) {
         const QStringList& f = csv->rows[i].fields;
         if (!read_number(f[t_col], t) || !read_number(f[e_col], e)) continue;
         t_end = t;
         if (t >= t_ss && t < t_step) before = std::max(before, std::abs(e));
-        if (t >= t_step) after.emplace_back(t, std::abs(e));
+        if (t >= t_step && std::abs(e) > 1.1 * before) last_out = t;
     }
-    for (const auto& [time, abs_e] : after)
-        if (abs_e > 1.1 * before) last_out = time;
     return last_out >= t_end ? NAN : last_out - t_step;
 }
 

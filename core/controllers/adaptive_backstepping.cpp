@@ -127,10 +127,10 @@ double AdaptiveBacksteppingController::update(const Measurement& y, const Refere
     // While the valve is saturated the loop does not get the u the laws assume: the errors then
     // say nothing about the parameters, and learning from them winds the estimates up.
     // The first sample has no derivatives yet (docs/model.md §4.4): its errors are no evidence.
-    const bool saturated = std::abs(u) > p.i_max || first_ || std::abs(e[0]) > kLearnBelowRad;
+    const bool paused = std::abs(u) > p.i_max || first_ || std::abs(e[0]) > kLearnBelowRad;
     first_ = false;
     // Discontinuous projection (Yao 2000): a step that would leave [min, max] stops at the bound.
-    for (std::size_t i = 0; i < kAdaptiveEstimates && !saturated; ++i) {
+    for (std::size_t i = 0; i < kAdaptiveEstimates && !paused; ++i) {
         const double next = estimates_[i] + period_s_ * gains_[kGammaSlot + i] * rate[i];
         if (std::isfinite(next))
             estimates_[i] = std::clamp(next, bounds_.range[i].min, bounds_.range[i].max);
@@ -142,41 +142,36 @@ double AdaptiveBacksteppingController::update(const Measurement& y, const Refere
 
 namespace {
 
-using G = BacksteppingGain;
-// Γ's defaults, chosen on the study's cases (docs/adaptive-backstepping.md): β_e and Δ learn
-// nothing there that helps (any Γ > 0 measured worse), so they start off.
+// Γ's defaults, chosen on the study's cases (docs/adaptive-backstepping.md): β_e and Δ help little
+// there (a Γ_β large enough to learn loses the heavy case), so they start off.
 constexpr double kDefaultGamma[kAdaptiveEstimates] = {3000.0, 300.0, 3000.0, 3000.0, 0.0, 0.0};
 constexpr Range kGammaRange{0.0, 1e12};
 
-constexpr GainInfo kGains[] = {
-    {"k_1", "k_1", "1/s", kGainRange, G::k_1, kTable6Gains[G::k_1]},
-    {"k_2", "k_2", "1/s", kGainRange, G::k_2, kTable6Gains[G::k_2]},
-    {"k_3", "k_3", "1/s", kGainRange, G::k_3, kTable6Gains[G::k_3]},
-    {"k_4", "k_4", "1/s", kGainRange, G::k_4, kTable6Gains[G::k_4]},
-    {"k_5", "k_5", "1/s", kGainRange, G::k_5, kTable6Gains[G::k_5]},
-    {"gamma_m", "Γ_m", "kg²/(N·m)", kGammaRange, kGammaSlot + E::m, kDefaultGamma[E::m]},
-    {"gamma_fn_mu_v", "Γ_Fμv", "N·m/rad", kGammaRange, kGammaSlot + E::fn_mu_v,
-     kDefaultGamma[E::fn_mu_v]},
-    {"gamma_fn_mu_c", "Γ_Fμc", "N·m·s/rad³", kGammaRange, kGammaSlot + E::fn_mu_c,
-     kDefaultGamma[E::fn_mu_c]},
-    {"gamma_tau_d", "Γ_τd", "N·m/rad", kGammaRange, kGammaSlot + E::tau_d, kDefaultGamma[E::tau_d]},
-    {"gamma_beta_e", "Γ_β", "-", kGammaRange, kGammaSlot + E::beta_e, kDefaultGamma[E::beta_e]},
-    {"gamma_delta", "Γ_Δ", "1/s²", kGammaRange, kGammaSlot + E::delta, kDefaultGamma[E::delta]},
-};
+// Backstepping's k_1..k_5, then Γ per estimate.
+constexpr auto kGains = joined(
+    kBacksteppingGains,
+    std::array<GainInfo, kAdaptiveEstimates>{{
+        {"gamma_m", "Γ_m", "kg²/(N·m)", kGammaRange, kGammaSlot + E::m, kDefaultGamma[E::m]},
+        {"gamma_fn_mu_v", "Γ_Fμv", "N·m/rad", kGammaRange, kGammaSlot + E::fn_mu_v,
+         kDefaultGamma[E::fn_mu_v]},
+        {"gamma_fn_mu_c", "Γ_Fμc", "N·m·s/rad³", kGammaRange, kGammaSlot + E::fn_mu_c,
+         kDefaultGamma[E::fn_mu_c]},
+        {"gamma_tau_d", "Γ_τd", "N·m/rad", kGammaRange, kGammaSlot + E::tau_d,
+         kDefaultGamma[E::tau_d]},
+        {"gamma_beta_e", "Γ_β", "-", kGammaRange, kGammaSlot + E::beta_e, kDefaultGamma[E::beta_e]},
+        {"gamma_delta", "Γ_Δ", "1/s²", kGammaRange, kGammaSlot + E::delta, kDefaultGamma[E::delta]},
+    }});
 
-constexpr SignalInfo kSignals[] = {
-    {"e1_rad", "e_1", "deg", kDegPerRad, false},
-    {"e2_rad_s", "e_2", "deg/s", kDegPerRad, true},
-    {"e3_Pa", "e_3", "MPa", 1e-6, true},
-    {"e4_m", "e_4", "mm", 1e3, true},
-    {"e5_m_s", "e_5", "mm/s", 1e3, true},
-    {"m_hat_kg", "m est", "kg", 1.0, true, true},
-    {"fn_mu_v_hat_Nm", "F_N·μ_v est", "N·m", 1.0, true, true},
-    {"fn_mu_c_hat_Nm_s", "F_N·μ_c est", "N·m·s/rad", 1.0, true, true},
-    {"tau_d_hat_Nm", "τ_d est", "N·m", 1.0, true, true},
-    {"beta_e_hat_Pa", "β_e est", "MPa", 1e-6, true, true},
-    {"delta_hat_Pa_s", "Δ est", "MPa/s", 1e-6, true, true},
-};
+// Backstepping's e_1..e_5, then the estimates.
+constexpr auto kSignals = joined(
+    kBacksteppingSignals, std::array<SignalInfo, kAdaptiveEstimates>{{
+                              {"m_hat_kg", "m est", "kg", 1.0, true, true},
+                              {"fn_mu_v_hat_Nm", "F_N·μ_v est", "N·m", 1.0, true, true},
+                              {"fn_mu_c_hat_Nm_s", "F_N·μ_c est", "N·m·s/rad", 1.0, true, true},
+                              {"tau_d_hat_Nm", "τ_d est", "N·m", 1.0, true, true},
+                              {"beta_e_hat_Pa", "β_e est", "MPa", 1e-6, true, true},
+                              {"delta_hat_Pa_s", "Δ est", "MPa/s", 1e-6, true, true},
+                          }});
 
 constexpr GainPreset kPresets[] = {
     {"Adaptive",

@@ -97,23 +97,6 @@ double BacksteppingController::update(const Measurement& y, const ReferenceSampl
 
 namespace {
 
-using G = BacksteppingGain;
-constexpr GainInfo kGains[] = {
-    {"k_1", "k_1", "1/s", kGainRange, G::k_1, kTable6Gains[G::k_1]},
-    {"k_2", "k_2", "1/s", kGainRange, G::k_2, kTable6Gains[G::k_2]},
-    {"k_3", "k_3", "1/s", kGainRange, G::k_3, kTable6Gains[G::k_3]},
-    {"k_4", "k_4", "1/s", kGainRange, G::k_4, kTable6Gains[G::k_4]},
-    {"k_5", "k_5", "1/s", kGainRange, G::k_5, kTable6Gains[G::k_5]},
-};
-
-constexpr SignalInfo kSignals[] = {
-    {"e1_rad", "e_1", "deg", kDegPerRad, false},  // θ − θ_d: the error plot already shows it
-    {"e2_rad_s", "e_2", "deg/s", kDegPerRad, true},
-    {"e3_Pa", "e_3", "MPa", 1e-6, true},
-    {"e4_m", "e_4", "mm", 1e3, true},
-    {"e5_m_s", "e_5", "mm/s", 1e3, true},
-};
-
 constexpr GainPreset kPresets[] = {
     {"Table 5", "backstepping 200, 80, 100, 280, 80", kTable5Gains},
     {"Table 6", "backstepping 200, 200, 400, 400, 40 (the paper's good set)", kTable6Gains},
@@ -126,16 +109,12 @@ std::unique_ptr<Controller> make(ControllerSetup s) {
 }  // namespace
 
 const ControllerInfo& backstepping_controller() {
-    static const ControllerInfo info{ControllerKind::Backstepping,
-                                     "backstepping",
-                                     "Backstepping",
-                                     kGains,
-                                     kSignals,
-                                     make,
-                                     kPresets,
-                                     /*uses_model=*/true,
-                                     /*uses_stimulus=*/false,
-                                     /*uses_derivatives=*/true};
+    static const ControllerInfo info{
+        ControllerKind::Backstepping, "backstepping", "Backstepping", kBacksteppingGains,
+        kBacksteppingSignals,         make,           kPresets,
+        /*uses_model=*/true,
+        /*uses_stimulus=*/false,
+        /*uses_derivatives=*/true};
     return info;
 }
 

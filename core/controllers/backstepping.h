@@ -2,6 +2,7 @@
 
 #include "core/command_filtered_backstepping.h"
 #include "core/controllers/controller_info.h"
+#include "core/units.h"
 
 namespace hil {
 
@@ -11,6 +12,22 @@ struct BacksteppingGain {
 };
 inline constexpr GainValues kTable5Gains{200.0, 80.0, 100.0, 280.0, 80.0};
 inline constexpr GainValues kTable6Gains{200.0, 200.0, 400.0, 400.0, 40.0};  // the good set
+
+// Its gain rows and internal signals (e_1..e_5), which adaptive backstepping starts from.
+inline constexpr std::array<GainInfo, 5> kBacksteppingGains{{
+    {"k_1", "k_1", "1/s", kGainRange, BacksteppingGain::k_1, kTable6Gains[BacksteppingGain::k_1]},
+    {"k_2", "k_2", "1/s", kGainRange, BacksteppingGain::k_2, kTable6Gains[BacksteppingGain::k_2]},
+    {"k_3", "k_3", "1/s", kGainRange, BacksteppingGain::k_3, kTable6Gains[BacksteppingGain::k_3]},
+    {"k_4", "k_4", "1/s", kGainRange, BacksteppingGain::k_4, kTable6Gains[BacksteppingGain::k_4]},
+    {"k_5", "k_5", "1/s", kGainRange, BacksteppingGain::k_5, kTable6Gains[BacksteppingGain::k_5]},
+}};
+inline constexpr std::array<SignalInfo, 5> kBacksteppingSignals{{
+    {"e1_rad", "e_1", "deg", kDegPerRad, false},  // θ − θ_d: the error plot already shows it
+    {"e2_rad_s", "e_2", "deg/s", kDegPerRad, true},
+    {"e3_Pa", "e_3", "MPa", 1e-6, true},
+    {"e4_m", "e_4", "mm", 1e3, true},
+    {"e5_m_s", "e_5", "mm/s", 1e3, true},
+}};
 
 // docs/model.md §4.3: the five-step backstepping design of the paper's section 2.3, using its own
 // model parameters; ẋ_3d, ẋ_4d, ẋ_5d by backward differences over T (0 at the first sample), or,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -73,6 +74,16 @@ struct ControllerInfo {
     bool uses_replay = false;      // reads controller.replay (a recording's u)
     bool uses_adaptation = false;  // reads controller.adaptation (its estimates' bounds)
 };
+
+// Two rows' lists as one (a controller that extends another's gains or signals keeps them the
+// same rows, not a copy).
+template <class T, std::size_t N, std::size_t M>
+constexpr std::array<T, N + M> joined(const std::array<T, N>& a, const std::array<T, M>& b) {
+    std::array<T, N + M> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = a[i];
+    for (std::size_t i = 0; i < M; ++i) out[N + i] = b[i];
+    return out;
+}
 
 // The table: the built-in controllers, then any registered.
 std::span<const ControllerInfo> controller_table();

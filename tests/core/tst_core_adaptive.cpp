@@ -24,7 +24,7 @@ SimConfig adaptive(double duration_s = 5.0) {
     return c;
 }
 
-// The heavy leg and the stiff cylinder of issue 25, the controller on Table 3's model.
+// A heavy leg (m 16 kg) and a stiff cylinder (F_N 40 N), the controller on Table 3's model.
 SimConfig heavy(SimConfig c) {
     c.plant.m = 16.0;
     c.plant.F_N = 40.0;
