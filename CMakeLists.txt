@@ -54,6 +54,7 @@ target_compile_definitions(hil_version INTERFACE HILBENCH_VERSION="${PROJECT_VER
 # the project's root as its one include root, so headers are named by room: "core/sample.h".
 add_subdirectory(core)
 add_subdirectory(daq)
+add_subdirectory(fmi)
 add_subdirectory(rt_worker)
 add_subdirectory(ui)  # returns at once with HILBENCH_BUILD_GUI=OFF
 add_subdirectory(app)

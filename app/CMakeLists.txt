@@ -15,8 +15,12 @@ add_library(hil_app STATIC
   config_comedi.cpp
   config_adaptation.cpp
   config_replay.cpp
+  config_fmu.cpp
   identify.cpp
   identify_command.cpp
+  fmu_export.cpp
+  export_fmu_command.cpp
+  bench_fmu.cpp
   recording_file.cpp
   comedi_report.cpp
   config_sensing.cpp
@@ -56,7 +60,8 @@ add_library(hil_app STATIC
 )
 add_library(hil::app ALIAS hil_app)
 target_link_libraries(hil_app PUBLIC hil::nodes)  # plant-node, controller-node
-target_link_libraries(hil_app PUBLIC hil::core hil::daq hil::rt_worker Qt6::Core)
+target_link_libraries(hil_app PUBLIC hil::core hil::daq hil::fmi hil::rt_worker Qt6::Core)
+target_link_libraries(hil_app PRIVATE hil_version)
 # The presets and sweep specs are compiled in (":/presets/NAME.json", ":/sweeps/NAME.json"), so
 # the binary runs from anywhere (study adaptation runs wearer_spread).
 # qt_add_resources on a static library makes an object library that every consumer links.
@@ -64,6 +69,11 @@ file(GLOB preset_files ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
 file(GLOB sweep_files ${PROJECT_SOURCE_DIR}/resources/sweeps/*.json)
 qt_add_resources(hil_app presets PREFIX / BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${preset_files} ${sweep_files})
+# The joint FMU's binary (fmi/), so export-fmu needs no file beside hilbench.
+set_source_files_properties(${HIL_JOINT_FMU_BINARY} PROPERTIES GENERATED TRUE)
+qt_add_resources(hil_app joint_fmu PREFIX /fmi BASE ${PROJECT_BINARY_DIR}/fmi
+  FILES ${HIL_JOINT_FMU_BINARY})
+add_dependencies(hil_app hil_joint_fmu)
 
 # The command table (every command's row and handler) sits above ui: the window's commands are
 # rows too. hilbench is main() over it; tst_app_commands checks the table itself.

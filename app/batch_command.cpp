@@ -75,6 +75,14 @@ RunSummary run_with_progress(const RunConfig& config, const BatchArgs& a) {
 
 // The exit status of the run's outcome, and the line saying why where it did not complete
 // (and what the CSV at csv_path keeps).
+// A run the rig ended (the safety monitor, a board, an FMU plant): why, and the rows kept.
+QString ended_keeping_rows(const RunSummary& summary, const QString& csv_path) {
+    return QString::fromStdString(summary.message) +
+           (csv_path.isEmpty()
+                ? QString()
+                : QString("; %1 keeps its %2 rows").arg(csv_path).arg(summary.csv_rows));
+}
+
 int outcome_status(const RunSummary& summary, const QString& csv_path) {
     switch (summary.outcome) {
         case RunOutcome::Completed:
@@ -95,13 +103,14 @@ int outcome_status(const RunSummary& summary, const QString& csv_path) {
             error_line(QString::fromStdString(summary.message));
             return kExitFailure;
         case RunOutcome::SafetyStop:
+            error_line(ended_keeping_rows(summary, csv_path));
+            return kExitSafetyStop;
         case RunOutcome::DaqFailed:
-            error_line(
-                QString::fromStdString(summary.message) +
-                (csv_path.isEmpty()
-                     ? QString()
-                     : QString("; %1 keeps its %2 rows").arg(csv_path).arg(summary.csv_rows)));
-            return summary.outcome == RunOutcome::SafetyStop ? kExitSafetyStop : kExitDaqFailed;
+            error_line(ended_keeping_rows(summary, csv_path));
+            return kExitDaqFailed;
+        case RunOutcome::PlantFailed:
+            error_line(ended_keeping_rows(summary, csv_path));
+            return kExitPlantFailed;
     }
     return kExitFailure;
 }

@@ -142,6 +142,8 @@ int bench_command(const QStringList& args) {
         "%.3f us/period (%.2fx plain RK4)\n",
         gsl_us, gsl_us / target_us);
 
+    bench_fmu_plant(periods, repeats);
+
     RunConfig paper;  // Table 6, 5 s, as `--batch` runs it
     const RunSummary batch = run_batch(paper, {});
     std::printf(

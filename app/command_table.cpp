@@ -180,6 +180,14 @@ const CommandInfo kCommands[] = {
      "  --validate   a second recording simulated with the fitted parameters\n"
      "  exit 1: not converged (the report holds the last iterate); docs/identify.md",
      identify_command},
+    {"export-fmu",
+     {},
+     "the config's plant as an FMI 2.0 Co-Simulation FMU that other tools run",
+     "hilbench export-fmu [CONFIG.json] -o FILE.fmu [--set key.path=value ...]\n"
+     "  CONFIG.json  whose plant model and parameters (default: the Table 6 preset)\n"
+     "  -o FILE.fmu  modelDescription.xml, binaries/linux64/hilbench_joint.so, documentation/\n"
+     "  the FMU steps with RK4 at <= T/n_sub; plant.model \"fmu\" imports one (docs/fmi.md)",
+     export_fmu_command},
     {"plot",
      {},
      "a sweep's results drawn offscreen into a PNG or PDF",

@@ -23,6 +23,9 @@ int sweep_command(const QStringList& args);
 int merge_command(const QStringList& args);
 int tune_command(const QStringList& args);
 int identify_command(const QStringList& args);
+int export_fmu_command(const QStringList& args);
+// bench's lines for the FMU plant: native against the exported FMU imported back.
+void bench_fmu_plant(long periods, int repeats);
 int daq_command(const QStringList& args);  // daq probe, daq check
 
 }  // namespace hil::app

@@ -15,6 +15,7 @@
 
 #include "config_adaptation.h"
 #include "config_comedi.h"
+#include "config_fmu.h"
 #include "config_overrides.h"
 #include "config_replay.h"
 #include "config_sensing.h"
@@ -317,10 +318,16 @@ void check_reference_reach(const RunConfig& c, ConfigErrors& errors) {
 }
 
 // The config's sections, one function each, in the order parse_config reads them.
-void read_plant_section(ObjectReader& top, ConfigErrors& errors, RunConfig& c) {
+void read_plant_section(ObjectReader& top, ConfigErrors& errors, RunConfig& c,
+                        const QString& base_dir) {
     const QJsonObject plant = top.object(u"plant"_s);
     ObjectReader r(plant, "plant", errors);
-    c.plant_model = r.choice(u"model"_s, PlantKind::TwoChamber);
+    if (r.peek(u"model"_s) == u"fmu"_s) {
+        (void)r.has(u"model"_s);  // read: "fmu"
+        read_plant_fmu(r, c, base_dir);
+    } else {
+        c.plant_model = r.choice(u"model"_s, PlantKind::TwoChamber);
+    }
     read_parameters(r, "parameters", c.plant);
     r.finish();
 }
@@ -407,7 +414,7 @@ void check_whole_config(ConfigErrors& errors, RunConfig& c) {
         check_replay_covers(c, errors);
         check_reference_reach(c, errors);
         const std::string step =
-            c.check_time_step
+            c.check_time_step && !c.plant_fmu  // an FMU plant integrates itself
                 ? check_time_step(c.plant, c.plant_model, c.integrator, c.control_period_s,
                                   static_cast<int>(kSubstepRange.max))
                 : std::string();
@@ -442,6 +449,7 @@ void check_whole_config(ConfigErrors& errors, RunConfig& c) {
         }
     }
     if (errors.empty()) check_observer(errors, c);
+    if (errors.empty()) attach_plant_fmu(c, errors);
 }
 
 }  // namespace
@@ -453,7 +461,7 @@ std::optional<RunConfig> parse_config(const QJsonObject& json, const QString& ba
     QJsonObject filters;
     std::optional<QJsonObject> command_filter;  // read once T is known
     c.description = top.string(u"description"_s, {}).toStdString();
-    read_plant_section(top, errors, c);
+    read_plant_section(top, errors, c, base_dir);
     read_controller_section(top, errors, base_dir, c, filters, command_filter);
     const QJsonObject observer = top.object(u"observer"_s);
     c.reference = read_wave(top, "reference", c.reference, {"_deg", "deg", kRadPerDeg, {0.0, 89.0}},

@@ -3,6 +3,7 @@
 
 #include "config_adaptation.h"
 #include "config_comedi.h"
+#include "config_fmu.h"
 #include "config_json.h"
 #include "config_replay.h"
 #include "config_sensing.h"
@@ -118,7 +119,11 @@ QJsonObject config_to_json(const RunConfig& c) {
         controller["filters"] = filters;
     QJsonObject top{
         {"description", QString::fromStdString(c.description)},
-        {"plant", QJsonObject{{"model", qt_name(c.plant_model)}, {"parameters", parameters}}},
+        {"plant", c.plant_fmu
+                      ? QJsonObject{{"model", "fmu"},
+                                    {"fmu", plant_fmu_json(*c.plant_fmu)},
+                                    {"parameters", parameters}}
+                      : QJsonObject{{"model", qt_name(c.plant_model)}, {"parameters", parameters}}},
         {"controller", controller},
         {"reference", wave_json(c.reference, "_deg", kDegPerRad)},
         {"daq", daq_json(c.daq)},

@@ -9,9 +9,10 @@ enum ExitStatus {
     kExitFailure = 1,
     kExitBadInput = 2,
     kExitNonFinite = 3,
-    kExitSafetyStop = 4,  // the safety monitor's `stop` ended the run; the CSV is kept
-    kExitLinkLost = 5,    // split HIL: watchdog_tripped or peer_lost
-    kExitDaqFailed = 6,   // a board's I/O failed mid-run (daq_failed); outputs safe, CSV kept
+    kExitSafetyStop = 4,   // the safety monitor's `stop` ended the run; the CSV is kept
+    kExitLinkLost = 5,     // split HIL: watchdog_tripped or peer_lost
+    kExitDaqFailed = 6,    // a board's I/O failed mid-run (daq_failed); outputs safe, CSV kept
+    kExitPlantFailed = 7,  // an FMU plant refused a step (plant_failed); CSV kept
 };
 
 struct ExitStatusInfo {
@@ -37,6 +38,9 @@ inline constexpr ExitStatusInfo kExitStatuses[] = {
     {kExitDaqFailed, "kExitDaqFailed",
      "a DAQ board's I/O failed during the run (daq_failed: the errno in words); every output "
      "was set to its safe value and the CSV keeps the rows before it"},
+    {kExitPlantFailed, "kExitPlantFailed",
+     "an FMU plant's fmi2DoStep returned an error or discard (plant_failed: its message); the "
+     "CSV keeps the rows before it"},
 };
 
 }  // namespace hil::app

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/range.h"
 #include "core/run_config.h"
 #include "daq/backend.h"
 #include "daq/comedi_wiring.h"
+#include "fmi/fmu_plant.h"
 
 namespace hil {
 
@@ -44,6 +46,8 @@ struct RealtimeConfig {
 struct RunConfig : SimConfig {
     DaqConfig daq;
     RealtimeConfig realtime;
+    // plant.model "fmu": the FMU and its mapping; SimConfig::external_plant is built from it.
+    std::optional<fmi::FmuSpec> plant_fmu;
 };
 
 inline constexpr Range kDelayPeriodsRange{0, 1000};

@@ -22,6 +22,8 @@ const char* status_name(RunOutcome outcome) {
             return "safety_stop";
         case RunOutcome::DaqFailed:
             return "daq_failed";
+        case RunOutcome::PlantFailed:
+            return "plant_failed";
         case RunOutcome::CsvFailed:
             break;
     }
@@ -41,7 +43,9 @@ RunSummary summarize_run(const RunConfig& config, bool paced, rt::EngineResult e
     s.engine = std::move(engine);
     set_rates(config, s);
     if (s.engine.state == rt::EngineState::Failed) {
-        s.outcome = s.engine.daq_failed ? RunOutcome::DaqFailed : RunOutcome::NonFinite;
+        s.outcome = s.engine.daq_failed     ? RunOutcome::DaqFailed
+                    : s.engine.plant_failed ? RunOutcome::PlantFailed
+                                            : RunOutcome::NonFinite;
         s.message = s.engine.failure;
     } else if (s.engine.state == rt::EngineState::Stopped) {
         s.outcome = RunOutcome::Interrupted;
@@ -89,6 +93,19 @@ void add_estimation_fields(JsonFields& json, const RunConfig& config, const RunM
     json.raw("estimation_rms_error", rms.object()).number("estimation_nees_mean", m.nees_mean);
 }
 
+// An FMU plant: which, and what its steps cost in the loop (the project cannot stop a foreign
+// FMU from allocating or blocking inside fmi2DoStep, so the loop measures it).
+std::string plant_fmu_json(const ExternalPlantFactory& plant, const rt::EngineResult& e) {
+    const StepCost& c = e.plant_step;
+    JsonFields step;
+    step.count("steps", c.steps)
+        .number("min", c.min_us)
+        .number("mean", c.mean_us)
+        .number("p99", c.p99_us)
+        .number("max", c.max_us);
+    return JsonFields().text("fmu", plant.label()).raw("step_us", step.object()).object();
+}
+
 }  // namespace
 
 JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
@@ -120,6 +137,7 @@ JsonFields summary_fields(const RunConfig& config, const RunSummary& s) {
     add_estimation_fields(j, config, m);
     if (s.paced) j.fields(rt::to_json_fields(s.engine.timing));
     if (s.comedi) j.raw("comedi", comedi_report_json(*s.comedi));
+    if (config.plant_fmu) j.raw("plant_fmu", plant_fmu_json(*config.external_plant, s.engine));
     j.count("ring_overruns", s.engine.recorder.ring_overruns);
     if (s.csv) {
         j.count("csv_rows", s.csv_rows).flag("csv_continuous", s.engine.recorder.continuous);

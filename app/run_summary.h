@@ -27,9 +27,11 @@ enum class RunOutcome {
     Interrupted,
     Failed,
     SafetyStop,
-    DaqFailed
+    DaqFailed,
+    PlantFailed
 };
-// The summary's status: ok, non_finite, csv_failed, interrupted, failed, safety_stop, daq_failed.
+// The summary's status: ok, non_finite, csv_failed, interrupted, failed, safety_stop, daq_failed,
+// plant_failed.
 const char* status_name(RunOutcome outcome);
 
 // How a run went: built once by summarize_run (for --batch and the window alike) and written

@@ -5,6 +5,7 @@ add_library(hil_core STATIC
   kinematics.cpp
   plant_model.cpp
   integrator.cpp
+  rk4_integrator.cpp
   reference.cpp
   controllers/pid.cpp
   controllers/adaptive_backstepping.cpp

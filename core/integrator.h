@@ -1,7 +1,5 @@
 #pragma once
 
-#include <gsl/gsl_odeiv2.h>
-
 #include <memory>
 #include <string_view>
 
@@ -42,8 +40,5 @@ class Integrator {
 };
 
 std::unique_ptr<Integrator> make_integrator(const IntegratorSettings& settings, int dimension);
-
-// One classic RK4 step of size dt (no allocation), exposed for tests.
-void rk4_step(const PlantModel& plant, PlantState& x, double u_a, double dt);
 
 }  // namespace hil

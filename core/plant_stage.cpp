@@ -5,9 +5,11 @@
 namespace hil {
 
 PlantStage::PlantStage(PlantKind kind, const PlantParameters& parameters,
-                       const IntegratorSettings& integrator, RigSetup rig, double period_s)
+                       const IntegratorSettings& integrator, RigSetup rig, double period_s,
+                       const ExternalPlantFactory* external)
     : plant_(make_plant(kind, parameters)),
       integrator_(make_integrator(integrator, plant_->dimension())),
+      external_(external ? external->instantiate() : nullptr),
       state_(plant_->initial_state()),
       disturbance_(std::move(rig.torque_nm), std::move(rig.supply_pa), std::move(rig.payload_kg)),
       faults_(rig.faults, rig.faults_seed, period_s, plant_->derived().alpha,
@@ -15,6 +17,7 @@ PlantStage::PlantStage(PlantKind kind, const PlantParameters& parameters,
       rig_on_(!disturbance_.empty() || !faults_.empty()) {}
 
 void PlantStage::reset() {
+    if (external_) external_->reset();
     state_ = plant_->initial_state();
     in_contact_ = false;
     failed_variable_ = nullptr;
@@ -23,6 +26,7 @@ void PlantStage::reset() {
 }
 
 void PlantStage::begin_period(double t_s) {
+    t_s_ = t_s;
     if (!rig_on_) return;
     const PlantParameters& p = plant_->parameters();
     faults_.begin_period(t_s, measure());
@@ -43,6 +47,7 @@ double PlantStage::supply_pa() const {
 }
 
 PeriodStatus PlantStage::advance(double u_a, double period_s, bool& endstop_hit) {
+    if (external_) return advance_external(u_a, period_s, endstop_hit);
     const bool touched = integrator_->advance(*plant_, state_, u_a, period_s);
     endstop_hit = touched && !in_contact_;
     in_contact_ = plant_->at_end_stop(state_);
@@ -55,6 +60,26 @@ PeriodStatus PlantStage::advance(double u_a, double period_s, bool& endstop_hit)
             failed_variable_ = plant_->state_names()[i].data();
             return PeriodStatus::NonFiniteState;
         }
+    }
+    return PeriodStatus::Ok;
+}
+
+PeriodStatus PlantStage::advance_external(double u_a, double period_s, bool& endstop_hit) {
+    PlantInputs inputs = plant_->inputs();
+    inputs.supply_pa = supply_pa();
+    if (!external_->step(t_s_, period_s, u_a, inputs)) {
+        failed_variable_ = external_->failure();
+        return PeriodStatus::PlantFailed;
+    }
+    // The end stops as the native model places them, on the angle the plant reports.
+    PlantState x = PlantState::Zero();
+    x[0] = external_->measurement().theta_rad;
+    const bool touching = plant_->at_end_stop(x);
+    endstop_hit = touching && !in_contact_;
+    in_contact_ = touching;
+    if (!std::isfinite(x[0])) {
+        failed_variable_ = "theta";
+        return PeriodStatus::NonFiniteState;
     }
     return PeriodStatus::Ok;
 }

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "disturbance.h"
+#include "external_plant.h"
 #include "faults.h"
 #include "integrator.h"
 #include "measurement.h"
@@ -18,7 +19,8 @@ enum class PeriodStatus {
     NonFiniteState,
     IntegratorFailed,
     SafetyStop,
-    DaqFailed
+    DaqFailed,
+    PlantFailed  // an external plant (an FMU) refused a step
 };
 
 // What the real rig adds around the ideal plant (docs/model.md §6). Empty: the ideal rig.
@@ -36,13 +38,20 @@ struct RigSetup {
 // outputs before the DAQ). A split HIL's plant node runs only this half.
 class PlantStage {
   public:
+    // With `external` (an FMU plant), the periods are its steps and its outputs the
+    // measurement; the native model of `kind` then only holds the parameters the rig's faults
+    // and the controller's model read. Instantiates it here: throws std::runtime_error if it
+    // cannot be.
     PlantStage(PlantKind kind, const PlantParameters& parameters,
-               const IntegratorSettings& integrator, RigSetup rig = {}, double period_s = 1e-3);
+               const IntegratorSettings& integrator, RigSetup rig = {}, double period_s = 1e-3,
+               const ExternalPlantFactory* external = nullptr);
 
     // At t_k, before measuring: faults take effect or clear, τ_ext and p_s,plant are evaluated
     // and held over the period. Does nothing on an ideal rig. No allocation.
     void begin_period(double t_s);
-    Measurement measure() const { return plant_->measure(state_); }
+    Measurement measure() const {
+        return external_ ? external_->measurement() : plant_->measure(state_);
+    }
     // What the sensors send to the DAQ: `truth` through the sensor faults.
     Measurement sense(const Measurement& truth, double t_s) {
         return faults_.empty() ? truth : faults_.sense(truth, t_s);
@@ -57,7 +66,9 @@ class PlantStage {
         return faults_.inject(spec);
     }
 
+    // The native model's state; an external plant's state is its own (external()).
     const PlantState& state() const { return state_; }
+    const ExternalPlant* external() const { return external_.get(); }
     const PlantModel& plant() const { return *plant_; }
     // After a failed advance: the state that turned non-finite ("integrator" for GSL).
     const char* failed_variable() const { return failed_variable_; }
@@ -67,13 +78,17 @@ class PlantStage {
     FaultReport fault_report() const { return faults_.report(); }
 
   private:
+    PeriodStatus advance_external(double u_a, double period_s, bool& endstop_hit);
+
     std::unique_ptr<PlantModel> plant_;
     std::unique_ptr<Integrator> integrator_;
+    std::unique_ptr<ExternalPlant> external_;
     PlantState state_;
     Disturbance disturbance_;
     FaultInjector faults_;
     bool rig_on_;
     bool in_contact_ = false;
+    double t_s_ = 0.0;  // the period's start, for an external plant's step
     const char* failed_variable_ = nullptr;
 };
 

@@ -98,6 +98,7 @@ SimulationSetup make_setup(const SimConfig& config) {
     setup.rig.faults = config.faults;
     setup.rig.faults_seed = config.faults_seed;
     setup.safety = config.safety;
+    setup.external_plant = config.external_plant;
     return setup;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "controllers/controller_info.h"
+#include "external_plant.h"
 #include "integrator.h"
 #include "measurement_filters.h"
 #include "observer_config.h"
@@ -77,6 +78,9 @@ struct SimConfig {
     bool check_time_step = true;
     double duration_s = 5.0;
     double t_ss_s = 2.0;
+    // plant.model "fmu": the FMU that is the plant (app/config_fmu.*); plant_model then names the
+    // native model whose sensors it gives (two_chamber when it gives p1 and p2).
+    std::shared_ptr<const ExternalPlantFactory> external_plant;
 };
 
 inline constexpr Range kControlPeriodRange{1e-4, 1e-2};

@@ -1,5 +1,7 @@
 #include "simulation.h"
 
+#include <limits>
+
 #include "format.h"
 
 namespace hil {
@@ -27,7 +29,7 @@ void fill_sample(Sample& out, std::uint64_t sequence, double t_s, const Measurem
 
 Simulation::Simulation(SimulationSetup setup)
     : plant_(setup.plant_kind, setup.plant_parameters, setup.integrator, std::move(setup.rig),
-             setup.period_s),
+             setup.period_s, setup.external_plant.get()),
       control_(std::move(setup.controller), setup.reference, std::move(setup.reference_table),
                setup.plant_parameters.i_max, std::move(setup.sensing), setup.safety,
                setup.plant_parameters.theta_min, setup.plant_parameters.theta_max),
@@ -75,7 +77,9 @@ PeriodStatus Simulation::run_period(Sample& out) {
         out.estimated = true;
         const PlantState estimate = observer->estimate();
         for (int i = 0; i < 6; ++i) out.estimate[static_cast<std::size_t>(i)] = estimate[i];
-        out.estimate_nees = observer->nees(plant_.state());
+        // An external plant's true state is its own: no NEES against it.
+        out.estimate_nees = plant_.external() ? std::numeric_limits<double>::quiet_NaN()
+                                              : observer->nees(plant_.state());
     }
     if (control.stop) {  // the safety monitor ends the run: this row is its last
         ++period_index_;
@@ -118,6 +122,9 @@ std::string failure_text(PeriodStatus status, const char* variable, double t_s) 
                           shortest(t_s).c_str());
         case PeriodStatus::DaqFailed:
             return format("the DAQ failed at t = %s s", shortest(t_s).c_str());
+        case PeriodStatus::PlantFailed:
+            return format("the plant failed a step at t = %s s: %s", shortest(t_s).c_str(),
+                          variable ? variable : "?");
         case PeriodStatus::SafetyStop:
         case PeriodStatus::Ok:
             break;

@@ -24,6 +24,8 @@ struct SimulationSetup {
     RigSetup rig;                               // disturbances and faults (docs/model.md §6)
     SafetyLimits safety;                        // the safety monitor, off by default
     SensorProcessing sensing;                   // filters and observer (default: none)
+    // An FMU plant instead of the native model of plant_kind (null: the native one)
+    std::shared_ptr<const ExternalPlantFactory> external_plant;
 };
 
 // Everything that may change while a run goes on, crossing into the loop whole.

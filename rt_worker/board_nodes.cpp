@@ -46,7 +46,7 @@ bool exchange_or_fail(daq::ComediIo& io, std::size_t exchange, BoardNodeReport& 
 BoardPlantNode::BoardPlantNode(BoardPlantSetup setup)
     : plant_(setup.simulation.plant_kind, setup.simulation.plant_parameters,
              setup.simulation.integrator, std::move(setup.simulation.rig),
-             setup.simulation.period_s),
+             setup.simulation.period_s, setup.simulation.external_plant.get()),
       reference_(reference_of(setup.simulation)),
       io_(std::move(setup.io)),
       sensor_out_(daq::sensor_wires(*io_, daq::WireDirection::out)),

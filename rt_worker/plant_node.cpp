@@ -33,7 +33,7 @@ daq::UdpLinkConfig command_link(const PlantNodeSetup& s, const daq::ChannelMap& 
 PlantNode::PlantNode(PlantNodeSetup setup)
     : plant_(setup.simulation.plant_kind, setup.simulation.plant_parameters,
              setup.simulation.integrator, std::move(setup.simulation.rig),
-             setup.simulation.period_s),
+             setup.simulation.period_s, setup.simulation.external_plant.get()),
       reference_(reference_of(setup.simulation)),
       cards_(setup.cards, setup.card_options),
       link_(command_link(setup, cards_.channels(), kCommandValues)),

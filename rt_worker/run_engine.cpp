@@ -123,6 +123,7 @@ EngineResult RunEngine::wait() {
     if (result.state == EngineState::Failed) {
         result.failure = simulation_.failure_message();
         result.daq_failed = simulation_.failure() == PeriodStatus::DaqFailed;
+        result.plant_failed = simulation_.failure() == PeriodStatus::PlantFailed;
     }
     result.metrics = metrics_.result();
     result.periods = simulation_.period_index();
@@ -130,6 +131,8 @@ EngineResult RunEngine::wait() {
     result.timing = thread_.summary();
     result.live_overruns = live_ring_ ? live_ring_->overruns() : 0;
     result.faults = simulation_.plant_stage().fault_report();
+    if (const ExternalPlant* plant = simulation_.plant_stage().external())
+        result.plant_step = plant->step_cost();
     result.safety = simulation_.control().safety().report();
     return result;
 }

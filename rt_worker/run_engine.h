@@ -37,8 +37,11 @@ enum class EngineState { Idle, Running, Paused, Finished, Failed, Stopped, Safet
 // What a run did, once it has ended.
 struct EngineResult {
     EngineState state = EngineState::Idle;
-    std::string failure;      // why the run failed (state Failed)
-    bool daq_failed = false;  // ... because the signal path's I/O failed (a board's insnlist)
+    std::string failure;        // why the run failed (state Failed)
+    bool daq_failed = false;    // ... because the signal path's I/O failed (a board's insnlist)
+    bool plant_failed = false;  // ... because an FMU plant refused a step
+    // An FMU plant's per-period step cost (steps 0: a native plant)
+    StepCost plant_step;
     RunMetrics metrics;
     std::uint64_t periods = 0;  // control periods simulated
     double wall_time_s = 0.0;

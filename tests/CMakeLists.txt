@@ -116,6 +116,9 @@ target_compile_definitions(tst_app_commands PRIVATE HILBENCH_SOURCE_DIR="${PROJE
 # The DAQ layer's own suites (daq_*).
 add_subdirectory(daq)
 
+# FMI 2.0 export and import (fmi_*), with the test FMUs built in C.
+add_subdirectory(fmi)
+
 # The real-time worker's suites (rt_*).
 add_subdirectory(rt_worker)
 

@@ -253,6 +253,7 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
             break;
         case app::RunOutcome::SafetyStop:
         case app::RunOutcome::DaqFailed:
+        case app::RunOutcome::PlantFailed:
             show_banner(QString::fromStdString(summary.message) + ". The CSV keeps the " + rows +
                             " (File ▸ Export CSV).",
                         Severity::Error);

@@ -34,6 +34,8 @@ QString outcome_text(const RunRecord& r) {
             return "safety stop";
         case app::RunOutcome::DaqFailed:
             return "DAQ failed";
+        case app::RunOutcome::PlantFailed:
+            return "plant failed";
     }
     return {};
 }

@@ -226,6 +226,9 @@ void StatusPanel::show_result(const RunBridge& run) {
         case app::RunOutcome::DaqFailed:
             state = "DAQ FAILED: " + QString::fromStdString(s->message);
             break;
+        case app::RunOutcome::PlantFailed:
+            state = "PLANT FAILED: " + QString::fromStdString(s->message);
+            break;
     }
     const bool bad =
         s->outcome != app::RunOutcome::Completed && s->outcome != app::RunOutcome::Interrupted;

@@ -59,6 +59,9 @@ struct ControllerSetup {
 // One row of the controller table: everything the config, the window, the CSV, the summary
 // and the bench need to know about a controller. Adding one: a file under core/controllers/
 // with its class and this row, listed in controller_table.cpp (CONTRIBUTING.md, "a controller").
+// full_state: θ, θ̇, p_L (or p1 and p2), x_v, ẋ_v (backstepping's five steps).
+enum class ControllerReads { nothing, theta, full_state };
+
 struct ControllerInfo {
     ControllerKind kind;
     std::string_view json_name;  // controller.type
@@ -73,6 +76,9 @@ struct ControllerInfo {
     bool uses_derivatives = false;
     bool uses_replay = false;      // reads controller.replay (a recording's u)
     bool uses_adaptation = false;  // reads controller.adaptation (its estimates' bounds)
+    // The measurement it reads: an FMU plant that does not give a channel it needs is refused
+    // before the run (docs/fmi.md).
+    ControllerReads reads = ControllerReads::full_state;
 };
 
 // Two rows' lists as one (a controller that extends another's gains or signals keeps them the

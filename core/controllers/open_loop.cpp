@@ -18,10 +18,13 @@ std::unique_ptr<Controller> make(ControllerSetup s) {
 }  // namespace
 
 const ControllerInfo& open_loop_controller() {
-    static const ControllerInfo info{
-        ControllerKind::OpenLoop, "open_loop", "Open loop", {}, {}, make, {},
-        /*uses_model=*/false,
-        /*uses_stimulus=*/true};
+    static const ControllerInfo info = [] {
+        ControllerInfo row{ControllerKind::OpenLoop, "open_loop", "Open loop", {}, {}, make};
+        row.uses_model = false;
+        row.uses_stimulus = true;
+        row.reads = ControllerReads::nothing;
+        return row;
+    }();
     return info;
 }
 

@@ -47,7 +47,11 @@ std::unique_ptr<Controller> make(ControllerSetup s) {
 }  // namespace
 
 const ControllerInfo& pid_controller() {
-    static const ControllerInfo info{ControllerKind::Pid, "pid", "PID", kGains, {}, make, kPresets};
+    static const ControllerInfo info = [] {
+        ControllerInfo row{ControllerKind::Pid, "pid", "PID", kGains, {}, make, kPresets};
+        row.reads = ControllerReads::theta;
+        return row;
+    }();
     return info;
 }
 

@@ -34,6 +34,7 @@ const ControllerInfo& replay_controller() {
         ControllerInfo row{ControllerKind::Replay, "replay", "Replay a recording", {}, {}, make};
         row.uses_model = false;
         row.uses_replay = true;
+        row.reads = ControllerReads::nothing;
         return row;
     }();
     return info;

@@ -5,6 +5,7 @@
 
 #include "core/integrator.h"
 #include "core/plant_model.h"
+#include "core/rk4_integrator.h"
 
 using namespace hil;
 

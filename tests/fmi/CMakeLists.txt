@@ -1,0 +1,10 @@
+# FMI 2.0 (fmi_*): the exported joint FMU as another tool takes it, and foreign FMUs as the
+# plant. The test FMUs (a mass-spring joint in C and broken variants) are built by fixtures/.
+add_subdirectory(fixtures)
+
+hil_add_cli_test(fmi_export tst_fmi_export.cpp)
+target_link_libraries(tst_fmi_export PRIVATE hil::fmi ${CMAKE_DL_LIBS})
+
+hil_add_cli_test(fmi_import tst_fmi_import.cpp)
+target_compile_definitions(tst_fmi_import PRIVATE HIL_TEST_FMU_DIR="${HIL_TEST_FMU_DIR}")
+add_dependencies(tst_fmi_import hil_test_fmus)
