@@ -64,6 +64,40 @@ QString missing_channel(const RunConfig& c) {
     return {};
 }
 
+bool input_given(const fmi::FmuSpec& spec, const char* input) {
+    for (const auto& [joint, name] : spec.inputs)
+        if (joint == input) return true;
+    return false;
+}
+
+// The rig's parts that act inside the native model cannot reach a foreign FMU: said per key.
+void check_rig_reaches(const RunConfig& c, ConfigErrors& errors) {
+    const fmi::FmuSpec& s = *c.plant_fmu;
+    const bool supply = input_given(s, "p_s_Pa");
+    for (std::size_t i = 0; i < c.faults.count; ++i) {
+        const FaultKind kind = c.faults.items[i].kind;
+        const QString key = QString("faults[%1].kind").arg(i);
+        if (kind == FaultKind::StuckSpool || kind == FaultKind::Blockage)
+            errors.add(key, QString("a %1 fault acts on the native model's valve; an FMU plant is "
+                                    "its own valve (sensor, command and supply faults apply)")
+                                .arg(qt_name(kind)));
+        else if (kind == FaultKind::Loss && !supply)
+            errors.add(key,
+                       "a loss of supply needs the FMU's supply input: map "
+                       "plant.fmu.inputs.p_s_Pa");
+    }
+    if (c.disturbance.supply_on && !supply)
+        errors.add("disturbance.supply",
+                   "the FMU plant takes no supply: map plant.fmu.inputs.p_s_Pa");
+    if (c.disturbance.torque_on && !input_given(s, "tau_ext_Nm"))
+        errors.add("disturbance.torque",
+                   "the FMU plant takes no external torque: map plant.fmu.inputs.tau_ext_Nm");
+    if (c.disturbance.payload_on)
+        errors.add("disturbance.payload",
+                   "a payload changes the native model's inertia; an FMU plant's mass is its own "
+                   "(set it through plant.fmu.parameters)");
+}
+
 QJsonObject names_json(const std::vector<std::pair<std::string, std::string>>& names) {
     QJsonObject o;
     for (const auto& [joint, name] : names)
@@ -100,6 +134,8 @@ void read_plant_fmu(ObjectReader& plant, RunConfig& c, const QString& base_dir) 
 
 void attach_plant_fmu(RunConfig& c, ConfigErrors& errors) {
     if (!c.plant_fmu || c.plant_fmu->path.empty()) return;
+    check_rig_reaches(c, errors);
+    if (!errors.empty()) return;
     try {
         auto plant = std::make_shared<fmi::FmuPlantFactory>(*c.plant_fmu, c.control_period_s,
                                                             derive(c.plant).alpha);

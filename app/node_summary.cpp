@@ -86,6 +86,7 @@ std::string plant_node_json(const RunConfig& config, const rt::PlantNodeReport& 
     RunSummary s =
         base_summary(config, r.end, r.metrics, r.periods, r.wall_time_s, r.rt, r.timing, message);
     s.engine.faults = r.faults;  // the faults act in the plant node
+    s.engine.plant_step = r.plant_step;
     s.rig_parts = RigParts::faults;
     if (recorder) {
         s.engine.recorder = *recorder;
@@ -169,6 +170,7 @@ std::string board_node_json(const RunConfig& config, const rt::BoardNodeReport& 
     if (r.daq_failed) s.outcome = RunOutcome::DaqFailed;
     s.rig_parts = plant ? RigParts::faults : RigParts::safety;
     s.engine.faults = r.faults;
+    s.engine.plant_step = r.plant_step;
     s.engine.safety = r.safety;
     s.comedi = r.board;
     if (recorder) {

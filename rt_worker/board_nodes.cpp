@@ -178,6 +178,7 @@ BoardNodeReport BoardPlantNode::wait() {
         r.failure += " at t = " + shortest(static_cast<double>(period_) * period_s_) + " s";
     r.ring_overruns = ring_.overruns();
     r.faults = plant_.fault_report();
+    if (const ExternalPlant* external = plant_.external()) r.plant_step = external->step_cost();
     return r;
 }
 

@@ -45,6 +45,7 @@ struct BoardNodeReport {
     std::uint64_t caught_up_periods = 0;  // plant: run late, for ticks the thread missed
     std::uint64_t ring_overruns = 0;
     FaultReport faults;   // plant: the rig's faults
+    StepCost plant_step;  // plant: an FMU plant's steps (steps 0: the native plant)
     SafetyReport safety;  // controller: its safety monitor
     daq::ComediReport board;
 };

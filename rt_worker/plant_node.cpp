@@ -241,6 +241,7 @@ PlantNodeReport PlantNode::wait() {
     r.ao_clipped = cards_.ao_clipped();
     r.ring_overruns = ring_.overruns();
     r.faults = plant_.fault_report();
+    if (const ExternalPlant* external = plant_.external()) r.plant_step = external->step_cost();
     return r;
 }
 

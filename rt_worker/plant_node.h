@@ -82,7 +82,8 @@ struct PlantNodeReport {
     std::uint64_t ai_clipped = 0;
     std::uint64_t ao_clipped = 0;
     std::uint64_t ring_overruns = 0;
-    FaultReport faults;  // when each of the config's faults took effect and cleared
+    FaultReport faults;   // when each of the config's faults took effect and cleared
+    StepCost plant_step;  // an FMU plant's steps (steps 0: the native plant)
     // The controller's safety monitor as its commands told it: periods whose command said a
     // rule was violated, the first period the valve was held at u = 0 for its centre_valve, and
     // the period its stop ended the run (-1: never).

@@ -211,6 +211,31 @@ class TestFmiImport : public QObject {
         QVERIFY2(r.err.contains(says), qPrintable(r.err));
     }
 
+    // What acts inside the native model cannot reach a foreign FMU: refused per key, while a
+    // sensor fault on the joint's θ applies (its offset is in the CSV's measured θ).
+    void rig_parts_an_fmu_cannot_take_are_refused() {
+        QTemporaryDir dir;
+        const QString fmu = dir.filePath("joint.fmu");
+        QCOMPARE(run_hilbench({"export-fmu", "-o", fmu}).exit_code, 0);
+        const QStringList imported{"--set", "plant.model=fmu", "--set",
+                                   "plant.fmu=" + joint_mapping(fmu)};
+        CliResult r = run_hilbench(QStringList{"--batch", ":/presets/valve_stuck.json"} + imported);
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(
+            r.err.contains("faults[0].kind: a stuck_spool fault acts on the native model's valve"),
+            qPrintable(r.err));
+        r = run_hilbench(
+            spring_run(spring_mapping(fixture("mass_spring.fmu")),
+                       {"--set", R"(disturbance.payload={"type":"step","amplitude_kg":1})"}));
+        QCOMPARE(r.exit_code, 2);
+        QVERIFY2(r.err.contains("disturbance.payload"), qPrintable(r.err));
+        r = run_hilbench(QStringList{"--batch", ":/presets/pressure_sensor_drift.json", "--csv",
+                                     dir.filePath("drift.csv")} +
+                         imported);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QVERIFY(!last_json_line(r)["faults"].toArray().isEmpty());
+    }
+
     // PID reads θ only: it runs on an FMU that gives θ alone, and a sweep over one of the
     // FMU's parameters sees each point's value.
     void pid_and_a_sweep_run_on_a_foreign_fmu() {

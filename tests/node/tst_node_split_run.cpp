@@ -2,6 +2,7 @@
 // processes over UDP loopback, Table 6 gains through the 16-bit cards, 5 s. The paper's
 // headline (steady-state error within ±0.2°) must hold through the split, with (next to) no
 // datagram lost.
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include "node_process.h"
@@ -59,6 +60,37 @@ class TestNodeSplitRun : public QObject {
         const qint64 flowing = on_time + late_commands(r.p);
         QVERIFY2(on_time >= flowing * 95 / 100, qPrintable(disturbances(r)));
         QCOMPARE(r.p["round_trip_ns"].toObject()["count"].toInteger(), on_time);
+    }
+
+    // The plant node runs an FMU plant as it runs the native one: the exported joint, imported
+    // back, holds the paper's error over UDP and reports its steps' cost.
+    void an_fmu_plant_runs_in_the_plant_node() {
+        QTemporaryDir dir;
+        const QString fmu = dir.filePath("joint.fmu");
+        QCOMPARE(run_hilbench({"export-fmu", "-o", fmu}).exit_code, 0);
+        const QString mapping =
+            QString(
+                R"({"path":"%1","inputs":{"u_A":"u_A","tau_ext_Nm":"tau_ext_Nm","p_s_Pa":"p_s_Pa"},)"
+                R"("outputs":{"theta_rad":"theta_rad","theta_dot_rad_s":"theta_dot_rad_s",)"
+                R"("p1_Pa":"p1_Pa","p2_Pa":"p2_Pa","p_L_Pa":"p_L_Pa","x_v_m":"x_v_m",)"
+                R"("x_v_dot_m_s":"x_v_dot_m_s"}})")
+                .arg(fmu);
+        SplitRun r;
+        for (int run = 1;; ++run) {
+            r = run_split({"simulation.duration_s=2", "simulation.t_ss_s=1"},
+                          {"--set", "plant.model=fmu", "--set", "plant.fmu=" + mapping});
+            const QString why = spoiled_by_the_machine(r);
+            if (!retry_spoiled(run,
+                               why.isEmpty() ? why : QString("split run %1: %2").arg(run).arg(why)))
+                break;
+        }
+        QVERIFY2(r.plant.exit_code == 0, qPrintable(r.plant.err));
+        QVERIFY2(r.controller.exit_code == 0, qPrintable(r.controller.err));
+        QCOMPARE(r.p["periods"].toInteger(), 2000);
+        const QJsonObject plant = r.p["plant_fmu"].toObject();
+        QVERIFY2(plant["fmu"].toString().contains("joint.fmu"), qPrintable(r.plant.out));
+        QCOMPARE(plant["step_us"].toObject()["steps"].toInteger(), 2000);
+        QVERIFY2(r.p["ss_max_error_deg"].toDouble() <= 0.2, qPrintable(disturbances(r)));
     }
 
     // The filters and the observer live in the controller node (its ControlStage runs them):
