@@ -7,6 +7,7 @@
 class QCheckBox;
 class QLabel;
 class QTableView;
+class QTableWidget;
 
 namespace hil::ui {
 
@@ -26,17 +27,25 @@ class ParameterPanel : public QWidget {
     QTableView* view() const { return view_; }
     QCheckBox* same_as_plant() const { return same_as_plant_; }
     QLabel* message() const { return message_; }
+    // With plant.model "fmu": the FMU's parameters (name, value, unit, range, description);
+    // Table 3's table is then the controller's model. Hidden for the native plants.
+    QTableWidget* fmu_table() const { return fmu_table_; }
 
   signals:
     void changed();  // an accepted edit (the window posts it to a running loop)
 
   private:
     void show_message(const QString& text, bool error);
+    void read_fmu(const RunConfig& config);
+    void fmu_cell_edited(int row, int column);
 
     ParameterTableModel* model_;
     QTableView* view_;
     QCheckBox* same_as_plant_;
     QLabel* message_;
+    QLabel* fmu_label_;
+    QTableWidget* fmu_table_;
+    bool filling_fmu_ = false;
 };
 
 }  // namespace hil::ui

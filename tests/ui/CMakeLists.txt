@@ -14,6 +14,8 @@ function(hil_ui_test name)
 endfunction()
 
 hil_ui_test(parameters)
+target_compile_definitions(tst_ui_parameters PRIVATE HIL_TEST_FMU_DIR="${HIL_TEST_FMU_DIR}")
+add_dependencies(tst_ui_parameters hil_test_fmus)
 hil_ui_test(run_controls)
 hil_ui_test(live_gain)
 hil_ui_test(files)

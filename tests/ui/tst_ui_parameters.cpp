@@ -2,6 +2,7 @@
 // with the allowed range, derived values follow as you type, the controller model can differ.
 #include <QCheckBox>
 #include <QLabel>
+#include <QTableWidget>
 
 #include "ui_test_support.h"
 
@@ -86,6 +87,57 @@ class TestUiParameters : public QObject {
         QCoreApplication::processEvents();
         QCOMPARE(a1.data().toString(), QString("0.000314159"));
         QCOMPARE(w.parameters()->model()->plant().D, 0.02);
+    }
+
+    // An FMU plant: the dock shows the FMU's parameters (Table 3 stays as the controller's
+    // model); a value out of the FMU's range is refused in words, a good one runs exactly.
+    void an_fmu_plant_shows_its_own_parameters() {
+        const QString mapping =
+            QString(R"({"path":"%1/mass_spring.fmu","inputs":{"u_A":"valve_mA"},)"
+                    R"("outputs":{"theta_rad":"angle_deg","theta_dot_rad_s":"rate"},)"
+                    R"("parameters":{"J":0.8}})")
+                .arg(HIL_TEST_FMU_DIR);
+        QStringList errors;
+        const auto config =
+            hil::app::load_config(hil::app::preset_path("open_loop_sine"),
+                                  {"plant.model=fmu", "plant.fmu=" + QString(mapping),
+                                   "simulation.duration_s=1", "simulation.t_ss_s=0.5"},
+                                  &errors);
+        QVERIFY2(config, qPrintable(errors.join('\n')));
+        MainWindow w(false);
+        w.load(*config, "spring.json");
+        w.show();
+        QTableWidget* table = w.parameters()->fmu_table();
+        QVERIFY(table->isVisible());
+        QCOMPARE(table->rowCount(), 5);
+        QCOMPARE(table->item(0, 0)->text(), QString("J"));
+        QCOMPARE(table->item(0, 1)->text(), QString("0.8"));
+        QCOMPARE(table->item(0, 2)->text(), QString("kg.m2"));
+        QVERIFY(type_into_cell(table, 0, 1, "-2"));
+        QLabel* message = w.parameters()->message();
+        QVERIFY(message->isVisible());
+        QVERIFY2(message->text().contains("J = \"-2\" refused") &&
+                     message->text().contains("[1e-06, inf]"),
+                 qPrintable(message->text()));
+        QCOMPARE(table->item(0, 1)->text(), QString("0.8"));
+        QVERIFY(type_into_cell(table, 0, 1, "1.25"));
+        QVERIFY(!message->isVisible());
+        const hil::RunConfig edited = w.edited_config();
+        QVERIFY(edited.plant_fmu);
+        bool found = false;
+        for (const auto& [name, value] : edited.plant_fmu->parameters)
+            if (name == "J") found = value == 1.25;
+        QVERIFY(found);
+        free_running(w, 1.0);
+        QVERIFY(run_to_end(w));
+        const auto expected = hil::app::load_config(
+            hil::app::preset_path("open_loop_sine"),
+            {"plant.model=fmu", "plant.fmu=" + QString(mapping).replace("0.8", "1.25"),
+             "simulation.duration_s=1", "simulation.t_ss_s=0.5"},
+            &errors);
+        QVERIFY(expected);
+        const hil::app::RunSummary batch = hil::app::run_batch(*expected, "");
+        QCOMPARE(w.run().summary()->metrics().rms_error_deg, batch.metrics().rms_error_deg);
     }
 
     void controller_model_can_differ_from_the_plant() {
