@@ -23,16 +23,9 @@ constexpr Range kAngleLimitRange{0.0, 180.0};  // deg
 constexpr Range kSpeedLimitRange{1e-6, 1e4};   // rad/s: a limit of 0 would trip at rest
 const QStringList kSupplyKinds{"step", "csv"};
 
-// What `value` means for each kind: its range, its unit (the channel's SI unit for a sensor)
-// and, for the messages, what it does; stuck, dropout, stuck_spool take none.
-struct ValueRule {
-    bool needed;
-    Range range;
-    QString unit;
-    QString meaning;
-};
+}  // namespace
 
-ValueRule value_rule(FaultKind kind, FaultTarget target) {
+FaultValueRule fault_value_rule(FaultKind kind, FaultTarget target) {
     const QString unit = target.is_sensor() ? qt_text(si_unit(target.sensor)) : QString();
     const bool pressure = unit == "Pa";  // a pressure's offset or drift: the one pressure rule
     switch (kind) {
@@ -55,6 +48,8 @@ ValueRule value_rule(FaultKind kind, FaultTarget target) {
             return {false, {0, 0}, {}, {}};
     }
 }
+
+namespace {
 
 QStringList kinds_for(FaultTarget target) {
     QStringList out;
@@ -124,7 +119,7 @@ void read_fault(const QJsonValue& item, const QString& path, PlantKind plant_mod
                        " plant (its pressure sensors: " + pressures.join(", ") + ")");
     }
     if (!kind.isEmpty()) {
-        const ValueRule rule = value_rule(f.kind, f.target);
+        const FaultValueRule rule = fault_value_rule(f.kind, f.target);
         const QString unit = rule.unit.isEmpty() ? QString() : " " + rule.unit;
         const QString allowed = range_text(rule.range, rule.unit) + " (" + rule.meaning + ")";
         if (rule.needed && !r.has(u"value"_s)) {
@@ -153,11 +148,11 @@ void read_fault(const QJsonValue& item, const QString& path, PlantKind plant_mod
 }
 
 bool fault_takes_value(FaultKind kind, FaultTarget target) {
-    return value_rule(kind, target).needed;
+    return fault_value_rule(kind, target).needed;
 }
 
 QString fault_value_text(FaultKind kind, FaultTarget target) {
-    const ValueRule rule = value_rule(kind, target);
+    const FaultValueRule rule = fault_value_rule(kind, target);
     return rule.needed ? range_text(rule.range, rule.unit) + " (" + rule.meaning + ")" : QString();
 }
 

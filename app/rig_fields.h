@@ -24,6 +24,15 @@ void read_fault(const QJsonValue& item, const QString& path, PlantKind plant_mod
                 ConfigErrors& errors, FaultList& out);
 // Its inverse, as a saved config writes it.
 QJsonObject fault_json(const FaultSpec& fault);
+// What `value` means for a `kind` fault on `target`: whether it takes one, its range in `unit`
+// (the channel's SI unit for a sensor), and what it does, for messages.
+struct FaultValueRule {
+    bool needed;
+    Range range;
+    QString unit;
+    QString meaning;
+};
+FaultValueRule fault_value_rule(FaultKind kind, FaultTarget target);
 // Whether a `kind` fault on `target` takes a value, and what it means: "[0, 1] (f: ...)".
 bool fault_takes_value(FaultKind kind, FaultTarget target);
 QString fault_value_text(FaultKind kind, FaultTarget target);

@@ -18,13 +18,16 @@ set_target_properties(hil_joint_fmu PROPERTIES
   PREFIX "" OUTPUT_NAME hilbench_joint
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fmi
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
-target_link_options(hil_joint_fmu PRIVATE -static-libstdc++ -static-libgcc -Wl,--exclude-libs,ALL
+target_link_options(hil_joint_fmu PRIVATE -Wl,--exclude-libs,ALL
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/joint_fmu.map -s)
 set_property(TARGET hil_joint_fmu APPEND PROPERTY LINK_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/joint_fmu.map)
 if(NOT HILBENCH_SANITIZE AND NOT HILBENCH_TSAN AND NOT HILBENCH_FUZZ)
-  # A sanitizer's runtime comes from the executable that loads the FMU.
-  target_link_options(hil_joint_fmu PRIVATE -Wl,--no-undefined)
+  # The shipped binary carries its C++ runtime. Sanitizer builds link the shared one instead:
+  # their runtime comes from the executable that loads the FMU, and a static libstdc++'s
+  # exception pool (72 KiB, allocated at load) is lost at every dlclose, which LeakSanitizer
+  # rightly reports (docs/fmi.md says so for the shipped binary).
+  target_link_options(hil_joint_fmu PRIVATE -static-libstdc++ -static-libgcc -Wl,--no-undefined)
 endif()
 set(HIL_JOINT_FMU_BINARY ${PROJECT_BINARY_DIR}/fmi/hilbench_joint.so PARENT_SCOPE)
 

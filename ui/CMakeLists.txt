@@ -44,6 +44,7 @@ add_library(hil_ui STATIC
   sensing_panel.cpp
   compare_table.cpp
   xy_plot.cpp
+  column_display.cpp
   screenshot.cpp
   gui_bench.cpp
   results_figures.cpp

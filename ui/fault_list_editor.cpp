@@ -16,6 +16,7 @@
 #include "app/json_reader.h"
 #include "app/rig_fields.h"
 #include "ui/enum_combo.h"
+#include "ui/fault_units.h"
 
 namespace hil::ui {
 
@@ -64,6 +65,7 @@ FaultListEditor::FaultListEditor(QWidget* parent)
     until_->setObjectName("fault_until");
     until_->setPlaceholderText("never (holds to the end)");
     value_->setObjectName("fault_value");
+    value_rule_->setObjectName("fault_value_rule");
     value_rule_->setWordWrap(true);
     value_rule_->setStyleSheet("color: #555;");
     add_enum_items<FaultTarget>(target_);
@@ -147,8 +149,14 @@ FaultListEditor::FaultListEditor(QWidget* parent)
     });
     connect(inject_, &QPushButton::clicked, this, [this] {
         // The index it will have in the run is the window's to say; the form is checked as a row.
-        if (const auto fault = form_fault(static_cast<int>(faults_.count), true))
-            emit inject_requested(*fault);
+        const auto fault = form_fault(static_cast<int>(faults_.count), true);
+        if (!fault) return;
+        // The form now holds the injected fault, not the selected row's: let go of the row, so
+        // that Change row cannot overwrite it with the injected values later.
+        table_->clearSelection();
+        table_->setCurrentCell(-1, -1);
+        update_buttons();
+        emit inject_requested(*fault);
     });
     fill_kinds();
     show_value_rule();
@@ -182,7 +190,9 @@ void FaultListEditor::fill_table() {
         const FaultSpec& f = faults_.items[i];
         const QString cells[kColumnCount] = {
             app::number_text(f.at_s), app::qt_name(f.target), app::qt_name(f.kind),
-            app::fault_takes_value(f.kind, f.target) ? app::number_text(f.value) : "–",
+            app::fault_takes_value(f.kind, f.target)
+                ? (shown_value(f) + " " + shown_value_unit(f.kind, f.target).unit).trimmed()
+                : "–",
             number_or_empty(f.until_s)};
         for (int c = 0; c < kColumnCount; ++c)
             table_->setItem(static_cast<int>(i), c, new QTableWidgetItem(cells[c]));
@@ -202,10 +212,18 @@ void FaultListEditor::fill_kinds() {
 }
 
 void FaultListEditor::show_value_rule() {
-    const QString rule =
-        app::fault_value_text(enum_value<FaultKind>(kind_), enum_value<FaultTarget>(target_));
-    value_->setEnabled(!rule.isEmpty());
-    value_rule_->setText(rule.isEmpty() ? "this kind takes no value" : "value in " + rule);
+    const FaultKind kind = enum_value<FaultKind>(kind_);
+    const FaultTarget target = enum_value<FaultTarget>(target_);
+    const app::FaultValueRule rule = app::fault_value_rule(kind, target);
+    value_->setEnabled(rule.needed);
+    if (!rule.needed) {
+        value_rule_->setText("this kind takes no value");
+        return;
+    }
+    const ShownUnit u = shown_value_unit(kind, target);
+    const Range shown{rule.range.min * u.scale, rule.range.max * u.scale};
+    value_rule_->setText("value in " + app::range_text(shown, u.unit) + " (" + rule.meaning +
+                         (u.scale != 1.0 ? "; the config keeps " + rule.unit : QString()) + ")");
 }
 
 void FaultListEditor::load_form(int row) {
@@ -214,8 +232,7 @@ void FaultListEditor::load_form(int row) {
     at_->setText(app::number_text(f.at_s));
     set_enum_value(target_, f.target);
     set_enum_value(kind_, f.kind);
-    value_->setText(app::fault_takes_value(f.kind, f.target) ? app::number_text(f.value)
-                                                             : QString());
+    value_->setText(app::fault_takes_value(f.kind, f.target) ? shown_value(f) : QString());
     until_->setText(number_or_empty(f.until_s));
 }
 
@@ -231,10 +248,26 @@ std::optional<FaultSpec> FaultListEditor::form_fault(int index, bool injected) {
         put("at_s", at_);
         put("until_s", until_);
     }
-    if (app::fault_takes_value(kind, target)) put("value", value_);
     app::ConfigErrors errors(injected ? "Not injected" : "Refused");
+    const QString path = QString("faults[%1]").arg(index);
+    if (app::fault_takes_value(kind, target)) {
+        // Typed in the shown unit: checked there (the message in that unit), then taken to SI.
+        const ShownUnit u = shown_value_unit(kind, target);
+        const app::FaultValueRule rule = app::fault_value_rule(kind, target);
+        const Range shown{rule.range.min * u.scale, rule.range.max * u.scale};
+        const QJsonValue typed = typed_number(value_->text());
+        if (typed.isDouble() && !shown.contains(typed.toDouble()))
+            errors.add(path + ".value", "value " + app::number_text(typed.toDouble()) + " " +
+                                            u.unit + " is outside the allowed range " +
+                                            app::range_text(shown, u.unit) + " (" + rule.meaning +
+                                            ")");
+        else if (typed.isDouble())
+            item["value"] = typed.toDouble() * u.to_si;
+        else if (!typed.isUndefined())
+            item["value"] = typed;
+    }
     FaultList out;
-    app::read_fault(item, QString("faults[%1]").arg(index), plant_, errors, out);
+    if (errors.empty()) app::read_fault(item, path, plant_, errors, out);
     if (!errors.empty()) {
         show_message(errors.lines().join("\n") + " (nothing was changed)", true);
         emit refused(errors.lines().join("\n"));

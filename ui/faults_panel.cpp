@@ -12,6 +12,7 @@
 #include "app/rig_summary.h"
 #include "ui/exact_spin_box.h"
 #include "ui/fault_list_editor.h"
+#include "ui/fault_units.h"
 #include "ui/safety_editor.h"
 #include "ui/wave_editor.h"
 
@@ -20,7 +21,8 @@ namespace hil::ui {
 QString fault_text(std::size_t index, const FaultSpec& f) {
     QString text =
         QString("faults[%1] %2 %3").arg(index).arg(app::qt_name(f.target), app::qt_name(f.kind));
-    if (app::fault_takes_value(f.kind, f.target)) text += " " + app::number_text(f.value);
+    if (app::fault_takes_value(f.kind, f.target))  // in the unit the form takes it
+        text += " " + (shown_value(f) + " " + shown_value_unit(f.kind, f.target).unit).trimmed();
     return text;
 }
 

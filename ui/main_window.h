@@ -65,7 +65,11 @@ class MainWindow : public QMainWindow {
     // The current run's CSV: while it runs, the rows so far (whole rows, continuous).
     bool export_csv(const QString& path, QString* error);
     bool export_run(int history_index, const QString& path, QString* error);
-    bool export_plots(const QString& path, QString* error) const;  // .png or .pdf
+    // .png (at `png_size`; empty: as on the screen) or .pdf
+    // The run's CSV rows between the cursors A and B (when both are set), else those in the
+    // plots' visible time range: the CSV's own lines, its comments and header kept.
+    bool export_visible_csv(const QString& path, QString* error);
+    bool export_plots(const QString& path, QString* error, QSize png_size = {}) const;
 
     // Comparing (main_window_compare.cpp): run `history_index` (or a run's CSV from disk, which
     // joins the history as such) faded on the plots, its figures beside the current run's.
@@ -152,6 +156,8 @@ class MainWindow : public QMainWindow {
     // Before the edited config is replaced or the window closes (`what` it is for): Save, Discard
     // or Cancel, as desktop editors ask. True: go on (saved, discarded, or nothing unsaved).
     bool edits_may_go(const QString& what);
+    // The PNG export's size: as on the screen (an empty size) or a standard one; none: cancelled.
+    std::optional<QSize> ask_png_size();
     void export_dialog(const QString& what);
     void export_run_dialog(int history_index);
     bool copy_csv(const QString& source, const QString& path, bool partial, QString* error) const;

@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QKeySequence>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -71,6 +72,7 @@ void MainWindow::build_menus() {
         if (!folder.isEmpty()) set_recordings_folder(folder);
     });
     file->addAction("Export plots as &PNG…", this, [this] { export_dialog("png"); });
+    file->addAction("Export &visible range as CSV…", this, [this] { export_dialog("visible"); });
     file->addAction("Export plots as P&DF…", this, [this] { export_dialog("pdf"); });
     file->addSeparator();
     file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
@@ -136,9 +138,23 @@ bool MainWindow::save_config_to(const QString& path, QString* error) {
     return true;
 }
 
-bool MainWindow::export_plots(const QString& path, QString* error) const {
+bool MainWindow::export_plots(const QString& path, QString* error, QSize png_size) const {
     if (path.endsWith(".pdf", Qt::CaseInsensitive)) return plots_->export_pdf(path, error);
-    return plots_->export_png(path, error);
+    return plots_->export_png(path, error, png_size);
+}
+
+std::optional<QSize> MainWindow::ask_png_size() {
+    const QSize screen = plots_->plot_area()->size();
+    const QString as_shown =
+        QString("as on the screen (%1 × %2)").arg(screen.width()).arg(screen.height());
+    const QStringList sizes{as_shown, "1280 × 720", "1920 × 1080", "2560 × 1440", "3840 × 2160"};
+    bool ok = false;
+    const QString choice =
+        QInputDialog::getItem(this, "Export plots as PNG", "Size in pixels:", sizes, 0, false, &ok);
+    if (!ok) return std::nullopt;
+    if (choice == as_shown) return QSize();
+    const QStringList wh = choice.split(" × ");
+    return QSize(wh[0].toInt(), wh[1].toInt());
 }
 
 bool MainWindow::edits_may_go(const QString& what) {
@@ -186,20 +202,26 @@ bool MainWindow::save_dialog(bool ask) {
 }
 
 void MainWindow::export_dialog(const QString& what) {
-    if (what == "csv" && !run_.session()) {  // said before any file dialog opens
+    if ((what == "csv" || what == "visible") && !run_.session()) {  // said before any dialog
         show_banner("Nothing to export yet: start a run first (every run is recorded)",
                     Severity::Warning, BannerOwner::Files);
         return;
     }
-    const QString filter = what == "csv"   ? "CSV (*.csv)"
-                           : what == "pdf" ? "PDF (*.pdf)"
-                                           : "PNG (*.png)";
-    const QString path =
-        QFileDialog::getSaveFileName(this, "Export", dialog_start("export", "run." + what), filter);
+    const bool csv = what == "csv" || what == "visible";
+    const QString filter = csv ? "CSV (*.csv)" : what == "pdf" ? "PDF (*.pdf)" : "PNG (*.png)";
+    const QString path = QFileDialog::getSaveFileName(
+        this, "Export",
+        dialog_start("export",
+                     what == "visible" ? "run_range.csv" : "run." + QString(csv ? "csv" : what)),
+        filter);
     if (path.isEmpty()) return;
     remember_dialog_folder("export", path);
+    std::optional<QSize> size = QSize();
+    if (what == "png" && !(size = ask_png_size())) return;
     QString error;
-    const bool ok = what == "csv" ? export_csv(path, &error) : export_plots(path, &error);
+    const bool ok = what == "csv"       ? export_csv(path, &error)
+                    : what == "visible" ? export_visible_csv(path, &error)
+                                        : export_plots(path, &error, *size);
     if (ok) {
         action_succeeded(BannerOwner::Files, "exported " + path);
     } else {

@@ -93,6 +93,7 @@ bool MainWindow::start_run() {
     plots_->set_two_chamber(config->plant_model == PlantKind::TwoChamber);
     plots_->set_controller(config->controller);
     start_fault_events(*config);
+    plots_->set_estimates(config->observer.kind != ObserverKind::None);
     show_current_figures(QString("Run %1 (running)").arg(run_number_), nullptr);
     warned_endstop_ = false;
     show_banner({}, Severity::Info);

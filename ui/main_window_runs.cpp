@@ -1,5 +1,7 @@
 // MainWindow: keeping runs — the history, exports (also mid-run), the recordings folder, asking
 // before anything unexported is dropped, quitting on a signal.
+#include <qcustomplot.h>
+
 #include <QAction>
 #include <QFile>
 #include <QFileDialog>
@@ -8,11 +10,15 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <algorithm>
+#include <cmath>
 
 #include "app/exit_status.h"
 #include "app/output_file.h"
 #include "ui/dialog_folder.h"
+#include "ui/live_plot.h"
 #include "ui/main_window.h"
+#include "ui/plot_panel.h"
 #include "ui/run_history.h"
 #include "ui/runs_panel.h"
 
@@ -71,6 +77,61 @@ bool MainWindow::export_csv(const QString& path, QString* error) {
     if (!copy_csv(run_.csv_path(), path, partial, error)) return false;
     if (!partial) history_->mark_exported(run_.csv_path());
     return true;
+}
+
+bool MainWindow::export_visible_csv(const QString& path, QString* error) {
+    if (!run_.session()) {
+        *error = "Nothing to export yet: start a run first (every run is recorded)";
+        return false;
+    }
+    // Between the cursors when both are set, else the plots' visible time range.
+    const double a = plots_->measure(0), b = plots_->measure(1);
+    const bool cursors = plots_->measuring() && std::isfinite(a) && std::isfinite(b);
+    const QCPRange view = plots_->plot(PlotPanel::kTheta)->xAxis->range();
+    const double t0 = cursors ? std::min(a, b) : view.lower;
+    const double t1 = cursors ? std::max(a, b) : view.upper;
+    QFile in(run_.csv_path());
+    if (!in.open(QIODevice::ReadOnly)) {
+        *error = "Cannot read the recording " + run_.csv_path();
+        return false;
+    }
+    QByteArray data = in.readAll();
+    data.truncate(static_cast<qsizetype>(data.lastIndexOf('\n') + 1));  // whole rows only
+    QByteArray out;
+    bool header_seen = false;
+    qsizetype rows = 0;
+    for (const QByteArray& line : data.split('\n')) {
+        if (line.isEmpty()) continue;
+        if (line.startsWith('#')) {
+            out += line + '\n';
+            continue;
+        }
+        if (!header_seen) {  // the selection said where the header's comments end
+            out += QString("# rows with t_s in [%1, %2] s: %3\n")
+                       .arg(t0, 0, 'g', 12)
+                       .arg(t1, 0, 'g', 12)
+                       .arg(cursors ? "between cursors A and B" : "the plots' visible range")
+                       .toUtf8();
+            out += line + '\n';
+            header_seen = true;
+            continue;
+        }
+        const double t = line.left(line.indexOf(',')).toDouble();  // t_s is the first column
+        if (t >= t0 - 1e-12 && t <= t1 + 1e-12) {
+            out += line + '\n';
+            ++rows;
+        }
+    }
+    if (rows == 0) {
+        *error = QString("No rows between t = %1 s and %2 s: zoom or move the cursors onto the run")
+                     .arg(t0, 0, 'g', 6)
+                     .arg(t1, 0, 'g', 6);
+        return false;
+    }
+    QString why;
+    if (app::write_whole_file(path, out, &why) == app::kExitOk) return true;
+    *error = "Cannot write " + why;
+    return false;
 }
 
 bool MainWindow::export_run(int index, const QString& path, QString* error) {

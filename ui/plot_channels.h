@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cmath>
+#include <string_view>
+
 #include "core/sample.h"
 #include "ui/plot_panel.h"
 #include "ui/units.h"
@@ -34,6 +37,21 @@ inline const PlotChannel kPlotChannels[] = {
     {PlotPanel::kValve, 1, [](const Sample& s) { return s.u_a * kMaPerA; }, "u_A", kMaPerA},
     {PlotPanel::kError, 0, [](const Sample& s) { return s.error_rad * kDegPerRad; }, "error_deg",
      1.0},
+    // The observer's estimates (NaN without one). The estimate vector is the model's state:
+    // x_v is its fifth entry with two chambers, its fourth in the reduced model (no p1, p2).
+    {PlotPanel::kTheta, PlotPanel::kEstimatedThetaSeries,
+     [](const Sample& s) { return s.estimated ? s.estimate[0] * kDegPerRad : NAN; },
+     "theta_hat_deg", 1.0},
+    {PlotPanel::kValve, PlotPanel::kEstimatedXvSeries,
+     [](const Sample& s) {
+         return s.estimated ? s.estimate[std::isnan(s.p1_pa) ? 3 : 4] * kMmPerM : NAN;
+     },
+     "x_v_hat_m", kMmPerM},
 };
+
+inline bool is_estimate_channel(std::size_t channel) {
+    const std::string_view column = kPlotChannels[channel].column;
+    return column == "theta_hat_deg" || column == "x_v_hat_m";
+}
 
 }  // namespace hil::ui

@@ -63,12 +63,15 @@ void PlotPanel::make_plots() {
     plots_ = {
         new LivePlot({Row{"θ [deg]", {}}},
                      {Series{"θ", kBlue}, Series{"θ_d", kRed, 0, false, Qt::DashLine},
-                      Series{"θ measured", kGreen, 0, false, Qt::DotLine}},
+                      Series{"θ measured", kGreen, 0, false, Qt::DotLine},
+                      Series{"θ̂ (observer)", kPurple, 0, false, Qt::DashDotLine}},
                      area_),
         new LivePlot({Row{"p [MPa]", {}}},
                      {Series{"p_L", kBlack}, Series{"p1", kGreen}, Series{"p2", kPurple}}, area_),
         new LivePlot({Row{"x_v [mm]", "u [mA]"}},
-                     {Series{"x_v", kBlue}, Series{"u", kOrange, 0, true}}, area_),
+                     {Series{"x_v", kBlue}, Series{"u", kOrange, 0, true},
+                      Series{"x̂_v (observer)", kPurple, 0, false, Qt::DashDotLine}},
+                     area_),
         new LivePlot({Row{"e_1 [deg]", {}}}, {Series{"e_1", kRed}}, area_),
         internal_plot(find_controller(controller_), area_),
     };
@@ -323,6 +326,11 @@ void PlotPanel::add_event(double t_s, Event event) {
 
 QVector<double> PlotPanel::event_marks_s() const { return plots_[kTheta]->event_markers(); }
 
+void PlotPanel::set_estimates(bool available) {
+    estimates_ = available;
+    apply_signal_visibility();
+}
+
 void PlotPanel::set_measured_theta(bool shown) {
     measured_theta_ = shown;
     apply_signal_visibility();
@@ -352,11 +360,33 @@ void PlotPanel::show_cursor(double t_s) {
         readout_->setText(QString("t = %1 s   ").arg(t_s, 0, 'f', 3) + parts.join("   "));
 }
 
-bool PlotPanel::export_png(const QString& path, QString* error) const {
+bool PlotPanel::export_png(const QString& path, QString* error, QSize size) const {
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
-    if (!area_->grab().save(&buffer, "PNG")) {
+    QImage image;
+    if (size.isEmpty()) {
+        image = area_->grab().toImage();
+    } else {
+        // Each shown plot drawn again in its share of the new size.
+        image = QImage(size, QImage::Format_ARGB32);
+        image.fill(Qt::white);
+        const double sx = double(size.width()) / area_->width();
+        const double sy = double(size.height()) / area_->height();
+        QCPPainter painter(&image);
+        for (LivePlot* p : plots_) {
+            if (!p->isVisible()) continue;
+            const QRect r = p->geometry();
+            painter.save();
+            painter.translate(std::round(r.x() * sx), std::round(r.y() * sy));
+            p->toPainter(&painter, int(std::round(r.width() * sx)),
+                         int(std::round(r.height() * sy)));
+            painter.restore();
+        }
+    }
+    image.setDotsPerMeterX(3780);  // 96 dpi
+    image.setDotsPerMeterY(3780);
+    if (image.isNull() || !image.save(&buffer, "PNG")) {
         *error = "cannot draw the PNG for " + path;
         return false;
     }

@@ -63,8 +63,12 @@ class PlotPanel : public QWidget {
     void add_event(double t_s, Event event);
     QVector<double> event_marks_s() const;
     // θ as the controller measured it, beside the true θ (for a run with a sensor fault on θ).
+    // With an observer, its θ̂ and x̂_v are signals of the Signals menu (hidden by default).
+    void set_estimates(bool available);
     void set_measured_theta(bool shown);
     static constexpr int kMeasuredThetaSeries = 2;
+    static constexpr int kEstimatedThetaSeries = 3;  // θ̂, the observer's (plot_channels.h)
+    static constexpr int kEstimatedXvSeries = 2;     // x̂_v, on the x_v, u plot
     std::uint64_t replots() const { return replots_; }
     double last_time_s() const { return last_t_s_; }
     QLabel* readout() const { return readout_; }
@@ -98,7 +102,9 @@ class PlotPanel : public QWidget {
     int series_of(PlotIndex plot, int channel) const { return series_[plot][channel]; }
     QToolButton* signals_button() const { return signals_button_; }
 
-    bool export_png(const QString& path, QString* error) const;
+    // At `size` pixels (the plots laid out again at that size, not a scaled bitmap); an empty
+    // size: as on the screen.
+    bool export_png(const QString& path, QString* error, QSize size = {}) const;
     bool export_pdf(const QString& path, QString* error) const;
     // The visible plots as vectors, one page the size of the plot area.
     bool draw_pdf(QIODevice& device) const;
@@ -136,6 +142,7 @@ class PlotPanel : public QWidget {
     int series_[kPlotCount][kMaxChannels];  // see series_of
     bool chosen_[kPlotCount][kMaxChannels] = {};
     bool two_chamber_ = true;      // p1, p2 exist
+    bool estimates_ = false;       // an observer runs: its estimates may be shown (set_estimates)
     bool measured_theta_ = false;  // the measured θ differs from the true one (set_measured_theta)
     QString overlay_label_;
     std::shared_ptr<const RunTrace> overlay_;  // re-applied when the internal plot is rebuilt

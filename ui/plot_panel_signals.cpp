@@ -36,7 +36,7 @@ void PlotPanel::add_signal_choices() {
     for (auto& row : series_) std::fill(std::begin(row), std::end(row), -1);
     for (std::size_t ch = 0; ch < kChannels; ++ch) {
         series_[kPlotChannels[ch].plot][ch] = kPlotChannels[ch].series;
-        chosen_[kPlotChannels[ch].plot][ch] = true;
+        chosen_[kPlotChannels[ch].plot][ch] = !is_estimate_channel(ch);  // estimates: on demand
     }
     signals_button_ = new QToolButton(this);
     signals_button_->setObjectName("signals_button");
@@ -87,7 +87,8 @@ void PlotPanel::apply_signal_visibility() {
             // The reduced model has no chamber pressures; the measured θ is the true one unless
             // a sensor fault makes them differ.
             const bool exists = (two_chamber_ || !is_chamber_pressure(ch)) &&
-                                (measured_theta_ || !is_measured_theta(ch));
+                                (measured_theta_ || !is_measured_theta(ch)) &&
+                                (estimates_ || !is_estimate_channel(ch));
             plots_[p]->set_series_visible(series_[p][ch], chosen_[p][ch] && exists);
             QAction* action = signal_actions_[p][ch];
             const QSignalBlocker quiet(action);
@@ -123,7 +124,7 @@ void PlotPanel::default_signals() {
     for (int p = 0; p < kFixedPlots; ++p) {
         for (std::size_t ch = 0; ch < kChannels; ++ch)
             set_signal_shown(static_cast<PlotIndex>(p), static_cast<int>(ch),
-                             kPlotChannels[ch].plot == p);
+                             kPlotChannels[ch].plot == p && !is_estimate_channel(ch));
     }
 }
 

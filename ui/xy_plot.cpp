@@ -8,12 +8,21 @@
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
+#include "ui/column_display.h"
 #include "ui/run_trace.h"
 
 namespace hil::ui {
 
 namespace {
 
+QVector<double> shown(const QVector<double>& values, double scale) {
+    QVector<double> out(values);
+    if (scale != 1.0)
+        for (double& v : out) v *= scale;
+    return out;
+}
+
+// The columns drawn in the units the plots use (column_display.h).
 void set_curve(QCPCurve* curve, const RunTrace* trace, const QString& x, const QString& y) {
     const QVector<double>* xs = trace ? trace->values(x) : nullptr;
     const QVector<double>* ys = trace ? trace->values(y) : nullptr;
@@ -23,7 +32,14 @@ void set_curve(QCPCurve* curve, const RunTrace* trace, const QString& x, const Q
     }
     QVector<double> order(xs->size());
     for (qsizetype i = 0; i < order.size(); ++i) order[i] = static_cast<double>(i);
-    curve->setData(order, *xs, *ys, true);
+    curve->setData(order, shown(*xs, column_display(x).scale), shown(*ys, column_display(y).scale),
+                   true);
+}
+
+void fill_columns(QComboBox* box, const QStringList& columns) {
+    box->clear();
+    for (const QString& c : columns) box->addItem(column_display(c).label, c);
+    box->setToolTip("the CSV's column; drawn in the plots' units");
 }
 
 }  // namespace
@@ -60,16 +76,17 @@ XyPlot::XyPlot(QWidget* parent)
 
 XyPlot::~XyPlot() = default;
 
+QString XyPlot::x_column_name() const { return x_->currentData().toString(); }
+QString XyPlot::y_column_name() const { return y_->currentData().toString(); }
+
 void XyPlot::set_run(const RunTrace& trace) {
     run_ = std::make_unique<RunTrace>(trace);
-    const QString x = x_->currentText().isEmpty() ? QString("x_v_m") : x_->currentText();
-    const QString y = y_->currentText().isEmpty() ? QString("p_L_Pa") : y_->currentText();
+    const QString x = x_->currentIndex() < 0 ? QString("x_v_m") : x_column_name();
+    const QString y = y_->currentIndex() < 0 ? QString("p_L_Pa") : y_column_name();
     {
         const QSignalBlocker bx(x_), by(y_);
-        x_->clear();
-        y_->clear();
-        x_->addItems(trace.columns);
-        y_->addItems(trace.columns);
+        fill_columns(x_, trace.columns);
+        fill_columns(y_, trace.columns);
     }
     choose(x, y);
 }
@@ -81,17 +98,17 @@ void XyPlot::set_overlay(const RunTrace* trace) {
 
 void XyPlot::choose(const QString& x_column, const QString& y_column) {
     const QSignalBlocker bx(x_), by(y_);
-    if (x_->findText(x_column) >= 0) x_->setCurrentText(x_column);
-    if (y_->findText(y_column) >= 0) y_->setCurrentText(y_column);
+    if (x_->findData(x_column) >= 0) x_->setCurrentIndex(x_->findData(x_column));
+    if (y_->findData(y_column) >= 0) y_->setCurrentIndex(y_->findData(y_column));
     redraw();
 }
 
 void XyPlot::redraw() {
-    const QString x = x_->currentText(), y = y_->currentText();
+    const QString x = x_column_name(), y = y_column_name();
     set_curve(curve_, run_.get(), x, y);
     set_curve(overlay_curve_, overlay_.get(), x, y);
-    plot_->xAxis->setLabel(x);
-    plot_->yAxis->setLabel(y);
+    plot_->xAxis->setLabel(column_display(x).label);
+    plot_->yAxis->setLabel(column_display(y).label);
     source_->setText(run_ ? run_->label + (overlay_ ? " · overlay (faded): " + overlay_->label : "")
                           : QString("no run yet"));
     plot_->rescaleAxes();

@@ -13,7 +13,8 @@ namespace hil::ui {
 struct RunTrace;
 
 // The XY dock: any column of a run's CSV against any other (p_L vs x_v, θ vs θ̇, ...), in the
-// CSV's own units, as a curve in time order; the overlay's run faded under it when there is one.
+// plots' units (θ in degrees, pressures in MPa, x_v in mm), as a curve in time order; the overlay's
+// run faded under it when there is one.
 class XyPlot : public QWidget {
     Q_OBJECT
   public:
@@ -24,6 +25,9 @@ class XyPlot : public QWidget {
     void set_overlay(const RunTrace* trace);  // null: none
     void choose(const QString& x_column, const QString& y_column);
 
+    // The chosen CSV columns (the combos show them as "p_L [MPa]", the column as item data).
+    QString x_column_name() const;
+    QString y_column_name() const;
     QComboBox* x_column() const { return x_; }
     QComboBox* y_column() const { return y_; }
     QCPCurve* curve() const { return curve_; }

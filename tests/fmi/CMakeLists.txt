@@ -5,6 +5,9 @@ set(HIL_TEST_FMU_DIR ${HIL_TEST_FMU_DIR} PARENT_SCOPE)  # the window's suites lo
 
 hil_add_cli_test(fmi_export tst_fmi_export.cpp)
 target_link_libraries(tst_fmi_export PRIVATE hil::fmi ${CMAKE_DL_LIBS})
+if(HILBENCH_SANITIZE OR HILBENCH_TSAN OR HILBENCH_FUZZ)  # the FMU links the shared C++ runtime
+  target_compile_definitions(tst_fmi_export PRIVATE HIL_FMU_SHARED_CXX_RUNTIME=1)
+endif()
 
 hil_add_cli_test(fmi_import tst_fmi_import.cpp)
 target_compile_definitions(tst_fmi_import PRIVATE HIL_TEST_FMU_DIR="${HIL_TEST_FMU_DIR}")

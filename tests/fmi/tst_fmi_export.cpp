@@ -308,10 +308,17 @@ class TestFmiExport : public QObject {
              QRegularExpression("Shared library: \\[([^\\]]+)\\]").globalMatch(needed.out))
             libraries << m.captured(1);
         QVERIFY2(!libraries.isEmpty(), qPrintable(needed.out));
+#ifdef HIL_FMU_SHARED_CXX_RUNTIME
+        const bool sanitizer_build = true;  // the C++ runtime shared: fmi/CMakeLists.txt says why
+#else
+        const bool sanitizer_build = false;
+#endif
         for (const QString& lib : libraries)
             QVERIFY2(lib.startsWith("libc.so") || lib.startsWith("libm.so") ||
-                         lib.startsWith("ld-linux") || lib.startsWith("libasan") ||
-                         lib.startsWith("libubsan"),  // the sanitizer build's runtime
+                         lib.startsWith("ld-linux") ||
+                         (sanitizer_build &&
+                          (lib.startsWith("libstdc++") || lib.startsWith("libgcc_s") ||
+                           lib.startsWith("libasan") || lib.startsWith("libubsan"))),
                      qPrintable("the FMU needs " + lib));
         const CliResult symbols = run_program("nm", {"-D", "--defined-only", e.binary()});
         QCOMPARE(symbols.exit_code, 0);
@@ -320,7 +327,7 @@ class TestFmiExport : public QObject {
             const QString name = line.section(' ', -1);
             if (name.startsWith("fmi2"))
                 ++fmi2;
-            else if (!libraries.join(' ').contains("asan"))
+            else if (!sanitizer_build)
                 QFAIL(qPrintable("exported beyond fmi2*: " + name));
         }
         QCOMPARE(fmi2, 34);  // every function of FMI 2.0 Co-Simulation

@@ -232,16 +232,27 @@ class TestUiCompare : public QObject {
         const QString csv = w.run().csv_path();
         hil::ui::XyPlot* xy = w.xy();
         QCOMPARE(xy->x_column()->count(), csv_rows(csv).isEmpty() ? 0 : xy->x_column()->count());
-        QVERIFY(xy->x_column()->findText("e3_Pa") >= 0);
-        for (auto [x, y] :
-             {std::pair{"x_v_m", "p_L_Pa"}, std::pair{"theta_deg", "theta_dot_rad_s"}}) {
-            xy->x_column()->setCurrentText(x);
-            xy->y_column()->setCurrentText(y);
-            const QVector<double> xs = column(csv, x), ys = column(csv, y);
+        // The columns by their symbols and the plots' units, not the CSV's names and SI.
+        QVERIFY(xy->x_column()->findText("e_3 [MPa]") >= 0);
+        QVERIFY(xy->x_column()->findText("x_v [mm]") >= 0);
+        QVERIFY(xy->x_column()->findText("x_v_m") < 0);
+        struct Pair {
+            const char *x, *y;
+            double x_scale, y_scale;
+            const char *x_label, *y_label;
+        };
+        for (const Pair& p :
+             {Pair{"x_v_m", "p_L_Pa", 1e3, 1e-6, "x_v [mm]", "p_L [MPa]"},
+              Pair{"theta_deg", "theta_dot_rad_s", 1.0, 1.0, "θ [deg]", "dθ/dt [rad/s]"}}) {
+            xy->choose(p.x, p.y);
+            QCOMPARE(xy->x_column_name(), QString(p.x));
+            QCOMPARE(xy->plot()->xAxis->label(), QString(p.x_label));
+            QCOMPARE(xy->plot()->yAxis->label(), QString(p.y_label));
+            const QVector<double> xs = column(csv, p.x), ys = column(csv, p.y);
             QCOMPARE(xy->curve()->dataCount(), xs.size());
             for (int i = 0; i < xs.size(); i += 53) {
-                QCOMPARE(xy->curve()->data()->at(i)->key, xs[i]);
-                QCOMPARE(xy->curve()->data()->at(i)->value, ys[i]);
+                QCOMPARE(xy->curve()->data()->at(i)->key, xs[i] * p.x_scale);
+                QCOMPARE(xy->curve()->data()->at(i)->value, ys[i] * p.y_scale);
             }
         }
         QString error;

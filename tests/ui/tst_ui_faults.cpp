@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QSignalSpy>
 #include <QTableWidget>
 #include <cmath>
 
@@ -114,7 +115,8 @@ class TestUiFaults : public QObject {
         QCOMPARE(list->table()->rowCount(), 0);
 
         // Edit: a second fault, the torque's amplitude, a safety limit, the seed; save; reopen.
-        fill_form(list, FaultTarget::of(Sensor::p1), FaultKind::Drift, "2", "1e6", "4.5");
+        // Typed in the plots' unit (MPa/s), kept in SI by the config.
+        fill_form(list, FaultTarget::of(Sensor::p1), FaultKind::Drift, "2", "1", "4.5");
         QTest::mouseClick(list->add_button(), Qt::LeftButton);
         QCOMPARE(list->table()->rowCount(), 1);
         type_into(torque->field(hil::ui::WaveEditor::kAmplitude), "-7.25");
@@ -143,8 +145,10 @@ class TestUiFaults : public QObject {
 
         // Change the row, then remove it.
         list->table()->selectRow(0);
-        QCOMPARE(list->at()->text(), QString("2"));  // the form shows the selected row
-        type_line(list->value(), "-3e5");
+        QCOMPARE(list->at()->text(), QString("2"));     // the form shows the selected row
+        QCOMPARE(list->value()->text(), QString("1"));  // MPa/s, as typed
+        QCOMPARE(list->table()->item(0, FaultListEditor::kValue)->text(), QString("1 MPa/s"));
+        type_line(list->value(), "-0.3");
         QTest::mouseClick(list->apply_button(), Qt::LeftButton);
         QCOMPARE(w.edited_config().faults.items[0].value, -3e5);
         list->table()->selectRow(0);
@@ -239,12 +243,61 @@ class TestUiFaults : public QObject {
                      ->visible());  // no sensor fault: one θ
     }
 
+    // A fault's value is typed in the unit the plots show (θ in degrees, pressures in MPa, the
+    // spool in mm), its range written in that unit; the config keeps SI and the form says so.
+    void fault_values_are_typed_in_the_plots_units() {
+        MainWindow w(false);
+        w.show();
+        FaultListEditor* list = w.faults_panel()->faults();
+        fill_form(list, FaultTarget::of(Sensor::theta), FaultKind::Offset, "1", "2");
+        QLabel* rule = list->findChild<QLabel*>("fault_value_rule");
+        QVERIFY(rule);
+        QVERIFY2(rule->text().contains("deg") && rule->text().contains("the config keeps rad") &&
+                     !rule->text().contains("] rad"),
+                 qPrintable(rule->text()));
+        QTest::mouseClick(list->add_button(), Qt::LeftButton);
+        QCOMPARE(w.edited_config().faults.items[0].value, 2.0 * hil::kRadPerDeg);
+        QCOMPARE(list->table()->item(0, FaultListEditor::kValue)->text(), QString("2 deg"));
+        fill_form(list, FaultTarget::of(Sensor::x_v), FaultKind::Noise, "1", "0.05");
+        QVERIFY2(rule->text().contains("mm"), qPrintable(rule->text()));
+        QTest::mouseClick(list->add_button(), Qt::LeftButton);
+        QCOMPARE(w.edited_config().faults.items[1].value, 0.05 * 1e-3);
+        // Out of range: refused in the shown unit, nothing added.
+        fill_form(list, FaultTarget::of(Sensor::theta), FaultKind::Offset, "1", "1e12");
+        QTest::mouseClick(list->add_button(), Qt::LeftButton);
+        QCOMPARE(list->table()->rowCount(), 2);
+        QVERIFY2(list->message()->text().contains("faults[2].value: value 1e+12 deg is outside") &&
+                     list->message()->text().contains(" deg ("),
+                 qPrintable(list->message()->text()));
+    }
+
+    // After Inject now the form holds the injected fault: the selected row is let go, so that
+    // Change row (once the run is over) cannot overwrite it with the injected values.
+    void inject_now_lets_go_of_the_selected_row() {
+        FaultListEditor list;
+        hil::FaultList faults;
+        faults.add({1.0, FaultTarget::of(Sensor::theta), FaultKind::Offset, 0.01});
+        list.read(faults);
+        list.show();
+        list.set_running(true);
+        list.table()->selectRow(0);
+        QCOMPARE(list.at()->text(), QString("1"));
+        QSignalSpy injected(&list, &FaultListEditor::inject_requested);
+        fill_form(&list, FaultTarget::of(Sensor::p1), FaultKind::Offset, "", "0.5");
+        QTest::mouseClick(list.inject_button(), Qt::LeftButton);
+        QCOMPARE(injected.count(), 1);
+        QVERIFY(list.table()->selectedItems().isEmpty());
+        list.set_running(false);
+        QVERIFY(!list.apply_button()->isEnabled());
+        QCOMPARE(list.faults().items[0].target, FaultTarget::of(Sensor::theta));  // row 0 kept
+    }
+
     void a_theta_sensor_fault_plots_the_measured_theta_beside_the_true_one() {
         MainWindow w(false);
         w.show();
         free_running(w, 1.0);
         FaultListEditor* list = w.faults_panel()->faults();
-        fill_form(list, FaultTarget::of(Sensor::theta), FaultKind::Offset, "0.5", "0.01");  // rad
+        fill_form(list, FaultTarget::of(Sensor::theta), FaultKind::Offset, "0.5", "0.573");  // deg
         QTest::mouseClick(list->add_button(), Qt::LeftButton);
         QVERIFY(run_to_end(w));
         const LivePlot* theta = w.plots()->plot(PlotPanel::kTheta);
@@ -253,7 +306,7 @@ class TestUiFaults : public QObject {
         const auto* truth = theta->series_graph(0)->data().data();
         const auto* seen = measured->data().data();
         QCOMPARE(seen->size(), truth->size());
-        const double offset_deg = 0.01 * hil::kDegPerRad;
+        const double offset_deg = 0.573;
         for (int k : {100, 499, 500, 900}) {
             const double d = (seen->constBegin() + k)->value - (truth->constBegin() + k)->value;
             QVERIFY2(std::abs(d - (k >= 500 ? offset_deg : 0.0)) < 1e-9,
@@ -281,7 +334,7 @@ class TestUiFaults : public QObject {
         QVERIFY2(list->message()->text().contains("faults[0].value") &&
                      list->message()->text().contains("[-1, 10]"),
                  qPrintable(list->message()->text()));
-        fill_form(list, FaultTarget::of(Sensor::theta), FaultKind::Offset, "", "0.02");
+        fill_form(list, FaultTarget::of(Sensor::theta), FaultKind::Offset, "", "1.15");  // deg
         const double clicked_at = w.run().last_time_s();
         QTest::mouseClick(list->inject_button(), Qt::LeftButton);
         QVERIFY(wait_for_state(w, hil::ui::RunBridge::State::Ended));
@@ -291,7 +344,7 @@ class TestUiFaults : public QObject {
         QCOMPARE(faults.faults.count, std::size_t{1});
         const hil::FaultSpec& f = faults.faults.items[0];
         QCOMPARE(f.target, FaultTarget::of(Sensor::theta));
-        QCOMPARE(f.value, 0.02);
+        QCOMPARE(f.value, 1.15 * hil::kRadPerDeg);
         QVERIFY2(f.at_s > clicked_at && f.at_s < 1.5, qPrintable(QString::number(f.at_s)));
         const double k = f.at_s / 1e-3;
         QCOMPARE(std::round(k) * 1e-3, f.at_s);  // a period's time
@@ -309,7 +362,7 @@ class TestUiFaults : public QObject {
         QCOMPARE(rows[first].split(',')[active], QString("1"));
         QCOMPARE(rows.last().split(',')[active], QString("1"));
         const QString expected =
-            QString("# change: t=%1 s: faults[0] sensor.theta offset 0.02 injected")
+            QString("# change: t=%1 s: faults[0] sensor.theta offset 1.15 deg injected")
                 .arg(QString::number(f.at_s, 'g', 6));
         bool logged = false;
         for (const QString& line : comment_lines(csv)) logged |= line.startsWith(expected);

@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QImage>
+#include <QInputDialog>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -189,11 +190,62 @@ class TestUiFiles : public QObject {
         QVERIFY2(w.export_plots(png, &error), qPrintable(error));
         const QImage image(png);
         QCOMPARE(image.size(), w.plots()->plot_area()->size());
+        // At a size of the user's choosing: laid out again, not the screen's bitmap scaled.
+        const QString big = dir_.filePath("plots_1920.png");
+        QVERIFY2(w.export_plots(big, &error, QSize(1920, 1080)), qPrintable(error));
+        const QImage large(big);
+        QCOMPARE(large.size(), QSize(1920, 1080));
+        // Ink in the top and the bottom quarter: every plot drew into its share of the size.
+        auto inked = [&](int y0, int y1) {
+            int dark = 0;
+            for (int y = y0; y < y1; y += 3)
+                for (int x = 0; x < large.width(); x += 3) dark += qGray(large.pixel(x, y)) < 128;
+            return dark;
+        };
+        QVERIFY(inked(0, 270) > 100);
+        QVERIFY(inked(810, 1080) > 100);
         const QString pdf = dir_.filePath("plots.pdf");
         QVERIFY2(w.export_plots(pdf, &error), qPrintable(error));
         const QByteArray bytes = read_all(pdf);
         QVERIFY(bytes.startsWith("%PDF"));
         QVERIFY(bytes.size() > 5000);
+    }
+
+    // What the plots show, exported: the zoomed range's rows, or those between the cursors,
+    // each the recording's own line (as PlotJuggler users ask for).
+    void the_visible_range_exports_to_csv() {
+        MainWindow w(false);
+        w.show();
+        free_running(w, 1.0);
+        QVERIFY(run_to_end(w));
+        const QStringList all = csv_rows(w.run().csv_path());
+        auto rows_between = [&](double t0, double t1) {
+            QStringList out;
+            for (const QString& row : all) {
+                const double t = row.section(',', 0, 0).toDouble();
+                if (t >= t0 - 1e-12 && t <= t1 + 1e-12) out << row;
+            }
+            return out;
+        };
+        QString error;
+        w.plots()->show_time_range(0.2, 0.4);
+        const QString zoomed = dir_.filePath("zoomed.csv");
+        QVERIFY2(w.export_visible_csv(zoomed, &error), qPrintable(error));
+        QCOMPARE(csv_rows(zoomed), rows_between(0.2, 0.4));
+        QCOMPARE(csv_rows(zoomed).size(), 201);
+        QVERIFY(
+            read_all(zoomed).contains("# rows with t_s in [0.2, 0.4] s: the plots' visible range"));
+        QCOMPARE(read_csv(zoomed).header, read_csv(w.run().csv_path()).header);
+        w.plots()->set_measuring(true);
+        w.plots()->set_measure(0.55, 0.5);
+        const QString between = dir_.filePath("between.csv");
+        QVERIFY2(w.export_visible_csv(between, &error), qPrintable(error));
+        QCOMPARE(csv_rows(between), rows_between(0.5, 0.55));
+        w.plots()->set_measuring(false);
+        w.plots()->show_time_range(5, 6);  // past the run's end: nothing to export
+        QVERIFY(!w.export_visible_csv(dir_.filePath("none.csv"), &error));
+        QVERIFY2(error.contains("No rows between"), qPrintable(error));
+        QVERIFY(!QFile::exists(dir_.filePath("none.csv")));
     }
 
     // A file dialog opens where the user last took a file of its kind (kept across windows),
@@ -229,7 +281,13 @@ class TestUiFiles : public QObject {
             QCOMPARE(seen, QDir::homePath());
             QVERIFY(QFile::exists(configs + "/a.json"));
             answer(exports + "/plots.png");
+            QTimer::singleShot(900, [] {  // then the size: as on the screen
+                auto* size = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+                QVERIFY(size);
+                size->accept();
+            });
             trigger(w, "Export plots as &PNG…");
+            QVERIFY(QFile::exists(exports + "/plots.png"));
             QCOMPARE(seen, QDir::homePath());
         }
         MainWindow again(false);  // a new window, as after a restart

@@ -184,6 +184,41 @@ class TestUiPlots : public QObject {
         QVERIFY(!signal_action(panel, PlotPanel::kError, "theta_deg")->isChecked());
     }
 
+    // The observer's θ̂ and x̂_v are signals of the Signals menu, with their units: offered only
+    // while an observer runs, off until chosen, then drawn from the samples' estimates.
+    void the_observers_estimates_are_in_the_signals_menu() {
+        PlotPanel panel;
+        panel.resize(800, 900);
+        panel.show();
+        QAction* theta_hat = signal_action(panel, PlotPanel::kTheta, "theta_hat_deg");
+        QAction* x_v_hat = signal_action(panel, PlotPanel::kValve, "x_v_hat_m");
+        QVERIFY(theta_hat && x_v_hat);
+        QCOMPARE(theta_hat->text(), QString("θ̂ (observer) [deg]"));
+        QCOMPARE(x_v_hat->text(), QString("x̂_v (observer) [mm]"));
+        QVERIFY(!theta_hat->isEnabled());  // no observer
+        panel.set_estimates(true);
+        QVERIFY(theta_hat->isEnabled() && !theta_hat->isChecked());
+        std::vector<hil::Sample> samples = batch(0.0, 100);
+        for (hil::Sample& sample : samples) {
+            sample.estimated = true;
+            sample.p1_pa = 1e6;  // two chambers: x_v is the state's fifth entry
+            sample.estimate[0] = sample.theta_rad + 0.01;
+            sample.estimate[4] = 2e-4;
+        }
+        panel.append(samples);
+        theta_hat->trigger();
+        x_v_hat->trigger();
+        panel.refresh();
+        QCPGraph* theta_graph = signal_graph(panel, PlotPanel::kTheta, "theta_hat_deg");
+        QCPGraph* x_v_graph = signal_graph(panel, PlotPanel::kValve, "x_v_hat_m");
+        QVERIFY(theta_graph->visible() && x_v_graph->visible());
+        QCOMPARE(theta_graph->dataCount(), 100);
+        QCOMPARE((theta_graph->data()->constEnd() - 1)->value, (0.099 + 0.01) * 180.0 / M_PI);
+        QCOMPARE((x_v_graph->data()->constEnd() - 1)->value, 0.2);  // mm
+        panel.set_estimates(false);
+        QVERIFY(!theta_graph->visible());
+    }
+
     void reduced_model_hides_p1_p2_and_e2_e5_come_on_request() {
         MainWindow w(false);
         w.show();
