@@ -9,6 +9,7 @@
 
 #include "app/config_json.h"
 #include "app/json_reader.h"
+#include "core/controllers/controller_info.h"
 #include "core/enum_names.h"
 #include "core/units.h"
 #include "ui/config_diff.h"
@@ -110,6 +111,12 @@ void MainWindow::resume_run() { run_.resume(); }
 void MainWindow::stop_run() { run_.stop(); }
 
 void MainWindow::reset_run() {
+    if (run_.active() && asks_before_discarding_ &&
+        ask("Reset during a run",
+            "A run is going on. Stop it and clear the plots? The run so far is kept in the Runs "
+            "history.",
+            {"Stop and reset", "Cancel"}) != 0)
+        return;
     if (run_.active()) {
         run_.stop();  // kept in the run history, not thrown away
         statusBar()->showMessage("the run was stopped and kept in the Runs history: " +
@@ -208,18 +215,35 @@ void MainWindow::on_state(RunBridge::State state) {
     was_paused_ = state == RunBridge::State::Paused;
 }
 
+// "Run 3 · preset paper_backstepping_2 · backstepping k_1 200, k_2 200, ... · 14:02:11": what
+// tells runs apart in the Runs list, the compare table and the overlay's legend.
+namespace {
+
+QString run_label(int number, const QString& source, const RunConfig& config,
+                  const QDateTime& when) {
+    const ControllerInfo& info = controller_info(config.controller);
+    const GainValues& values = config.gains.get(config.controller);
+    QStringList gains;
+    for (const GainInfo& g : info.gains)
+        gains << QString::fromUtf8(g.symbol.data(), qsizetype(g.symbol.size())) + " " +
+                     QString::number(values[g.member], 'g', 6);
+    QString text = QString("Run %1").arg(number);
+    if (!source.isEmpty()) text += " · " + source;
+    text += " · " + QString::fromUtf8(info.json_name.data(), qsizetype(info.json_name.size()));
+    if (!gains.isEmpty()) text += " " + gains.join(", ");
+    return text + " · " + when.toString("HH:mm:ss");
+}
+
+}  // namespace
+
 void MainWindow::on_ended(const app::RunSummary& summary) {
     RunRecord record;
     record.csv_path = run_.csv_path();
     record.started = QDateTime::currentDateTime();
     record.config = run_.session()->config();
     record.summary = summary;
-    record.label = QString("Run %1 · %2 · %3")
-                       .arg(run_number_)
-                       .arg(QFileInfo(record.csv_path).lastModified().toString("HH:mm:ss"))
-                       .arg(QString::fromUtf8(
-                           name_of(record.config->controller).data(),
-                           static_cast<qsizetype>(name_of(record.config->controller).size())));
+    record.label = run_label(run_number_, title_source_, *record.config,
+                             QFileInfo(record.csv_path).lastModified());
     history_->add(record);
     runs_panel_->select(history_->size() - 1);
     show_current_figures(record.label, &summary);
@@ -228,7 +252,9 @@ void MainWindow::on_ended(const app::RunSummary& summary) {
     status_->show_result(run_);
     const QString rows = QString("%1 rows").arg(summary.csv_rows);
     const char* ended[] = {"Finished", "Failed",      "CSV incomplete", "Stopped",
-                           "Failed",   "Safety stop", "DAQ failed"};  // RunOutcome's order
+                           "Failed",   "Safety stop", "DAQ failed",     "Plant failed"};
+    static_assert(std::size(ended) == std::size_t(app::RunOutcome::PlantFailed) + 1,
+                  "one word per RunOutcome, in its order");
     run_panel_->state_label()->setText(ended[static_cast<int>(summary.outcome)]);
     switch (summary.outcome) {
         case app::RunOutcome::Completed:

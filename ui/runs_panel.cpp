@@ -58,9 +58,12 @@ RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
-    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    // The Run column names the run by its config, controller and gains: wide, and the user's to
+    // widen (the full label is its tooltip too).
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Interactive);
+    table_->horizontalHeader()->resizeSection(0, 320);
+    table_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
     keep_->setRange(1, RunHistory::kMaxCapacity);
     keep_->setValue(history.capacity());
     keep_->setKeyboardTracking(false);
@@ -145,7 +148,7 @@ void RunsPanel::refresh() {
                                                : "no"};
         for (int c = 0; c < 5; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
-            item->setToolTip(r.csv_path);
+            item->setToolTip(c == 0 ? r.label + "\n" + r.csv_path : r.csv_path);
             table_->setItem(i, c, item);
         }
     }

@@ -87,6 +87,34 @@ class TestFmiImport : public QObject {
         QVERIFY(cost["p99"].toDouble() <= cost["max"].toDouble() + 1e-9);
     }
 
+    // Through the 16-bit card models, and paced on the RT thread: the imported joint gives the
+    // native plant's run (the cards' noise is seeded, so the two match row for row).
+    void the_imported_joint_runs_through_cards_and_paced() {
+        QTemporaryDir dir;
+        const QString fmu = dir.filePath("joint.fmu");
+        QCOMPARE(run_hilbench({"export-fmu", "-o", fmu}).exit_code, 0);
+        const QString cards = ":/presets/paper_backstepping_2_usb_daq.json";
+        const QStringList noisy{"--set", "daq.ai_noise_V=0.001", "--set", "simulation.duration_s=2",
+                                "--set", "simulation.t_ss_s=1"};
+        const CliResult native = run_hilbench(QStringList{"--batch", cards} + noisy);
+        const CliResult imported =
+            run_hilbench(QStringList{"--batch", cards, "--set", "plant.model=fmu", "--set",
+                                     "plant.fmu=" + joint_mapping(fmu)} +
+                         noisy);
+        QVERIFY2(native.exit_code == 0 && imported.exit_code == 0, qPrintable(imported.err));
+        for (const char* key : {"rms_error_deg", "ss_max_error_deg", "clipped_time_s"})
+            QCOMPARE(last_json_line(imported)[key].toDouble(),
+                     last_json_line(native)[key].toDouble());
+        const CliResult paced =
+            run_hilbench({"--batch", kTable6, "--realtime", "--set", "plant.model=fmu", "--set",
+                          "plant.fmu=" + joint_mapping(fmu), "--set", "simulation.duration_s=0.5",
+                          "--set", "simulation.t_ss_s=0.2"});
+        QVERIFY2(paced.exit_code == 0, qPrintable(paced.err));
+        const QJsonObject s = last_json_line(paced);
+        QCOMPARE(s["mode"].toString(), QString("paced"));
+        QCOMPARE(s["plant_fmu"].toObject()["step_us"].toObject()["steps"].toInt(), 500);
+    }
+
     // A foreign FMU: its angle comes in degrees and is converted by its UnitDefinitions; with no
     // torque and u = 0 it swings as the closed form says; its parameters are set from the config.
     void a_foreign_fmu_matches_its_formula() {

@@ -58,6 +58,12 @@ class TestUiCompare : public QObject {
         QVERIFY(run_preset(w, "paper_backstepping_2", 1.0));  // Table 6
         QCOMPARE(w.history().size(), 2);
         const hil::ui::RunRecord table5 = w.history().runs()[0];
+        // Runs you can tell apart: by their config, controller and gains.
+        const QString table6_label = w.history().runs()[1].label;
+        QVERIFY2(table5.label.contains("preset paper_backstepping_1 · backstepping k_1 "),
+                 qPrintable(table5.label));
+        QVERIFY2(table6_label.contains("preset paper_backstepping_2"), qPrintable(table6_label));
+        QVERIFY(table5.label.section(" · ", 2, 2) != table6_label.section(" · ", 2, 2));
         w.runs_panel()->select(0);
         QTest::mouseClick(w.runs_panel()->overlay_button(), Qt::LeftButton);
 

@@ -205,6 +205,25 @@ class TestUiRuns : public QObject {
         w.runs_panel()->keep()->setValue(hil::ui::RunHistory::kDefaultCapacity);
     }
 
+    // Reset while a run goes on asks first (the interactive window); Cancel keeps it running.
+    void reset_during_a_run_asks_first() {
+        MainWindow w(false);
+        w.set_asks_before_discarding(true);
+        w.show();
+        w.run_panel()->set_mode({true, true});
+        QTest::mouseClick(w.run_panel()->start_button(), Qt::LeftButton);
+        QVERIFY(QTest::qWaitFor([&] { return w.run().last_time_s() > 0.1; }, 5000));
+        QString asked;
+        answer_next_dialog("Cancel", &asked);
+        QTest::mouseClick(w.run_panel()->reset_button(), Qt::LeftButton);
+        QVERIFY2(asked.contains("Stop it and clear the plots?"), qPrintable(asked));
+        QVERIFY(w.run().active());
+        answer_next_dialog("Stop and reset");
+        QTest::mouseClick(w.run_panel()->reset_button(), Qt::LeftButton);
+        QCOMPARE(w.run().state(), State::Idle);
+        QVERIFY(!w.history().runs().isEmpty());
+    }
+
     void recording_stops_cleanly_before_the_disk_fills() {
         MainWindow w(false);
         w.show();
