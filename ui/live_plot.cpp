@@ -144,10 +144,13 @@ void LivePlot::set_series_visible(int index, bool visible) {
         return;
     }
     if (!legend) return;
+    QCPGraph* overlay = overlays_.value(index, nullptr);
     if (visible) {
         graphs_[index]->addToLegend(legend);
+        if (overlay) overlay->addToLegend(legend);
     } else {
         graphs_[index]->removeFromLegend(legend);
+        if (overlay) overlay->removeFromLegend(legend);
     }
 }
 
@@ -288,6 +291,12 @@ QString LivePlot::readout(double t_s) const {
         if (it == graph->data()->constEnd()) --it;
         const QString unit = this->unit(i);
         parts << specs_[i].name + " " + value_text(it->value) + (unit.isEmpty() ? "" : " " + unit);
+        // The overlay's value at the same time beside it (the cursor reads both runs).
+        const QCPGraph* overlay = overlays_.value(i, nullptr);
+        if (!overlay || !overlay->visible() || overlay->data()->isEmpty()) continue;
+        auto o = overlay->data()->findBegin(t_s, false);
+        if (o == overlay->data()->constEnd()) --o;
+        parts << "(" + overlay->name() + " " + value_text(o->value) + ")";
     }
     return parts.join("   ");
 }

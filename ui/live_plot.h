@@ -63,9 +63,12 @@ class LivePlot : public QCustomPlot {
     void add_event_marker(double t_s, const QColor& color);
     QVector<double> event_markers() const { return event_times_; }
 
-    // An earlier run drawn faded under series `index` (same axes, same colour, lighter), below
-    // the current run's lines; not trimmed with the history. clear_overlay removes them all.
-    void set_overlay(int index, const QVector<double>& t_s, const QVector<double>& values);
+    // An earlier run drawn under series `index` (same axes), below the current run's lines, with
+    // a legend entry; not trimmed with the history. clear_overlay removes them all.
+    // `run` names the overlay in the legend ("Run 2"); its lines: the series' hue, darker,
+    // dashed and thinner than the current run's, below them.
+    void set_overlay(int index, const QVector<double>& t_s, const QVector<double>& values,
+                     const QString& run = {});
     void clear_overlay();
     QCPGraph* overlay_graph(int index) const { return overlays_.value(index, nullptr); }
 

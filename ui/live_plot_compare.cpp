@@ -13,20 +13,27 @@ const QColor kMeasureColors[2] = {QColor(0, 120, 90), QColor(170, 0, 140)};
 
 }  // namespace
 
-void LivePlot::set_overlay(int index, const QVector<double>& t_s, const QVector<double>& values) {
+void LivePlot::set_overlay(int index, const QVector<double>& t_s, const QVector<double>& values,
+                           const QString& run) {
     QCPGraph*& graph = overlays_[index];
     if (!graph) {
         if (!layer("overlay")) addLayer("overlay", layer("main"), QCustomPlot::limBelow);
         const QCPGraph* current = graphs_[index];
         graph = addGraph(current->keyAxis(), current->valueAxis());
         graph->setLayer("overlay");
-        QColor faded = specs_[index].color;
-        faded.setAlpha(85);
-        graph->setPen(QPen(faded, 2.2, specs_[index].style));
-        graph->setName(specs_[index].name + " (overlay)");
+        // Told apart by more than fading: darker, dashed (dotted if the series is dashed), thin
+        // enough that a busy overlay (PID's bang-bang u) does not bury the current run.
+        QColor own = specs_[index].color.darker(160);
+        own.setAlpha(170);
+        const Qt::PenStyle dash = specs_[index].style == Qt::SolidLine ? Qt::DashLine : Qt::DotLine;
+        graph->setPen(QPen(own, 1.1, dash));
         graph->setAdaptiveSampling(true);
-        if (legend) graph->removeFromLegend(legend);  // the compare table names the overlay
+        if (!legend) create_legend();
     }
+    graph->setName(specs_[index].name + " · " + (run.isEmpty() ? QString("overlay") : run));
+    if (legend && !legend->hasItemWithPlottable(graph)) graph->addToLegend(legend);
+    if (legend && !legend->hasItemWithPlottable(graphs_[index]) && graphs_[index]->visible())
+        graphs_[index]->addToLegend(legend);
     graph->setVisible(graphs_[index]->visible());
     graph->setData(t_s, values, true);
 }

@@ -79,6 +79,7 @@ class PlotPanel : public QWidget {
     void set_overlay(const RunTrace& trace);
     void clear_overlay();
     const QString& overlay_label() const { return overlay_label_; }
+    QString overlay_short_label() const;  // what the legends call it
     // Two measuring cursors on every plot, snapped to the nearest samples; the readout gives
     // Δt and Δy of every shown series. Cleared (hidden) by clear(), i.e. Reset and a new run.
     void set_measuring(bool on);

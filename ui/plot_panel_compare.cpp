@@ -37,7 +37,8 @@ void PlotPanel::apply_overlay(PlotIndex plot) {
         const PlotChannel& c = kPlotChannels[channel];
         const QVector<double>* v = overlay_->values(c.column);
         const int series = plot < kFixedPlots ? series_[plot][channel] : -1;
-        if (series >= 0 && v) plots_[plot]->set_overlay(series, t, scaled(*v, c.csv_scale));
+        if (series >= 0 && v)
+            plots_[plot]->set_overlay(series, t, scaled(*v, c.csv_scale), overlay_short_label());
     }
     if (plot != kInternal) return;
     const ControllerInfo* info = find_controller(controller_);
@@ -45,9 +46,14 @@ void PlotPanel::apply_overlay(PlotIndex plot) {
     for (const SignalInfo& signal : info ? info->internal_signals : std::span<const SignalInfo>{}) {
         if (!signal.plotted) continue;
         if (const QVector<double>* v = overlay_->values(app::qt_text(signal.column)))
-            plots_[kInternal]->set_overlay(series, t, scaled(*v, signal.display_scale));
+            plots_[kInternal]->set_overlay(series, t, scaled(*v, signal.display_scale),
+                                           overlay_short_label());
         ++series;
     }
+}
+
+QString PlotPanel::overlay_short_label() const {
+    return overlay_label_.section(" · ", 0, 0);  // "Run 2" of "Run 2 · preset ... · ..."
 }
 
 void PlotPanel::clear_overlay() {

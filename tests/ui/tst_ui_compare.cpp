@@ -83,8 +83,19 @@ class TestUiCompare : public QObject {
                 QVERIFY(near(overlay->data()->at(i)->value, values[i] * scale));
             }
             QVERIFY(overlay->pen().color().alpha() < 255);  // faded
+            // Its own look and a legend entry naming it: a dash, another shade, thinner.
+            const QPen own = w.plots()->plot(plot)->series_graph(series)->pen();
+            QVERIFY(overlay->pen().style() != own.style());
+            QVERIFY(overlay->pen().color().rgb() != own.color().rgb());
+            QVERIFY(overlay->pen().widthF() < own.widthF());
+            LivePlot* shown = w.plots()->plot(plot);
+            QVERIFY(shown->legend && shown->legend->hasItemWithPlottable(overlay));
+            QVERIFY2(overlay->name().endsWith(" · Run 1"), qPrintable(overlay->name()));
             QCOMPARE(w.plots()->plot(plot)->series_graph(series)->dataCount(), 1000);
         }
+        // The cursor reads both runs.
+        const QString readout = w.plots()->plot(PlotPanel::kTheta)->readout(0.5);
+        QVERIFY2(readout.contains("(θ · Run 1 "), qPrintable(readout));
         // Its label and figures beside the current run's.
         CompareTable* compare = w.compare();
         QVERIFY(compare->isVisible());

@@ -20,16 +20,19 @@ class TestUiScreenshot : public QObject {
     }
 
     // Pixels of `with` in the colour an overlay curve is drawn in (LivePlot::set_overlay: a
-    // series' pen colour at alpha 85 over the plot's white background, for any of the plot
-    // panel's series colours, ui/plot_panel.cpp) where `without` (the same window without the
+    // series' pen colour, darker, at alpha 170 over the plot's white background, for any of the
+    // plot panel's series colours, ui/plot_panel.cpp) where `without` (the same window without the
     // overlay) has another colour.
     static int overlay_pixels(const QImage& with, const QImage& without) {
         const QColor series[] = {{31, 102, 196}, {200, 40, 40},  {30, 30, 30},
                                  {30, 140, 70},  {130, 60, 170}, {225, 120, 20}};
         QList<QColor> faded;
-        const auto blend = [](int c) { return (c * 85 + 255 * 170 + 127) / 255; };
-        for (const QColor& c : series)
-            faded.append(QColor(blend(c.red()), blend(c.green()), blend(c.blue())));
+        // An overlay line: the series' colour darker(160) at alpha 170 (ui/live_plot_compare.cpp)
+        const auto blend = [](int c) { return (c * 170 + 255 * 85 + 127) / 255; };
+        for (const QColor& c : series) {
+            const QColor d = c.darker(160);
+            faded.append(QColor(blend(d.red()), blend(d.green()), blend(d.blue())));
+        }
         int n = 0;
         for (int y = 0; y < with.height(); ++y) {
             for (int x = 0; x < with.width(); ++x) {
