@@ -33,6 +33,9 @@ class TuneDialog;
 class WaveEditor;
 class XyPlot;
 
+// QSettings key: whether a full run history asks before it drops an unexported run.
+extern const char* const kAskBeforeDroppingKey;
+
 // The workbench: parameters, controller, reference and run setup in docks around the live plots,
 // the status panel beside them. It drives the RT worker through a RunBridge (never runs the
 // plant itself), and reads, runs and saves exactly the JSON config `--batch` reads.
@@ -83,6 +86,9 @@ class MainWindow : public QMainWindow {
 
     // A question with buttons (the first is the default); the index clicked, -1 for Escape.
     int ask(const QString& title, const QString& text, const QStringList& buttons);
+    // The same with a check box under the text ("Don't ask again"); *checked says how it was left.
+    int ask(const QString& title, const QString& text, const QStringList& buttons,
+            const QString& check_box, bool* checked);
     // SIGTERM/SIGINT: stop a run, keep its CSV; says where it is (for stderr).
     QString stop_for_signal();
     void set_recordings_folder(const QString& folder);

@@ -9,6 +9,7 @@
 #include <QKeySequence>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSettings>
 #include <QStatusBar>
 
 #include "app/config_json.h"
@@ -89,6 +90,12 @@ void MainWindow::build_menus() {
     update_run_actions();
     run->addSeparator();
     run->addAction("T&une…", this, [this] { tune_dialog(); })->setObjectName("action_tune");
+    QAction* ask_drop = run->addAction("&Ask before dropping unexported runs");
+    ask_drop->setObjectName("action_ask_before_dropping");
+    ask_drop->setCheckable(true);
+    ask_drop->setChecked(QSettings().value(kAskBeforeDroppingKey, true).toBool());
+    connect(ask_drop, &QAction::toggled, this,
+            [](bool on) { QSettings().setValue(kAskBeforeDroppingKey, on); });
 
     QMenu* view = menuBar()->addMenu("&View");
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());

@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 
 #include <QAction>
+#include <QCheckBox>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -24,13 +25,22 @@
 
 namespace hil::ui {
 
+const char* const kAskBeforeDroppingKey = "runs/ask_before_dropping";
+
 int MainWindow::ask(const QString& title, const QString& text, const QStringList& buttons) {
+    return ask(title, text, buttons, {}, nullptr);
+}
+
+int MainWindow::ask(const QString& title, const QString& text, const QStringList& buttons,
+                    const QString& check_box, bool* checked) {
     QMessageBox box(QMessageBox::Question, title, text, QMessageBox::NoButton, this);
+    if (checked && !check_box.isEmpty()) box.setCheckBox(new QCheckBox(check_box, &box));
     QList<QAbstractButton*> added;
     for (const QString& b : buttons) added << box.addButton(b, QMessageBox::ActionRole);
     if (!added.isEmpty()) box.setDefaultButton(static_cast<QPushButton*>(added.front()));
     box.setEscapeButton(added.isEmpty() ? nullptr : added.back());
     box.exec();
+    if (checked && box.checkBox()) *checked = box.checkBox()->isChecked();
     return static_cast<int>(added.indexOf(box.clickedButton()));
 }
 
@@ -162,19 +172,41 @@ void MainWindow::export_run_dialog(int index) {
 
 // Before a start: the history keeps N runs; one never exported is dropped only if the user says.
 bool MainWindow::make_room_for_a_run() {
+    QSettings settings;
     for (int victim = history_->would_drop(); victim >= 0; victim = history_->would_drop()) {
         const RunRecord& r = history_->runs()[victim];
-        const int choice =
-            ask("Run history full",
-                QString("The history keeps the last %1 runs: starting drops \"%2\", which was "
-                        "never exported (%3).")
-                    .arg(history_->capacity())
-                    .arg(r.label, r.csv_path),
-                {"Export it first…", "Drop it", "Cancel"});
+        const bool overlaid =
+            !plots_->overlay_label().isEmpty() && plots_->overlay_label() == r.label;
+        // Asked once: "don't ask again" drops the oldest unexported run quietly (said in the
+        // status bar); never the overlay without asking (Run ▸ Ask before dropping runs undoes it).
+        if (!settings.value(kAskBeforeDroppingKey, true).toBool() && !overlaid) {
+            statusBar()->showMessage("dropped " + r.label + " from the full run history", 10000);
+            history_->remove(victim);
+            continue;
+        }
+        bool dont_ask = false;
+        const int choice = ask(
+            "Run history full",
+            QString("The history keeps the last %1 runs: starting drops \"%2\", which was "
+                    "never exported (%3).%4")
+                .arg(history_->capacity())
+                .arg(
+                    r.label, r.csv_path,
+                    overlaid ? " It is the current overlay: dropping it removes the overlay." : ""),
+            {"Export it first…", "Drop it", "Cancel"},
+            "Don't ask again: drop the oldest unexported run when the history is full", &dont_ask);
         if (choice == 0) {
             export_run_dialog(victim);
             if (!history_->runs()[victim].exported) return false;  // the dialog was cancelled
         } else if (choice == 1) {
+            if (dont_ask) {
+                settings.setValue(kAskBeforeDroppingKey, false);
+                if (auto* a = findChild<QAction*>("action_ask_before_dropping")) {
+                    const QSignalBlocker quiet(a);
+                    a->setChecked(false);  // the Run menu shows it
+                }
+            }
+            if (overlaid) clear_overlay();
             history_->remove(victim);
         } else {
             return false;

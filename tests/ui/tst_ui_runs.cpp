@@ -3,11 +3,15 @@
 // current run; recordings go to a chosen folder and stop cleanly before the disk fills; SIGTERM
 // keeps the CSV and says where.
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QLabel>
+#include <QMessageBox>
 #include <QProcess>
+#include <QSettings>
 #include <QSpinBox>
+#include <QTimer>
 
 #include "retry.h"
 #include "ui/live_plot.h"
@@ -202,6 +206,46 @@ class TestUiRuns : public QObject {
         QCOMPARE(w.run().state(), State::Idle);
         QCOMPARE(w.history().runs().back().csv_path, running);
         QVERIFY(csv_rows(running).size() > 100);
+        w.runs_panel()->keep()->setValue(hil::ui::RunHistory::kDefaultCapacity);
+    }
+
+    // A full history asks once: "don't ask again" then drops the oldest unexported run quietly,
+    // except the current overlay, which is named in the question; the Run menu undoes it.
+    void a_full_history_asks_once_and_names_the_overlay() {
+        QSettings().remove(hil::ui::kAskBeforeDroppingKey);
+        MainWindow w(false);
+        w.show();
+        w.runs_panel()->keep()->setValue(1);
+        free_running(w, 0.1);
+        QVERIFY(run_to_end(w));
+        QString error;
+        QVERIFY2(w.overlay_run(0, &error), qPrintable(error));
+        // The victim is the overlay: said, and dropping it removes the overlay.
+        QString question;
+        auto* timer = new QTimer(&w);
+        connect(timer, &QTimer::timeout, [timer, &question] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            if (!box) return;
+            question = box->text();
+            QVERIFY(box->checkBox());
+            box->checkBox()->setChecked(true);  // don't ask again
+            for (QAbstractButton* b : box->buttons())
+                if (b->text() == "Drop it") b->click();
+            timer->stop();
+        });
+        timer->start(20);
+        QVERIFY(run_to_end(w));
+        QVERIFY2(question.contains("It is the current overlay"), qPrintable(question));
+        QVERIFY(w.plots()->overlay_label().isEmpty());
+        QCOMPARE(QSettings().value(hil::ui::kAskBeforeDroppingKey).toBool(), false);
+        // Asked no more: the next start drops the unexported run without a dialog.
+        const QString before = w.run().csv_path();
+        QVERIFY(run_to_end(w));  // would hang on a dialog otherwise
+        QVERIFY(!QFile::exists(before));
+        QAction* ask = w.findChild<QAction*>("action_ask_before_dropping");
+        QVERIFY(ask);
+        ask->setChecked(true);
+        QCOMPARE(QSettings().value(hil::ui::kAskBeforeDroppingKey).toBool(), true);
         w.runs_panel()->keep()->setValue(hil::ui::RunHistory::kDefaultCapacity);
     }
 
