@@ -87,6 +87,7 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
             settings.value("plots/window_s", PlotPanel::kDefaultWindowS).toDouble());
     }
     statusBar()->showMessage("Table 6 case loaded: press Start (F5)");
+    if (restore_layout) restore_session_runs();  // says so in the status bar when any came back
 }
 
 MainWindow::~MainWindow() = default;
@@ -265,6 +266,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         statusBar()->showMessage("the run's CSV is kept at " + run_.csv_path());
     }
     run_.reset();
+    if (asks_before_discarding_) save_session_runs();  // the interactive window's list only
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());

@@ -78,6 +78,11 @@ class MainWindow : public QMainWindow {
     // joins the history as such) faded on the plots, its figures beside the current run's.
     bool overlay_run(int history_index, QString* error);
     bool open_overlay_csv(const QString& path, QString* error);
+    // The Runs list across restarts: closing keeps where each run's CSV is (QSettings
+    // "runs/last_session"); the next window lists those still on disk again, as runs from disk
+    // with their error figures from the rows. Returns how many came back.
+    void save_session_runs() const;
+    int restore_session_runs();
     // Runs ▸ Open CSV's action on a chosen file: overlaid, or refused in the banner.
     void overlay_csv_file(const QString& path);
     void clear_overlay();
@@ -162,6 +167,7 @@ class MainWindow : public QMainWindow {
     // Before the edited config is replaced or the window closes (`what` it is for): Save, Discard
     // or Cancel, as desktop editors ask. True: go on (saved, discarded, or nothing unsaved).
     bool edits_may_go(const QString& what);
+    bool add_run_from_disk(const QString& path, const QString& label, QString* error);
     // The PNG export's size: as on the screen (an empty size) or a standard one; none: cancelled.
     std::optional<QSize> ask_png_size();
     void export_dialog(const QString& what);

@@ -2,6 +2,7 @@
 // faded on the plots with its figures beside the current run's.
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QSettings>
 #include <QStatusBar>
 
 #include "app/step_response_summary.h"
@@ -75,16 +76,48 @@ bool MainWindow::overlay_run(int index, QString* error) {
     return true;
 }
 
-bool MainWindow::open_overlay_csv(const QString& path, QString* error) {
-    if (!read_run_trace(path, {}, error)) return false;  // refused before it joins the history
+bool MainWindow::add_run_from_disk(const QString& path, const QString& label, QString* error) {
+    const auto trace = read_run_trace(path, label, error);
+    if (!trace) return false;  // refused before it joins the history
     RunRecord record;
     record.csv_path = QFileInfo(path).absoluteFilePath();
-    record.label = QFileInfo(path).fileName() + " (from disk)";
+    record.label = label;
     record.started = QFileInfo(path).lastModified();
     record.from_disk = true;
+    record.disk_metrics = trace->metrics(edited_config().t_ss_s);  // as the compare table has it
     history_->add(record);
+    return true;
+}
+
+bool MainWindow::open_overlay_csv(const QString& path, QString* error) {
+    if (!add_run_from_disk(path, QFileInfo(path).fileName() + " (from disk)", error)) return false;
     runs_panel_->select(history_->size() - 1);
     return overlay_run(history_->size() - 1, error);
+}
+
+void MainWindow::save_session_runs() const {
+    QStringList entries;  // "label\tpath", oldest first
+    for (const RunRecord& r : history_->runs())
+        entries << r.label.section(" (last session)", 0, 0) + "\t" + r.csv_path;
+    QSettings().setValue("runs/last_session", entries);
+}
+
+int MainWindow::restore_session_runs() {
+    int restored = 0;
+    for (const QString& entry : QSettings().value("runs/last_session").toStringList()) {
+        const QString label = entry.section('\t', 0, 0), path = entry.section('\t', 1);
+        QString error;
+        if (QFileInfo::exists(path) && history_->index_of(QFileInfo(path).absoluteFilePath()) < 0 &&
+            add_run_from_disk(path, label + " (last session)", &error))
+            ++restored;
+    }
+    if (restored)
+        statusBar()->showMessage(
+            QString("%1 runs of the last session are back in the Runs list (their CSVs are "
+                    "where they were)")
+                .arg(restored),
+            10000);
+    return restored;
 }
 
 void MainWindow::clear_overlay() {

@@ -19,6 +19,8 @@ struct RunRecord {
     QDateTime started;
     std::optional<RunConfig> config;
     std::optional<app::RunSummary> summary;
+    // A CSV from disk (no summary): its error figures computed from its rows.
+    std::optional<RunMetrics> disk_metrics;
     bool exported = false;
     bool from_disk = false;
 };

@@ -137,11 +137,12 @@ void RunsPanel::refresh() {
     for (int i = 0; i < runs.size(); ++i) {
         const RunRecord& r = runs[i];
         const QString rows = r.summary ? QString::number(r.summary->csv_rows) : QString("—");
-        const QString metrics = r.summary
-                                    ? QString("%1 / %2")
-                                          .arg(r.summary->metrics().rms_error_deg, 0, 'g', 3)
-                                          .arg(r.summary->metrics().ss_max_error_deg, 0, 'g', 3)
-                                    : QString("—");
+        const std::optional<RunMetrics> m =
+            r.summary ? std::optional<RunMetrics>(r.summary->metrics()) : r.disk_metrics;
+        const QString metrics = m ? QString("%1 / %2")
+                                        .arg(m->rms_error_deg, 0, 'g', 3)
+                                        .arg(m->ss_max_error_deg, 0, 'g', 3)
+                                  : QString("—");
         const QString cells[5] = {r.label, outcome_text(r), rows, metrics,
                                   r.from_disk  ? QString("—")
                                   : r.exported ? "yes"

@@ -249,6 +249,38 @@ class TestUiRuns : public QObject {
         w.runs_panel()->keep()->setValue(hil::ui::RunHistory::kDefaultCapacity);
     }
 
+    // The Runs list across restarts: the runs whose CSVs are still on disk come back, with
+    // their error figures computed from the rows (not "—").
+    void the_runs_list_comes_back_after_a_restart() {
+        QString first, second;
+        double rms = 0.0;
+        {
+            MainWindow w(false);
+            w.show();
+            free_running(w, 0.3);
+            QVERIFY(run_to_end(w));
+            first = w.run().csv_path();
+            rms = w.run().summary()->metrics().rms_error_deg;
+            QVERIFY(run_to_end(w));
+            second = w.run().csv_path();
+            w.save_session_runs();  // what closing the interactive window does
+        }
+        QFile::remove(second);  // gone from disk: not offered
+        MainWindow again(false);
+        QCOMPARE(again.restore_session_runs(), 1);
+        QCOMPARE(again.history().size(), 1);
+        const hil::ui::RunRecord& back = again.history().runs()[0];
+        QCOMPARE(back.csv_path, first);
+        QVERIFY2(back.label.startsWith("Run 1 · ") && back.label.endsWith("(last session)"),
+                 qPrintable(back.label));
+        QVERIFY(back.disk_metrics);
+        QVERIFY(std::abs(back.disk_metrics->rms_error_deg - rms) < 1e-9);
+        const QString cell = again.runs_panel()->table()->item(0, 3)->text();
+        QVERIFY2(cell.startsWith(QString::number(rms, 'g', 3)), qPrintable(cell));
+        QCOMPARE(again.restore_session_runs(), 0);  // listed once
+        QSettings().remove("runs/last_session");
+    }
+
     // Reset while a run goes on asks first (the interactive window); Cancel keeps it running.
     void reset_during_a_run_asks_first() {
         MainWindow w(false);
