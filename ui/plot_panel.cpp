@@ -121,6 +121,7 @@ QPushButton* PlotPanel::make_controls() {
     readout_->setObjectName("plot_readout");
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     readout_->setMinimumWidth(50);
+    readout_->setWordWrap(true);  // every series' value, wrapped, not cut at 1366 px
     readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     return fit;
 }
