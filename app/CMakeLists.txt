@@ -71,9 +71,14 @@ qt_add_resources(hil_app presets PREFIX / BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${preset_files} ${sweep_files})
 # The joint FMU's binary (fmi/), so export-fmu needs no file beside hilbench.
 set_source_files_properties(${HIL_JOINT_FMU_BINARY} PROPERTIES GENERATED TRUE)
+# qt_add_resources makes an object library of its own on a static library: that target (not
+# only hil_app) must wait for the .so, or a fresh Makefile build finds no rule for the file.
 qt_add_resources(hil_app joint_fmu PREFIX /fmi BASE ${PROJECT_BINARY_DIR}/fmi
-  FILES ${HIL_JOINT_FMU_BINARY})
+  FILES ${HIL_JOINT_FMU_BINARY} OUTPUT_TARGETS joint_fmu_resource_targets)
 add_dependencies(hil_app hil_joint_fmu)
+foreach(target IN LISTS joint_fmu_resource_targets)
+  add_dependencies(${target} hil_joint_fmu)
+endforeach()
 
 # The command table (every command's row and handler) sits above ui: the window's commands are
 # rows too. hilbench is main() over it; tst_app_commands checks the table itself.
