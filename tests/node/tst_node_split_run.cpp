@@ -8,6 +8,23 @@
 #include "node_process.h"
 #include "retry.h"
 
+namespace {
+
+// A split run, run again (at most three runs, said so) while the scheduler spoiled it rather
+// than the code (spoiled_by_the_machine): the last run is the one judged.
+SplitRun run_split_until_clean(const QStringList& sets = {}, const QStringList& plant_more = {}) {
+    SplitRun r;
+    for (int run = 1;; ++run) {
+        r = run_split(sets, plant_more);
+        const QString why = spoiled_by_the_machine(r);
+        if (!retry_spoiled(run,
+                           why.isEmpty() ? why : QString("split run %1: %2").arg(run).arg(why)))
+            return r;
+    }
+}
+
+}  // namespace
+
 class TestNodeSplitRun : public QObject {
     Q_OBJECT
 
@@ -16,14 +33,7 @@ class TestNodeSplitRun : public QObject {
         // The paper's error and the watchdog are timing figures here: a run the scheduler held a
         // node in again and again (not the code's doing) is run again, at most three runs, and
         // said so; the last run must pass.
-        SplitRun r;
-        for (int run = 1;; ++run) {
-            r = run_split();
-            const QString why = spoiled_by_the_machine(r);
-            if (!retry_spoiled(run,
-                               why.isEmpty() ? why : QString("split run %1: %2").arg(run).arg(why)))
-                break;
-        }
+        const SplitRun r = run_split_until_clean();
         QVERIFY2(r.plant.exit_code == 0, qPrintable(r.plant.err));
         QVERIFY2(r.controller.exit_code == 0, qPrintable(r.controller.err));
         QCOMPARE(r.p["role"].toString(), QString("plant"));
@@ -75,15 +85,9 @@ class TestNodeSplitRun : public QObject {
                 R"("p1_Pa":"p1_Pa","p2_Pa":"p2_Pa","p_L_Pa":"p_L_Pa","x_v_m":"x_v_m",)"
                 R"("x_v_dot_m_s":"x_v_dot_m_s"}})")
                 .arg(fmu);
-        SplitRun r;
-        for (int run = 1;; ++run) {
-            r = run_split({"simulation.duration_s=2", "simulation.t_ss_s=1"},
-                          {"--set", "plant.model=fmu", "--set", "plant.fmu=" + mapping});
-            const QString why = spoiled_by_the_machine(r);
-            if (!retry_spoiled(run,
-                               why.isEmpty() ? why : QString("split run %1: %2").arg(run).arg(why)))
-                break;
-        }
+        const SplitRun r =
+            run_split_until_clean({"simulation.duration_s=2", "simulation.t_ss_s=1"},
+                                  {"--set", "plant.model=fmu", "--set", "plant.fmu=" + mapping});
         QVERIFY2(r.plant.exit_code == 0, qPrintable(r.plant.err));
         QVERIFY2(r.controller.exit_code == 0, qPrintable(r.controller.err));
         QCOMPARE(r.p["periods"].toInteger(), 2000);
@@ -100,14 +104,7 @@ class TestNodeSplitRun : public QObject {
     void four_sensor_rig_runs_on_the_controller_nodes_observer() {
         const QStringList sets{"daq.profile=usb-5817+usb-5820", "daq.ai_noise_V=0.001",
                                R"(observer={"type":"ekf","sensors":["theta","p1","p2","x_v"]})"};
-        SplitRun r;
-        for (int run = 1;; ++run) {
-            r = run_split(sets);
-            const QString why = spoiled_by_the_machine(r);
-            if (!retry_spoiled(run,
-                               why.isEmpty() ? why : QString("split run %1: %2").arg(run).arg(why)))
-                break;
-        }
+        const SplitRun r = run_split_until_clean(sets);
         QVERIFY2(r.plant.exit_code == 0, qPrintable(r.plant.err));
         QVERIFY2(r.controller.exit_code == 0, qPrintable(r.controller.err));
         QCOMPARE(r.p["periods"].toInteger(), 5000);
