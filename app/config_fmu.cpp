@@ -31,11 +31,13 @@ std::vector<std::pair<std::string, std::string>> read_names(ObjectReader& fmu, c
     return out;
 }
 
-bool given(const fmi::FmuSpec& spec, const char* output) {
-    for (const auto& [joint, name] : spec.outputs)
-        if (joint == output) return true;
+// Whether `names` (plant.fmu.inputs or .outputs) maps the joint's `signal`.
+bool maps(const std::vector<std::pair<std::string, std::string>>& names, const char* signal) {
+    for (const auto& [joint, name] : names)
+        if (joint == signal) return true;
     return false;
 }
+bool given(const fmi::FmuSpec& spec, const char* output) { return maps(spec.outputs, output); }
 
 // What the controller or the observer reads that the FMU does not give, or "".
 QString missing_channel(const RunConfig& c) {
@@ -64,16 +66,10 @@ QString missing_channel(const RunConfig& c) {
     return {};
 }
 
-bool input_given(const fmi::FmuSpec& spec, const char* input) {
-    for (const auto& [joint, name] : spec.inputs)
-        if (joint == input) return true;
-    return false;
-}
-
 // The rig's parts that act inside the native model cannot reach a foreign FMU: said per key.
 void check_rig_reaches(const RunConfig& c, ConfigErrors& errors) {
     const fmi::FmuSpec& s = *c.plant_fmu;
-    const bool supply = input_given(s, "p_s_Pa");
+    const bool supply = maps(s.inputs, "p_s_Pa");
     for (std::size_t i = 0; i < c.faults.count; ++i) {
         const FaultKind kind = c.faults.items[i].kind;
         const QString key = QString("faults[%1].kind").arg(i);
@@ -89,7 +85,7 @@ void check_rig_reaches(const RunConfig& c, ConfigErrors& errors) {
     if (c.disturbance.supply_on && !supply)
         errors.add("disturbance.supply",
                    "the FMU plant takes no supply: map plant.fmu.inputs.p_s_Pa");
-    if (c.disturbance.torque_on && !input_given(s, "tau_ext_Nm"))
+    if (c.disturbance.torque_on && !maps(s.inputs, "tau_ext_Nm"))
         errors.add("disturbance.torque",
                    "the FMU plant takes no external torque: map plant.fmu.inputs.tau_ext_Nm");
     if (c.disturbance.payload_on)

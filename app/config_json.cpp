@@ -489,6 +489,10 @@ QStringList preset_names() {
 
 QString preset_path(const QString& name) { return ":/presets/" + name + ".json"; }
 
+QString config_argument(const QString& arg) {
+    return !QFileInfo::exists(arg) && preset_names().contains(arg) ? preset_path(arg) : arg;
+}
+
 namespace {
 std::atomic<std::uint64_t> g_template_ids{0};
 }  // namespace

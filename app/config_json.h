@@ -61,5 +61,8 @@ bool save_config(const RunConfig& config, const QString& path, QString* error,
 // The built-in presets (resources/presets), by name without ".json".
 QStringList preset_names();
 QString preset_path(const QString& name);
+// A CONFIG argument as a command takes it: a file, or a built-in preset by its name
+// ("paper_pid"); a file of that name wins.
+QString config_argument(const QString& arg);
 
 }  // namespace hil::app

@@ -1,7 +1,6 @@
 // `hilbench export-fmu [CONFIG.json] -o joint.fmu [--set key=value ...]`: the config's plant as
 // an FMI 2.0 Co-Simulation FMU (docs/fmi.md).
 #include <QFile>
-#include <QFileInfo>
 #include <QTemporaryDir>
 #include <cstdio>
 
@@ -29,9 +28,7 @@ std::optional<ExportArgs> parse_export_args(const QStringList& args) {
                 error_line("only one CONFIG may be given; got " + a.config + " and " + item.value);
                 return std::nullopt;
             }
-            a.config = !QFileInfo::exists(item.value) && preset_names().contains(item.value)
-                           ? preset_path(item.value)
-                           : item.value;
+            a.config = config_argument(item.value);
         } else if (item.name == "--set") {
             a.sets.append(item.value);
         } else {

@@ -55,9 +55,7 @@ std::optional<IdentifyArgs> parse_identify_args(const QStringList& args) {
         }
         bool ok = false;
         if (arg == "--config") {
-            a.config = !QFileInfo::exists(value) && preset_names().contains(value)
-                           ? preset_path(value)
-                           : value;
+            a.config = config_argument(value);
         } else if (arg == "--params") {
             a.request.params = value.split(',');
         } else if (arg == "--validate") {

@@ -80,8 +80,7 @@ std::optional<TuneArgs> parse_tune_args(const QStringList& args) {
                 return std::nullopt;
             }
             // A file, or a built-in preset by name.
-            a.config =
-                !QFileInfo::exists(arg) && preset_names().contains(arg) ? preset_path(arg) : arg;
+            a.config = config_argument(arg);
             continue;
         }
         if (i + 1 >= args.size()) {

@@ -134,8 +134,8 @@ class FmuPlant final : public ExternalPlant {
         if (!component_)
             throw std::runtime_error(package_->path() + ": fmi2Instantiate returned NULL" +
                                      (message_[0] ? std::string(" (") + message_ + ")" : ""));
-        if (!initialise()) {
-            const std::string why = message_;
+        if (!initialise()) {  // failure_ names the call, its status and what the FMU logged
+            const std::string why = failure_;
             f_.free_instance(component_);
             throw std::runtime_error(package_->path() + ": " + why);
         }
@@ -216,18 +216,14 @@ class FmuPlant final : public ExternalPlant {
         if (!check(f_.setup_experiment(component_, fmi2False, 0.0, 0.0, fmi2False, 0.0),
                    "fmi2SetupExperiment", 0.0) ||
             !check(f_.enter_initialization_mode(component_), "fmi2EnterInitializationMode", 0.0))
-            return fail_initialising();
+            return false;
         for (const auto& [vr, value] : r_.parameters)
             if (!check(f_.set_real(component_, &vr, 1, &value), "fmi2SetReal (a parameter)", 0.0))
-                return fail_initialising();
+                return false;
         if (!check(f_.exit_initialization_mode(component_), "fmi2ExitInitializationMode", 0.0) ||
             !read_outputs(0.0))
-            return fail_initialising();
+            return false;
         return true;
-    }
-    bool fail_initialising() {
-        std::snprintf(message_, sizeof message_, "%s", failure_);
-        return false;
     }
 
     bool read_outputs(double t_s) {
@@ -318,11 +314,6 @@ std::unique_ptr<ExternalPlant> FmuPlantFactory::instantiate() const {
 
 std::string FmuPlantFactory::label() const {
     return spec_.path + " (" + package_->description().model_name + ")";
-}
-
-bool FmuPlantFactory::gives(const std::string& joint_output) const {
-    return std::any_of(resolved_.outputs.begin(), resolved_.outputs.end(),
-                       [&](const MappedVariable& m) { return m.joint == joint_output; });
 }
 
 std::vector<const ScalarVariable*> FmuPlantFactory::parameters() const {

@@ -51,10 +51,6 @@ class FmuPlantFactory final : public ExternalPlantFactory {
     std::unique_ptr<ExternalPlant> instantiate() const override;
     std::string label() const override;
 
-    const FmuSpec& spec() const { return spec_; }
-    const FmuPackage& package() const { return *package_; }
-    // Whether the plant gives this output (a joint signal name).
-    bool gives(const std::string& joint_output) const;
     // The FMU's parameters as the modelDescription declares them (the window's table).
     std::vector<const ScalarVariable*> parameters() const;
 

@@ -369,21 +369,11 @@ bool PlotPanel::export_png(const QString& path, QString* error, QSize size) cons
     if (size.isEmpty()) {
         image = area_->grab().toImage();
     } else {
-        // Each shown plot drawn again in its share of the new size.
         image = QImage(size, QImage::Format_ARGB32);
         image.fill(Qt::white);
-        const double sx = double(size.width()) / area_->width();
-        const double sy = double(size.height()) / area_->height();
         QCPPainter painter(&image);
-        for (LivePlot* p : plots_) {
-            if (!p->isVisible()) continue;
-            const QRect r = p->geometry();
-            painter.save();
-            painter.translate(std::round(r.x() * sx), std::round(r.y() * sy));
-            p->toPainter(&painter, int(std::round(r.width() * sx)),
-                         int(std::round(r.height() * sy)));
-            painter.restore();
-        }
+        paint_plots(painter, double(size.width()) / area_->width(),
+                    double(size.height()) / area_->height());
     }
     image.setDotsPerMeterX(3780);  // 96 dpi
     image.setDotsPerMeterY(3780);
@@ -414,15 +404,22 @@ bool PlotPanel::draw_pdf(QIODevice& device) const {
     writer.setCreator("hilbench");
     QCPPainter painter(&writer);
     if (!painter.isActive()) return false;
-    for (LivePlot* p : plots_) {
-        if (!p->isVisible()) continue;
-        painter.save();
-        painter.translate(p->geometry().topLeft());
-        p->toPainter(&painter, p->width(), p->height());  // vector, not a bitmap
-        painter.restore();
-    }
+    paint_plots(painter, 1.0, 1.0);  // vector, not a bitmap
     painter.end();
     return true;
+}
+
+// Each shown plot drawn again (laid out anew, not a bitmap) in its share of the area scaled by
+// sx × sy: the PDF at the screen's size, a PNG at the size asked for.
+void PlotPanel::paint_plots(QCPPainter& painter, double sx, double sy) const {
+    for (LivePlot* p : plots_) {
+        if (!p->isVisible()) continue;
+        const QRect r = p->geometry();
+        painter.save();
+        painter.translate(std::round(r.x() * sx), std::round(r.y() * sy));
+        p->toPainter(&painter, int(std::round(r.width() * sx)), int(std::round(r.height() * sy)));
+        painter.restore();
+    }
 }
 
 }  // namespace hil::ui

@@ -17,6 +17,7 @@ class QPushButton;
 class QToolButton;
 class QVBoxLayout;
 
+class QCPPainter;
 class QIODevice;
 
 namespace hil::ui {
@@ -108,6 +109,7 @@ class PlotPanel : public QWidget {
     bool export_png(const QString& path, QString* error, QSize size = {}) const;
     bool export_pdf(const QString& path, QString* error) const;
     // The visible plots as vectors, one page the size of the plot area.
+    void paint_plots(QCPPainter& painter, double sx, double sy) const;
     bool draw_pdf(QIODevice& device) const;
 
   private:
