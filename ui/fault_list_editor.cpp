@@ -32,6 +32,12 @@ namespace {
 
 QString number_or_empty(double v) { return std::isfinite(v) ? app::number_text(v) : QString(); }
 
+// The range as the form says it: 6 significant digits ("[-5.72958e+10, 5.72958e+10] deg"); the
+// check itself is on the exact bounds.
+QString shown_range_text(Range r, const QString& unit) {
+    return QString("[%1, %2] %3").arg(r.min, 0, 'g', 6).arg(r.max, 0, 'g', 6).arg(unit).trimmed();
+}
+
 }  // namespace
 
 FaultListEditor::FaultListEditor(QWidget* parent)
@@ -222,7 +228,7 @@ void FaultListEditor::show_value_rule() {
     }
     const ShownUnit u = shown_value_unit(kind, target);
     const Range shown{rule.range.min * u.scale, rule.range.max * u.scale};
-    value_rule_->setText("value in " + app::range_text(shown, u.unit) + " (" + rule.meaning +
+    value_rule_->setText("value in " + shown_range_text(shown, u.unit) + " (" + rule.meaning +
                          (u.scale != 1.0 ? "; the config keeps " + rule.unit : QString()) + ")");
 }
 
@@ -259,7 +265,7 @@ std::optional<FaultSpec> FaultListEditor::form_fault(int index, bool injected) {
         if (typed.isDouble() && !shown.contains(typed.toDouble()))
             errors.add(path + ".value", "value " + app::number_text(typed.toDouble()) + " " +
                                             u.unit + " is outside the allowed range " +
-                                            app::range_text(shown, u.unit) + " (" + rule.meaning +
+                                            shown_range_text(shown, u.unit) + " (" + rule.meaning +
                                             ")");
         else if (typed.isDouble())
             item["value"] = typed.toDouble() * u.to_si;

@@ -113,9 +113,11 @@ int MainWindow::restore_session_runs() {
     }
     if (restored)
         statusBar()->showMessage(
-            QString("%1 runs of the last session are back in the Runs list (their CSVs are "
-                    "where they were)")
-                .arg(restored),
+            restored == 1 ? QString("1 run of the last session is back in the Runs list (its "
+                                    "CSV is where it was)")
+                          : QString("%1 runs of the last session are back in the Runs list "
+                                    "(their CSVs are where they were)")
+                                .arg(restored),
             10000);
     return restored;
 }

@@ -26,6 +26,9 @@ bool theta_sensor_fault(const FaultList& faults) {
 void MainWindow::connect_faults() {
     connect(faults_, &FaultsPanel::changed, this, &MainWindow::update_title);
     connect(faults_, &FaultsPanel::changed, this, &MainWindow::refresh_setup_status);
+    // An accepted edit of the tab supersedes its earlier refusal: that banner goes.
+    connect(faults_, &FaultsPanel::changed, this,
+            [this] { action_succeeded(BannerOwner::Faults, {}); });
     connect(faults_, &FaultsPanel::refused, this, [this](const QString& message) {
         show_banner(message, Severity::Error, BannerOwner::Faults);
     });

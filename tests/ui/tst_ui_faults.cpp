@@ -172,6 +172,14 @@ class TestUiFaults : public QObject {
                  qPrintable(message));
         QVERIFY2(w.banner()->text().contains("faults[0].value"), qPrintable(w.banner()->text()));
         QCOMPARE(w.run().state(), hil::ui::RunBridge::State::Idle);  // nothing was started
+        // A good fault added after it: the refusal's banner is resolved and goes.
+        fill_form(list, FaultTarget::valve(), FaultKind::Blockage, "1", "0.5");
+        QTest::mouseClick(list->add_button(), Qt::LeftButton);
+        QCOMPARE(list->table()->rowCount(), 1);
+        QVERIFY2(!w.banner()->isVisible(), qPrintable(w.banner()->text()));
+        list->table()->selectRow(0);
+        QTest::mouseClick(list->remove_button(), Qt::LeftButton);
+        QCOMPARE(list->table()->rowCount(), 0);
 
         type_line(list->value(), "half");
         QTest::mouseClick(list->add_button(), Qt::LeftButton);
