@@ -95,10 +95,23 @@ bool MainWindow::open_overlay_csv(const QString& path, QString* error) {
     return overlay_run(history_->size() - 1, error);
 }
 
+namespace {
+
+constexpr char kLastSession[] = " (last session)";
+
+// "Run 1 (last session) · preset ...": marked at the front, where the Run column shows it (this
+// session numbers its runs from 1 too).
+QString last_session_label(const QString& label) {
+    if (!label.contains(" · ")) return label + kLastSession;
+    return label.section(" · ", 0, 0) + kLastSession + " · " + label.section(" · ", 1);
+}
+
+}  // namespace
+
 void MainWindow::save_session_runs() const {
     QStringList entries;  // "label\tpath", oldest first
     for (const RunRecord& r : history_->runs())
-        entries << r.label.section(" (last session)", 0, 0) + "\t" + r.csv_path;
+        entries << QString(r.label).remove(kLastSession) + "\t" + r.csv_path;
     QSettings().setValue("runs/last_session", entries);
 }
 
@@ -108,7 +121,7 @@ int MainWindow::restore_session_runs() {
         const QString label = entry.section('\t', 0, 0), path = entry.section('\t', 1);
         QString error;
         if (QFileInfo::exists(path) && history_->index_of(QFileInfo(path).absoluteFilePath()) < 0 &&
-            add_run_from_disk(path, label + " (last session)", &error))
+            add_run_from_disk(path, last_session_label(label), &error))
             ++restored;
     }
     if (restored)

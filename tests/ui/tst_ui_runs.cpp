@@ -271,8 +271,7 @@ class TestUiRuns : public QObject {
         QCOMPARE(again.history().size(), 1);
         const hil::ui::RunRecord& back = again.history().runs()[0];
         QCOMPARE(back.csv_path, first);
-        QVERIFY2(back.label.startsWith("Run 1 · ") && back.label.endsWith("(last session)"),
-                 qPrintable(back.label));
+        QVERIFY2(back.label.startsWith("Run 1 (last session) · "), qPrintable(back.label));
         QVERIFY(back.disk_metrics);
         QVERIFY(std::abs(back.disk_metrics->rms_error_deg - rms) < 1e-9);
         const QString cell = again.runs_panel()->table()->item(0, 3)->text();
