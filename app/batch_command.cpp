@@ -38,7 +38,7 @@ std::optional<BatchArgs> parse_batch_args(const QStringList& args) {
         } else if (item.name == "--set") {
             a.sets.append(item.value);  // an empty one is refused with the config, naming it
         } else if (a.config_path.isEmpty()) {
-            a.config_path = item.value;
+            a.config_path = config_argument(item.value);
         } else {
             error_line("only one CONFIG file may be given; got " + a.config_path + " and " +
                        item.value);

@@ -72,7 +72,7 @@ const CommandInfo kCommands[] = {
      {},
      "one run without a display; prints one line of JSON (docs/cli.md lists its fields)",
      "hilbench --batch [CONFIG.json] [--csv OUT.csv] [--set key.path=value ...] [--realtime]\n"
-     "  CONFIG.json  a config file or :/presets/NAME.json (default: the Table 6 preset)\n"
+     "  CONFIG.json  a config file, a preset's name or :/presets/NAME.json (default: Table 6)\n"
      "  --csv FILE   every period's row (docs/csv.md)\n"
      "  --set K=V    one config key changed (docs/config.md lists the keys)\n"
      "  --realtime   paced at the control period on a SCHED_FIFO thread with locked memory",

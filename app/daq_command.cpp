@@ -138,7 +138,7 @@ std::optional<CheckArgs> check_args(const QStringList& args) {
                 error_line("daq check takes one CONFIG; also given: " + item.value);
                 return std::nullopt;
             }
-            a.config_path = item.value;
+            a.config_path = config_argument(item.value);
         } else if (item.name == "--json") {
             a.json = true;
         } else if (item.name == "--set") {

@@ -62,7 +62,7 @@ std::optional<NodeArgs> parse_args(const QStringList& args, const char* command,
             }
             out.csv_path = item.value;
         } else if (out.config_path.isEmpty()) {
-            out.config_path = item.value;
+            out.config_path = config_argument(item.value);
         } else {
             error_line(command, "only one CONFIG file may be given; got " + out.config_path +
                                     " and " + item.value);

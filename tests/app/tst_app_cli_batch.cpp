@@ -98,6 +98,14 @@ class TestCliBatch : public QObject {
                 0.01);  // θ_d = 0, so this is how far it swung
     }
 
+    // A preset by its name, as `hilbench presets` lists it and docs/identify.md types it
+    // (it was read as a file name: "cannot read the config file identify_excitation").
+    void preset_by_name_runs() {
+        const CliResult r = run_hilbench({"--batch", "open_loop_sine"});
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        QCOMPARE(summary(r)["controller"].toString(), QString("open_loop"));
+    }
+
     void non_finite_state_stops_with_status_3_and_keeps_rows() {
         const QString csv = dir_.filePath("blowup.csv");
         // 10 ms periods with a single RK4 step: the valve (ω_v = 628 rad/s) goes unstable. The
