@@ -43,6 +43,16 @@ std::string channels_json(const std::vector<ident::ChannelFit>& fits) {
     return out + "]";
 }
 
+double mean_log_rms(const ident::Result& r) {
+    double sum = 0.0, samples = 0.0;
+    for (const ident::ChannelFit& c : r.channels) {
+        const auto n = static_cast<double>(c.samples);
+        sum += n * std::log(std::max(c.residual_rms, 1e-300));
+        samples += n;
+    }
+    return samples > 0.0 ? sum / samples : 0.0;
+}
+
 // Shifts the measured channels d rows earlier: a sensor d periods late is then aligned with u.
 ident::Data delayed(const ident::Data& data, int d) {
     ident::Data out = data;
@@ -93,8 +103,9 @@ std::string report_json(const IdentifyRequest& request, const IdentifyPlan& plan
     std::string scan = "[";
     for (std::size_t i = 0; i < o.delay_scan.size(); ++i) {
         JsonFields f;
-        f.count("periods", static_cast<std::uint64_t>(o.delay_scan[i].first))
-            .number("chi2_per_residual", o.delay_scan[i].second);
+        f.count("periods", static_cast<std::uint64_t>(o.delay_scan[i].periods))
+            .number("chi2_per_residual", o.delay_scan[i].chi2_per_residual)
+            .number("mean_log_residual_rms", o.delay_scan[i].mean_log_rms);
         scan += (i ? "," : "") + f.object();
     }
     scan += "]";
@@ -276,6 +287,7 @@ std::optional<IdentifyOutcome> identify(
     }
     // The sensor delay is scanned: a fit per delay, the lowest χ² per residual kept.
     std::optional<ident::Result> best;
+    double best_log_rms = 0.0;
     for (int d = 0; d <= plan->max_delay; ++d) {
         if (stop && stop->load()) break;
         if (static_cast<std::size_t>(d) >= data->rows()) break;
@@ -285,14 +297,16 @@ std::optional<IdentifyOutcome> identify(
         };
         try {
             ident::Result r = ident::fit(shifted, plan->unknowns, options);
-            const double per = r.chi2 / static_cast<double>(std::max<std::size_t>(1, r.residuals));
-            o.delay_scan.emplace_back(d, per);
+            const IdentifyOutcome::DelayFit scanned{
+                d, r.chi2 / static_cast<double>(std::max<std::size_t>(1, r.residuals)),
+                mean_log_rms(r)};
+            o.delay_scan.push_back(scanned);
             const bool better =
                 !best || (r.stopped != "out_of_range" &&
-                          (best->stopped == "out_of_range" ||
-                           per < best->chi2 / static_cast<double>(best->residuals)));
+                          (best->stopped == "out_of_range" || scanned.mean_log_rms < best_log_rms));
             if (better) {
                 best = std::move(r);
+                best_log_rms = scanned.mean_log_rms;
                 o.delay_periods = d;
                 o.data = shifted;
             }

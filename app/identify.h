@@ -52,7 +52,15 @@ struct IdentifyOutcome {
     std::optional<ident::Data> validation_data;
     ident::Data data;  // the fitted recording, shifted by the delay found
     int delay_periods = 0;
-    std::vector<std::pair<int, double>> delay_scan;  // (periods, χ² per residual)
+    struct DelayFit {
+        int periods = 0;
+        double chi2_per_residual = 0.0;
+        // Σ n_c ln(rms_c) / Σ n_c over the channels: the fits' σ are their own residuals, so
+        // χ² per residual is about 1 at every delay; this compares them (the Gaussian
+        // likelihood with each channel's σ estimated).
+        double mean_log_rms = 0.0;
+    };
+    std::vector<DelayFit> delay_scan;
     RunConfig fitted;
     std::string report_json;  // the report (docs/identify.md)
     double seconds = 0.0;

@@ -58,12 +58,19 @@ double fit_minimum(const ParameterInfo& info) {
     return info.min > 0.0 ? info.min : 1e-9 * info.max;
 }
 
-constexpr double kBadResidual = 1e6;        // a failed simulation's residuals: refused
-constexpr std::ptrdiff_t kRailSamples = 3;  // equal extreme readings that make a rail
+constexpr double kBadResidual = 1e6;  // a failed simulation's residuals: refused
+// A rail: at least kRailSamples readings equal the extreme, and kRailPileUp times more than
+// the nearest value inside it (plus one) has. A quantized card repeats its extreme reading by
+// chance (three times in one of the 6 s test recordings, which then lost 2385 samples of p1);
+// a sensor driven past its range piles its readings up there (x_v: 917 of 6000).
+constexpr std::ptrdiff_t kRailSamples = 3, kRailPileUp = 3;
 // Convergence: a step below 1e-10 of every unknown, or a gradient below 1e-14 of the cost
 // (GSL's test scales it by the cost, which is large: a looser one stopped fits short).
-constexpr double kXtol = 1e-10, kGtol = 1e-14;
-constexpr int kPolishRounds = 4;   // joint solves, with the states solved alone between them
+constexpr double kXtol = 1e-6, kGtol = 1e-10;
+constexpr int kPolishRounds = 4;  // joint solves, with the states solved alone between them
+constexpr int kNewtonSteps = 20;
+constexpr std::size_t kWarmUpSegments =
+    24;  // a long recording's warm-up fit (fit)   // Gauss-Newton steps after them (gauss_newton)
 constexpr double kLogStep = 1e-5;  // finite-difference step in ln(parameter)
 // Trials in a row refused for leaving a parameter's range before the fit stops: the data
 // push the parameter out of what the model allows.
@@ -90,7 +97,7 @@ class Problem {
             if (!std::isfinite(s)) s = noise_sigma(data.of(c));
             if (!(s > 0.0)) s = 1e-12 * (1.0 + max_abs(data.of(c)));
             sigma_[index(c)] = s;
-            kept_[index(c)] = unclipped(data.of(c));
+            kept_[index(c)] = off_the_rails(data.of(c));
             for (char k : kept_[index(c)]) masked_ += k ? 0 : 1;
         }
         if (!data.has(Channel::Theta))
@@ -348,22 +355,6 @@ class Problem {
         if (options_.plant_kind == PlantKind::Reduced) return c != Channel::P1 && c != Channel::P2;
         return true;
     }
-    // A sensor driven past its range reads its rail, the same value row after row. When at
-    // least kRailSamples readings equal the recording's highest (lowest) value, the samples
-    // within 1 % of the range of that rail are left out of the fit: at the rail a reading says
-    // only "at least this much", and just inside it the noise that would have crossed it is
-    // missing, which biases what is left.
-    static std::vector<char> unclipped(const std::vector<double>& y) {
-        std::vector<char> kept(y.size(), 1);
-        const auto [lo, hi] = std::minmax_element(y.begin(), y.end());
-        const double margin = 0.01 * (*hi - *lo);
-        for (const double rail : {*lo, *hi}) {
-            if (std::count(y.begin(), y.end(), rail) < kRailSamples) continue;
-            for (std::size_t k = 0; k < y.size(); ++k)
-                if (std::abs(y[k] - rail) <= margin) kept[k] = 0;
-        }
-        return kept;
-    }
     static double max_abs(const std::vector<double>& v) {
         double m = 0.0;
         for (double x : v) m = std::max(m, std::abs(x));
@@ -498,6 +489,7 @@ ChannelFit channel_fit(Channel c, double sigma, const std::vector<double>& all_m
         simulated.push_back(all_simulated[k]);
     }
     fit.clipped = all_measured.size() - measured.size();
+    fit.samples = measured.size();
     const std::size_t n = measured.size();
     if (n == 0) return fit;
     double mean = 0.0;
@@ -568,6 +560,40 @@ std::string estimable(const ParameterInfo& info) {
     return {};
 }
 
+std::vector<char> off_the_rails(const std::vector<double>& y) {
+    std::vector<char> kept(y.size(), 1);
+    if (y.empty()) return kept;
+    std::vector<double> sorted = y;
+    std::sort(sorted.begin(), sorted.end());
+    const double margin = 0.01 * (sorted.back() - sorted.front());
+    // Readings equal to `rail`, and to the nearest distinct value inside it.
+    const auto counts = [&sorted](bool top) {
+        std::ptrdiff_t at = 0, next = 0;
+        const double rail = top ? sorted.back() : sorted.front();
+        double inner = rail;
+        for (std::size_t k = 0; k < sorted.size(); ++k) {
+            const double v = top ? sorted[sorted.size() - 1 - k] : sorted[k];
+            if (v == rail) {
+                ++at;
+            } else if (next == 0 || v == inner) {
+                inner = v;
+                ++next;
+            } else {
+                break;
+            }
+        }
+        return std::pair{at, next};
+    };
+    for (const bool top : {false, true}) {
+        const auto [at, next] = counts(top);
+        if (at < kRailSamples || at < kRailPileUp * (next + 1)) continue;
+        const double rail = top ? sorted.back() : sorted.front();
+        for (std::size_t k = 0; k < y.size(); ++k)
+            if (std::abs(y[k] - rail) <= margin) kept[k] = 0;
+    }
+    return kept;
+}
+
 double noise_sigma(const std::vector<double>& y) {
     if (y.size() < 3) return 0.0;
     std::vector<double> d(y.size() - 2);
@@ -607,12 +633,12 @@ void solve(const Problem& problem, Context& context, const Options& options,
     gsl_multilarge_nlinear_fdf fdf{};
     fdf.f = gsl_f;
     fdf.df = gsl_df;
-    fdf.fvv = nullptr;  // the second directional derivative by finite differences
+    fdf.fvv = nullptr;  // plain LM: no geodesic acceleration (docs/identify.md says why)
     fdf.n = n;
     fdf.p = p;
     fdf.params = &context;
     gsl_multilarge_nlinear_parameters parameters = gsl_multilarge_nlinear_default_parameters();
-    parameters.trs = gsl_multilarge_nlinear_trs_lmaccel;
+    parameters.trs = gsl_multilarge_nlinear_trs_lm;
     // The states are in units of about what the data resolve: no rescaling (Moré's keeps the
     // largest column norm ever seen, which a far start makes huge, and the steps stall).
     parameters.scale = gsl_multilarge_nlinear_scale_levenberg;
@@ -660,6 +686,105 @@ void solve(const Problem& problem, Context& context, const Options& options,
     } else if (out.stopped == "max_iterations") {
         out.message =
             format("not converged in %d iterations (--max-iterations)", options.max_iterations);
+    }
+}
+
+// The globals' block of (JᵀJ)⁻¹ with every segment's states eliminated (the Schur complement
+// S = Σ AᵀA − AᵀC (CᵀC)⁻¹ CᵀA, A a segment's global columns, C its states'), and the reduced
+// gradient g = Σ Aᵀr − AᵀC (CᵀC)⁻¹ Cᵀr; `state_solve[s]` keeps (CᵀC)⁻¹ for the states' step.
+struct Reduced {
+    Eigen::MatrixXd S;
+    Eigen::VectorXd g;
+    std::vector<Eigen::LDLT<Eigen::MatrixXd>> state_solve;
+};
+
+Reduced reduce(const Problem& p, const std::vector<Eigen::MatrixXd>& blocks, const double* r) {
+    const auto G = static_cast<Eigen::Index>(p.unknowns()),
+               L = static_cast<Eigen::Index>(p.local());
+    Reduced out{Eigen::MatrixXd::Zero(G, G), Eigen::VectorXd::Zero(G), {}};
+    for (std::size_t s = 0; s < p.segments(); ++s) {
+        const Eigen::MatrixXd& B = blocks[s];
+        const auto A = B.leftCols(G);
+        const auto C = B.rightCols(L);
+        const Eigen::Map<const Eigen::VectorXd> rs(r + p.offset_of(s), B.rows());
+        out.state_solve.emplace_back(C.transpose() * C);
+        const Eigen::MatrixXd CtA = C.transpose() * A;
+        const Eigen::VectorXd Ctr = C.transpose() * rs;
+        out.S += A.transpose() * A - CtA.transpose() * out.state_solve.back().solve(CtA);
+        out.g += A.transpose() * rs - CtA.transpose() * out.state_solve.back().solve(Ctr);
+    }
+    return out;
+}
+
+// S⁻¹ through S's correlation form, whose eigenvalues below 1e-14 of the largest are raised
+// to that: a direction the data cannot see gets a huge variance and a correlation near ±1,
+// not a failed inversion.
+Eigen::MatrixXd inverse_of(const Eigen::MatrixXd& S) {
+    const Eigen::VectorXd d = S.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd R = d.asDiagonal() * S * d.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
+    const Eigen::VectorXd lambda = eig.eigenvalues().cwiseMax(1e-14 * eig.eigenvalues().maxCoeff());
+    return d.asDiagonal() * eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() *
+           eig.eigenvectors().transpose() * d.asDiagonal();
+}
+
+// Undamped Gauss-Newton steps on the joint vector v from where the trust region stopped, with
+// the states eliminated per segment and a halving line search. Levenberg-Marquardt's damping
+// crawls along a narrow valley (β_e, k_v and c_li trade against each other) and GSL's step test
+// then calls a point short of the minimum converged; a Gauss-Newton step crosses the valley's
+// floor in one go. Returns the globals' (JᵀJ)⁻¹ at the last point.
+Eigen::MatrixXd gauss_newton(const Problem& problem, Context& context, std::vector<double>& v,
+                             const Options& options, int& iterations) {
+    const std::size_t P = problem.unknowns(), L = problem.local(), M = problem.size();
+    std::vector<double> r(M), trial(v.size()), r_trial(M);
+    const auto cost_of = [](const std::vector<double>& f) {
+        double c = 0.0;
+        for (double x : f) c += x * x;
+        return c;
+    };
+    problem.residuals(v.data(), r.data(), context.simulations);
+    ++context.evaluations;
+    double cost = cost_of(r);
+    std::vector<Eigen::MatrixXd> blocks;
+    for (int iteration = 0;; ++iteration) {
+        problem.jacobian(v.data(), blocks, context.simulations);
+        ++context.jacobians;
+        const Reduced reduced = reduce(problem, blocks, r.data());
+        const Eigen::MatrixXd inverse = inverse_of(reduced.S);
+        if (iteration == kNewtonSteps || (options.stop && options.stop->load())) return inverse;
+        const Eigen::VectorXd dz = -inverse * reduced.g;
+        std::vector<Eigen::VectorXd> dx(problem.segments());
+        for (std::size_t s = 0; s < problem.segments(); ++s) {
+            const Eigen::MatrixXd& B = blocks[s];
+            const Eigen::Map<const Eigen::VectorXd> rs(r.data() + problem.offset_of(s), B.rows());
+            dx[s] = -reduced.state_solve[s].solve(
+                B.rightCols(static_cast<Eigen::Index>(L)).transpose() *
+                (rs + B.leftCols(static_cast<Eigen::Index>(P)) * dz));
+        }
+        bool taken = false;
+        for (double step = 1.0; step > 1e-3 && !taken; step *= 0.5) {
+            for (std::size_t j = 0; j < P; ++j)
+                trial[j] = v[j] + step * dz[static_cast<Eigen::Index>(j)];
+            for (std::size_t s = 0; s < problem.segments(); ++s)
+                for (std::size_t i = 0; i < L; ++i)
+                    trial[P + s * L + i] =
+                        v[P + s * L + i] + step * dx[s][static_cast<Eigen::Index>(i)];
+            if (!in_range(context, trial.data())) continue;
+            problem.residuals(trial.data(), r_trial.data(), context.simulations);
+            ++context.evaluations;
+            const double now = cost_of(r_trial);
+            if (now < cost) {
+                taken = true;
+                const bool gained = now < cost * (1.0 - 1e-9);
+                v = trial;
+                r = r_trial;
+                cost = now;
+                ++iterations;
+                if (options.progress) options.progress(iterations, 0.5 * cost, context.evaluations);
+                if (!gained) iteration = kNewtonSteps - 1;  // at the floor: one last Jacobian
+            }
+        }
+        if (!taken) iteration = kNewtonSteps - 1;
     }
 }
 
@@ -745,27 +870,32 @@ Result fit_once(const Data& data, const std::vector<Unknown>& unknowns, const Op
     Result result;
     result.stopped = solved.stopped;
     result.message = solved.message;
-    result.iterations = iterations;
     result.segments = problem.segments();
     result.residuals = M;
+    const gsl_vector* last = gsl_multilarge_nlinear_position(solved.w);
+    std::vector<double> v(last->data, last->data + T);
+    Eigen::MatrixXd covariance =
+        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(P), static_cast<Eigen::Index>(P));
+    if (solved.stopped != "out_of_range" && solved.stopped != "cancelled")
+        covariance = gauss_newton(problem, context, v, options, iterations);
+    result.iterations = iterations;
 
-    // The last iterate, the globals' block of the covariance (the free states marginalised),
-    // scaled by the residual's χ² over the degrees of freedom (the free states take theirs).
-    const gsl_vector* x = gsl_multilarge_nlinear_position(solved.w);
-    const gsl_vector* f = gsl_multilarge_nlinear_residual(solved.w);
-    gsl_blas_ddot(f, f, &result.chi2);
-    gsl_matrix* covariance = gsl_matrix_alloc(T, T);
-    gsl_matrix_set_zero(covariance);
-    gsl_error_handler_t* previous = gsl_set_error_handler_off();
-    gsl_multilarge_nlinear_covar(covariance, solved.w);
-    gsl_set_error_handler(previous);
+    // The globals' block of the covariance (the free states marginalised), scaled by the
+    // residual's χ² over the degrees of freedom (the free states take theirs).
+    std::vector<double> residual(M);
+    size_traces(problem, data.rows(), result.simulated);
+    problem.residuals(v.data(), residual.data(), context.simulations, &result.simulated);
+    for (double r : residual) result.chi2 += r * r;
     const double dof =
         static_cast<double>(M) - static_cast<double>(problem.masked()) - static_cast<double>(T);
     const double scale = dof > 0.0 ? result.chi2 / dof : 1.0;
     result.correlation.assign(P, std::vector<double>(P, 0.0));
+    const auto at = [&covariance](std::size_t i, std::size_t j) {
+        return covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+    };
     for (std::size_t j = 0; j < P; ++j) {
-        const double zj = gsl_vector_get(x, j);
-        const double sz = std::sqrt(std::max(0.0, gsl_matrix_get(covariance, j, j) * scale));
+        const double zj = v[j];
+        const double sz = std::sqrt(std::max(0.0, at(j, j) * scale));
         Estimate e;
         e.name = unknowns[j].name();
         e.start = unknowns[j].start;
@@ -782,51 +912,91 @@ Result fit_once(const Data& data, const std::vector<Unknown>& unknowns, const Op
         }
         result.estimates.push_back(e);
         for (std::size_t i = 0; i < P; ++i) {
-            const double d =
-                std::sqrt(gsl_matrix_get(covariance, i, i) * gsl_matrix_get(covariance, j, j));
-            result.correlation[i][j] = d > 0.0 ? gsl_matrix_get(covariance, i, j) / d : 0.0;
+            const double d = std::sqrt(at(i, i) * at(j, j));
+            result.correlation[i][j] = d > 0.0 ? at(i, j) / d : 0.0;
         }
     }
-    gsl_matrix_free(covariance);
-    // The multiple-shooting traces at the last iterate, for the report and the figure.
-    std::vector<double> residual(M);
-    size_traces(problem, data.rows(), result.simulated);
-    problem.residuals(x->data, residual.data(), context.simulations, &result.simulated);
     result.channels = channel_fits(problem, data, result.simulated);
     result.evaluations = context.evaluations;
     result.jacobians = context.jacobians;
     result.simulations = context.simulations;
     for (std::size_t i = P; i < T; ++i)
-        result.free_states.push_back(x->data[i] * kStateScale[(i - P) % problem.local()]);
+        result.free_states.push_back(v[i] * kStateScale[(i - P) % problem.local()]);
     return result;
+}
+
+// Each channel whose σ was not given weighed by `fitted`'s residual RMS. An estimated σ reads
+// the signal's own fast motion as noise (a valve at 100 Hz moves between samples).
+Options reweighed(const Options& options, const Result& fitted, bool& changed) {
+    Options out = options;
+    changed = false;
+    for (const ChannelFit& c : fitted.channels) {
+        const std::size_t i = index(c.channel);
+        if (std::isfinite(options.sigma[i])) continue;
+        out.sigma[i] = c.residual_rms > 1e-6 * c.sigma ? c.residual_rms : c.sigma;
+        changed = true;
+    }
+    return out;
+}
+
+bool ended_early(const Result& r) {
+    return r.stopped == "out_of_range" || r.stopped == "cancelled";
+}
+
+std::vector<Unknown> starting_at(const std::vector<Unknown>& unknowns, const Result& fitted) {
+    std::vector<Unknown> from = unknowns;
+    for (std::size_t j = 0; j < unknowns.size(); ++j) from[j].start = fitted.estimates[j].value;
+    return from;
+}
+
+void add_counts(Result& to, const Result& from) {
+    to.iterations += from.iterations;
+    to.evaluations += from.evaluations;
+    to.jacobians += from.jacobians;
+    to.simulations += from.simulations;
+}
+
+// Two passes: the second weighs the channels by the first's residuals, from its estimates.
+Result two_passes(const Data& data, const std::vector<Unknown>& unknowns, const Options& options) {
+    Result first = fit_once(data, unknowns, options, nullptr);
+    bool reweigh = false;
+    const Options second = reweighed(options, first, reweigh);
+    if (!reweigh || ended_early(first)) return first;
+    Result result = fit_once(data, starting_at(unknowns, first), second, &first.free_states);
+    add_counts(result, first);
+    return result;
+}
+
+// The first rows of a recording.
+Data head_of(const Data& data, std::size_t rows) {
+    Data head = data;
+    head.u_a.resize(rows);
+    for (auto& y : head.y)
+        if (!y.empty()) y.resize(rows);
+    return head;
 }
 
 }  // namespace
 
 Result fit(const Data& data, const std::vector<Unknown>& unknowns, const Options& options) {
     if (unknowns.empty()) throw std::invalid_argument("no parameters to fit");
-    Result first = fit_once(data, unknowns, options, nullptr);
-    // An estimated σ reads the signal's own fast motion as noise (a valve at 100 Hz moves
-    // between samples): the second pass weighs each channel by its residual's RMS instead.
-    Options second = options;
-    bool reweigh = false;
-    for (const ChannelFit& c : first.channels) {
-        const std::size_t i = index(c.channel);
-        if (std::isfinite(options.sigma[i])) continue;
-        const double rms = c.residual_rms;
-        second.sigma[i] = rms > 1e-6 * c.sigma ? rms : c.sigma;
-        reweigh = true;
+    // A long recording from a far start has minima a short one has not (a 20 s fit from Table 3
+    // stopped with c_li at its floor, a 6 s one from there found the truth): its first
+    // kWarmUpSegments are fitted first, and the whole recording from there, weighed by the
+    // warm-up's residuals.
+    const auto per = static_cast<std::size_t>(std::llround(options.segment_s / data.dt_s));
+    Result result;
+    if (data.rows() >= 2 * kWarmUpSegments * per) {
+        const Result warm = two_passes(head_of(data, kWarmUpSegments * per), unknowns, options);
+        if (ended_early(warm)) return warm;
+        bool reweigh = false;
+        const Options weighed = reweighed(options, warm, reweigh);
+        result = fit_once(data, starting_at(unknowns, warm), weighed, nullptr);
+        add_counts(result, warm);
+    } else {
+        result = two_passes(data, unknowns, options);
     }
-    if (!reweigh || first.stopped == "out_of_range" || first.stopped == "cancelled") return first;
-    std::vector<Unknown> from_first = unknowns;
-    for (std::size_t j = 0; j < unknowns.size(); ++j)
-        from_first[j].start = first.estimates[j].value;
-    Result result = fit_once(data, from_first, second, &first.free_states);
     for (std::size_t j = 0; j < unknowns.size(); ++j) result.estimates[j].start = unknowns[j].start;
-    result.iterations += first.iterations;
-    result.evaluations += first.evaluations;
-    result.jacobians += first.jacobians;
-    result.simulations += first.simulations;
     // A minimum the model does not explain: θ's residual far from white. Its intervals would
     // be narrow and wrong, so the fit is not called converged.
     for (const ChannelFit& c : result.channels) {

@@ -78,6 +78,7 @@ struct ChannelFit {
     double whiteness_outside = 0.0;  // fraction of lags 1..25 of the residual's
                                      // autocorrelation outside ±1.96/√N
     std::size_t clipped = 0;         // samples at the sensor's rail, left out
+    std::size_t samples = 0;         // samples used
     double residual_rms = 0.0;       // measured − simulated over the samples used, SI
 };
 
@@ -98,6 +99,12 @@ struct Result {
     std::vector<double> free_states;  // each segment's fitted initial θ, θ̇, pressures (SI)
     bool converged() const { return stopped == "converged"; }
 };
+
+// The samples a fit uses (1) and those it leaves out (0): a sensor driven past its range reads
+// its rail, the same value row after row; the samples within 1 % of the range of a rail are
+// left out, since at the rail a reading says only "at least this much", and just inside it the
+// noise that would have crossed it is missing, which biases what is left.
+std::vector<char> off_the_rails(const std::vector<double>& y);
 
 // σ of a channel's noise from its high-frequency content: the median absolute second
 // difference (robust to the signal's own curvature and to steps), over √6.

@@ -49,7 +49,8 @@ add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh
 hil_set_labels(format_check unit)
 
 # core's suites link core alone: the physics is tested without the config layer or I/O.
-foreach(suite kinematics plant integrators controllers references faults estimation adaptive)
+foreach(suite kinematics plant integrators controllers references faults estimation adaptive
+    identification)
   hil_add_test(core_${suite} hil::core core/tst_core_${suite}.cpp)
 endforeach()
 

@@ -7,6 +7,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <map>
 
 #include "cli_runner.h"
 #include "test_files.h"
@@ -112,41 +113,54 @@ class TestCliIdentify : public QObject {
         }
     }
 
-    // The truth as the start: the minimum found holds the truth within its standard errors, θ's
-    // residual is white. One seed; the 20-seed coverage is in docs/identify.md. From Table 3's
-    // values the fit does not reach this minimum yet (docs/identify.md, "Limits").
-    void identify_finds_the_truth_within_its_intervals() {
+    // A recording of the excitation preset made with kTruth through the 16-bit sim card
+    // (1 mV of noise), CSV as the rig records it; `extra` adds to the run.
+    static QString rig_recording(const QString& path, double seconds, int seed,
+                                 const QStringList& extra = {}) {
+        const CliResult r = run_hilbench(
+            QStringList{"--batch", "identify_excitation", "--csv", path} + kTruth +
+            QStringList{"--set", "daq.backend=sim", "--set", "daq.ai_noise_V=0.001", "--set",
+                        "daq.csv_values=measured", "--set", QString("daq.seed=%1").arg(seed),
+                        "--set", QString("simulation.duration_s=%1").arg(seconds)} +
+            extra);
+        return r.exit_code == 0 ? path : QString();
+    }
+
+    static QJsonObject report_of(const QString& path) {
+        return QJsonDocument::fromJson(file_bytes(path)).object();
+    }
+
+    // From Table 3's values (β_e 7e8, F_N 10, c_li from 1e-13, k_v 0.0333) on a 6 s recording:
+    // the fit finds the truth within its standard errors, and θ's residual is white. One seed
+    // here; the 20-seed coverage is in docs/identify.md. (Before the Gauss-Newton finish and
+    // the rail rule, the fit from here stopped tens of standard errors away, or at a rail
+    // that was a 16-bit code repeated by chance.)
+    void identify_from_table3_finds_the_truth_within_its_intervals() {
         QTemporaryDir dir;
-        const QString rec = dir.filePath("rig.csv"), report = dir.filePath("report.json"),
-                      fitted = dir.filePath("fitted.json");
-        const QStringList card{"--set", "daq.backend=sim",         "--set", "daq.ai_noise_V=0.001",
-                               "--set", "daq.csv_values=measured", "--set", "daq.seed=3",
-                               "--set", "simulation.duration_s=6"};
-        QCOMPARE(run_hilbench(
-                     QStringList{"--batch", ":/presets/identify_excitation.json", "--csv", rec} +
-                     kTruth + card)
-                     .exit_code,
-                 0);
-        const CliResult r =
-            run_hilbench(QStringList{"identify", rec, "--config", "identify_excitation", "--report",
-                                     report, "--out", fitted} +
-                             kTruth,
-                         300000);
+        const QString rec = rig_recording(dir.filePath("rig.csv"), 6, 3);
+        QVERIFY(!rec.isEmpty());
+        const QString report = dir.filePath("report.json"), fitted = dir.filePath("fitted.json");
+        const CliResult r = run_hilbench({"identify", rec, "--config", "identify_excitation",
+                                          "--report", report, "--out", fitted},
+                                         300000);
         QVERIFY2(r.exit_code == 0, qPrintable(r.err));
         QVERIFY(r.err.contains("iteration"));  // progress on stderr
-        const QJsonObject out = QJsonDocument::fromJson(file_bytes(report)).object();
+        const QJsonObject out = report_of(report);
         QCOMPARE(out["status"].toString(), QString("converged"));
-        const std::map<QString, double> truth{
-            {"beta_e", 5e8}, {"F_N", 15}, {"mu_c", 1.0}, {"c_li", 2e-13}, {"k_v", 0.03}};
+        const std::map<QString, std::pair<double, double>> truth_and_start{{"beta_e", {5e8, 7e8}},
+                                                                           {"F_N", {15, 10}},
+                                                                           {"mu_c", {1.0, 1.0}},
+                                                                           {"c_li", {2e-13, 1e-13}},
+                                                                           {"k_v", {0.03, 0.0333}}};
         for (const QJsonValue& v : out["estimates"].toArray()) {
             const QJsonObject e = v.toObject();
             const double lo = e["ci95"].toArray()[0].toDouble(),
                          hi = e["ci95"].toArray()[1].toDouble();
-            const double t = truth.at(e["name"].toString()), value = e["estimate"].toDouble();
-            const double error = e["std_error"].toDouble();
+            const auto [t, start] = truth_and_start.at(e["name"].toString());
+            const double value = e["estimate"].toDouble(), error = e["std_error"].toDouble();
+            QCOMPARE(e["start"].toDouble(), start);
             // Honest intervals: the truth within 3.5 standard errors (a 1-in-2000 miss for each
-            // parameter when they are; before the rails and the DAC's output were accounted for
-            // they missed by 15), and within 1 %.
+            // parameter when they are), and within 1 %.
             QVERIFY2(std::abs(value - t) <= 3.5 * error && std::abs(value - t) <= 1e-2 * t,
                      qPrintable(e["name"].toString() +
                                 QString(" %1 ± %2").arg(value, 0, 'g', 10).arg(error)));
@@ -159,6 +173,52 @@ class TestCliIdentify : public QObject {
         const QJsonObject config = QJsonDocument::fromJson(file_bytes(fitted)).object();
         QVERIFY(config["description"].toString().contains("rig.csv"));
         QVERIFY(config["plant"].toObject()["parameters"].toObject().contains("beta_e"));
+
+        // β_e with both dead volumes: only β_e/V reaches the data, so the three are flagged and
+        // the report says so.
+        const QString together = dir.filePath("together.json");
+        const CliResult t =
+            run_hilbench(QStringList{"identify", rec, "--config", "identify_excitation", "--params",
+                                     "beta_e,V_h1,V_h2", "--report", together} +
+                             kTruth,
+                         300000);
+        QVERIFY2(t.exit_code == 0, qPrintable(t.err));
+        const QJsonObject joint = report_of(together);
+        QVERIFY2(joint["message"].toString().contains("cannot be told apart"),
+                 qPrintable(joint["message"].toString()));
+        QStringList pairs;
+        for (const QJsonValue& v : joint["correlation"].toObject()["not_identifiable"].toArray())
+            pairs << v.toObject()["a"].toString() + "/" + v.toObject()["b"].toString();
+        QCOMPARE(pairs, QStringList({"beta_e/V_h1", "beta_e/V_h2", "V_h1/V_h2"}));
+    }
+
+    // A θ sensor 0.01 rad off and every sensor two periods late: the scan picks two periods
+    // (by the channels' residual RMS: χ² per residual is near 1 at every delay, each fit weighing
+    // by its own residuals, and picked 0) and the offset's interval holds 0.01 rad.
+    void identify_finds_a_sensor_offset_and_delay() {
+        QTemporaryDir dir;
+        const QString rec = rig_recording(
+            dir.filePath("late.csv"), 3, 5,
+            {"--set", "daq.ai_delay_periods=2", "--set",
+             R"(faults=[{"at_s":0,"target":"sensor.theta","kind":"offset","value":0.01}])"});
+        QVERIFY(!rec.isEmpty());
+        const QString report = dir.filePath("report.json");
+        const CliResult r =
+            run_hilbench(QStringList{"identify", rec, "--config", "identify_excitation", "--params",
+                                     "beta_e,offset.theta,delay:3", "--max-iterations", "40",
+                                     "--report", report} +
+                             kTruth,
+                         300000);
+        QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+        const QJsonObject out = report_of(report);
+        QCOMPARE(out["delay_periods"].toInt(), 2);
+        QCOMPARE(out["delay_scan"].toArray().size(), 4);
+        const QJsonObject offset = out["estimates"].toArray()[1].toObject();
+        QCOMPARE(offset["name"].toString(), QString("offset.theta"));
+        const double truth_deg = 0.01 * 180.0 / M_PI;
+        QVERIFY2(offset["ci95"].toArray()[0].toDouble() <= truth_deg &&
+                     truth_deg <= offset["ci95"].toArray()[1].toDouble(),
+                 qPrintable(QString::number(offset["estimate"].toDouble(), 'g', 8)));
     }
 };
 
