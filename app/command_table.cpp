@@ -1,12 +1,15 @@
 #include "command_table.h"
 
+#include <QCoreApplication>
 #include <QRegularExpression>
 #include <cstdio>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "git_revision.h"
+#include "stop_signals.h"
 #ifdef HILBENCH_HAS_GUI
+#include "ui/identify_figure.h"
 #include "ui/results_plot.h"
 #include "ui/workbench.h"
 #endif
@@ -18,6 +21,7 @@ namespace {
 #ifdef HILBENCH_HAS_GUI
 int window_command(int argc, char** argv) { return ui::run_workbench(argc, argv); }
 int plot_window_command(int argc, char** argv) { return ui::plot_command(argc, argv); }
+int identify_window_command(int argc, char** argv) { return ui::identify_command(argc, argv); }
 #else
 // A build without the window (HILBENCH_BUILD_GUI=OFF) keeps the rows, so help stays whole.
 int no_gui(const char* what) {
@@ -28,6 +32,12 @@ int no_gui(const char* what) {
 }
 int window_command(int, char**) { return no_gui("the workbench window"); }
 int plot_window_command(int, char**) { return no_gui("plot"); }
+// Without the GUI identify runs on a QCoreApplication; --plot is then refused in words.
+int identify_window_command(int argc, char** argv) {
+    install_stop_signals();
+    QCoreApplication application(argc, argv);
+    return identify_command(QCoreApplication::arguments().mid(2));
+}
 #endif
 
 int help_command(const QStringList& args);
@@ -176,10 +186,13 @@ const CommandInfo kCommands[] = {
      "                  [--out FITTED.json] [--report REPORT.json] [--segment S]\n"
      "                  [--column NAME=THEIRS[:SCALE] ...] [--sigma COLUMN=VALUE ...]\n"
      "                  [--max-iterations N] [--jobs N|all] [--set key.path=value ...]\n"
+     "                  [--plot FIG.png|FIG.pdf]\n"
      "  --params     default beta_e,F_N,mu_c,c_li,k_v; also offset.CHANNEL and delay[:N]\n"
      "  --validate   a second recording simulated with the fitted parameters\n"
+     "  --plot       per channel: measured and simulated, the residual, its histogram\n"
      "  exit 1: not converged (the report holds the last iterate); docs/identify.md",
-     identify_command},
+     nullptr,
+     identify_window_command},
     {"export-fmu",
      {},
      "the config's plant as an FMI 2.0 Co-Simulation FMU that other tools run",

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QStringList>
+#include <functional>
 
 #include "exit_status.h"
 
@@ -22,7 +23,11 @@ int controller_node_command(const QStringList& args);
 int sweep_command(const QStringList& args);
 int merge_command(const QStringList& args);
 int tune_command(const QStringList& args);
-int identify_command(const QStringList& args);
+struct IdentifyOutcome;
+// Draws the fit's figure to a PNG or PDF (by the suffix); the exit status. The GUI build's
+// `hilbench identify` passes one (ui/identify_figure.h); without it --plot is refused.
+using IdentifyFigure = std::function<int(const IdentifyOutcome&, const QString& path)>;
+int identify_command(const QStringList& args, const IdentifyFigure& figure = {});
 int export_fmu_command(const QStringList& args);
 // bench's lines for the FMU plant: native against the exported FMU imported back.
 void bench_fmu_plant(long periods, int repeats);

@@ -1,6 +1,7 @@
 // `hilbench identify RECORDING.csv [--config BASE.json] [--params LIST] [--validate OTHER.csv]
 //  [--out FITTED.json] [--report REPORT.json] [--column NAME=THEIRS[:SCALE]]
-//  [--segment S] [--sigma COLUMN=VALUE] [--max-iterations N] [--jobs N|all] [--set key=value]`
+//  [--segment S] [--sigma COLUMN=VALUE] [--max-iterations N] [--jobs N|all] [--set key=value]
+//  [--plot FIG.png|FIG.pdf]`
 #include <QDir>
 #include <QFileInfo>
 #include <cmath>
@@ -22,7 +23,7 @@ namespace {
 
 struct IdentifyArgs {
     IdentifyRequest request;
-    QString config, out, report;
+    QString config, out, report, plot;
     QStringList sets;
 };
 
@@ -39,10 +40,10 @@ std::optional<IdentifyArgs> parse_identify_args(const QStringList& args) {
     IdentifyArgs a;
     a.request.jobs = all_cores();
     QString recording;
-    const CliArgs parsed =
-        parse_cli(args, {{},
-                         {"--config", "--params", "--validate", "--out", "--report", "--column",
-                          "--segment", "--sigma", "--max-iterations", "--jobs", "--set"}});
+    const CliArgs parsed = parse_cli(
+        args, {{},
+               {"--config", "--params", "--validate", "--out", "--report", "--column", "--segment",
+                "--sigma", "--max-iterations", "--jobs", "--set", "--plot"}});
     for (const CliItem& item : parsed.items) {
         const QString &arg = item.name, &value = item.value;
         if (item.is_positional()) {
@@ -56,6 +57,14 @@ std::optional<IdentifyArgs> parse_identify_args(const QStringList& args) {
         bool ok = false;
         if (arg == "--config") {
             a.config = config_argument(value);
+        } else if (arg == "--plot") {
+            if (!output_path_ok(arg, value)) return std::nullopt;
+            if (!value.endsWith(".png", Qt::CaseInsensitive) &&
+                !value.endsWith(".pdf", Qt::CaseInsensitive)) {
+                error_line("--plot \"" + value + "\": expected a file ending in .png or .pdf");
+                return std::nullopt;
+            }
+            a.plot = value;
         } else if (arg == "--params") {
             a.request.params = value.split(',');
         } else if (arg == "--validate") {
@@ -123,7 +132,8 @@ std::optional<IdentifyArgs> parse_identify_args(const QStringList& args) {
         else
             error_line("unknown option " + parsed.error->arg +
                        " for identify (allowed: --config, --params, --validate, --out, "
-                       "--report, --column, --segment, --sigma, --max-iterations, --jobs, --set)");
+                       "--report, --column, --segment, --sigma, --max-iterations, --jobs, --set, "
+                       "--plot)");
         return std::nullopt;
     }
     if (recording.isEmpty()) {
@@ -138,10 +148,14 @@ std::optional<IdentifyArgs> parse_identify_args(const QStringList& args) {
 
 }  // namespace
 
-int identify_command(const QStringList& args) {
+int identify_command(const QStringList& args, const IdentifyFigure& figure) {
     install_stop_signals();
     auto a = parse_identify_args(args);
     if (!a) return kExitBadInput;
+    if (!a->plot.isEmpty() && !figure) {
+        error_line("--plot: this hilbench was built without the GUI, which draws the figure");
+        return kExitBadInput;
+    }
     QStringList errors;
     if (!a->config.isEmpty() || !a->sets.isEmpty()) {
         const auto base =
@@ -181,6 +195,10 @@ int identify_command(const QStringList& args) {
     if (!a->out.isEmpty() && !save_config(outcome->fitted, a->out, &error)) {
         error_line("--out " + error + ": the fitted config was not written");
         status = kExitFailure;
+    }
+    if (!a->plot.isEmpty()) {
+        if (const int s = figure(*outcome, a->plot); s != kExitOk)
+            status = std::max(status, s == kExitBadInput ? int(kExitFailure) : s);
     }
     std::printf("%s\n", outcome->report_json.c_str());
     if (std::fflush(stdout) != 0 || std::ferror(stdout)) {

@@ -49,6 +49,8 @@ add_library(hil_ui STATIC
   gui_bench.cpp
   results_figures.cpp
   results_plot.cpp
+  figure_file.cpp
+  identify_figure.cpp
   tune_dialog.cpp
   workbench.cpp
   about_box.cpp

@@ -3,10 +3,7 @@
 #include <qcustomplot.h>
 
 #include <QApplication>
-#include <QBuffer>
-#include <QFile>
 #include <QFileInfo>
-#include <QTemporaryDir>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -19,6 +16,7 @@
 #include "app/output_file.h"
 #include "app/stop_signals.h"
 #include "app/sweep_results.h"
+#include "figure_file.h"
 #include "results_figures.h"
 
 namespace hil::ui {
@@ -238,39 +236,9 @@ void add_title(QCustomPlot& plot, const PlotArgs& a) {
                            bold));
 }
 
-// The figure as a PDF or a PNG (by -o's suffix), in memory; empty if it could not be drawn.
-QByteArray figure_bytes(QCustomPlot& plot, const PlotArgs& a) {
-    QByteArray bytes;
-    if (!a.out.endsWith(".pdf", Qt::CaseInsensitive)) {
-        QImage image = plot.toPixmap(a.width, a.height).toImage();
-        image.setDotsPerMeterX(3780);  // 96 dpi, as savePng writes it
-        image.setDotsPerMeterY(3780);
-        QBuffer buffer(&bytes);
-        buffer.open(QIODevice::WriteOnly);
-        if (!image.save(&buffer, "PNG")) return {};
-        return bytes;
-    }
-    // QCustomPlot prints a PDF only to a named file: one in a private folder, read back whole.
-    QTemporaryDir folder;
-    const QString pdf = folder.filePath("figure.pdf");
-    if (!folder.isValid() || !plot.savePdf(pdf, a.width, a.height)) return {};
-    QFile file(pdf);
-    if (!file.open(QIODevice::ReadOnly)) return {};
-    bytes = file.readAll();
-    return bytes.trimmed().endsWith("%%EOF") ? bytes : QByteArray();
-}
-
 // Writes the figure to -o through the checked writer; the exit status (0, 1 or 2).
 int save(QCustomPlot& plot, const PlotArgs& a) {
-    const QByteArray bytes = figure_bytes(plot, a);
-    if (bytes.isEmpty()) {
-        error_line("-o " + a.out + ": the figure could not be drawn");
-        return app::kExitFailure;
-    }
-    QString error;
-    const int status = app::write_whole_file(a.out, bytes, &error);
-    if (status != app::kExitOk) error_line("-o " + error + ": the figure was not written");
-    return status;
+    return save_figure(plot, "-o", a.out, a.width, a.height);
 }
 
 // The command's JSON line on stdout: what was drawn, from how many rows, and where.

@@ -105,6 +105,9 @@ class TestCliIdentify : public QObject {
             {{good, "--column", "theta_deg"}, "expected NAME=THEIR_COLUMN[:SCALE]"},
             {{good, "--sigma", "theta_deg=-1"}, "expected COLUMN=VALUE with a positive value"},
             {{}, "identify needs RECORDING.csv"},
+            {{good, "--plot", dir.filePath("fig.txt")}, "expected a file ending in .png or .pdf"},
+            {{good, "--plot", dir.filePath("no/such/fig.png")},
+             "expected a file name in a folder that exists"},
         };
         for (const Case& c : cases) {
             const CliResult r = run_hilbench(QStringList{"identify"} + c.args);
@@ -140,8 +143,9 @@ class TestCliIdentify : public QObject {
         const QString rec = rig_recording(dir.filePath("rig.csv"), 6, 3);
         QVERIFY(!rec.isEmpty());
         const QString report = dir.filePath("report.json"), fitted = dir.filePath("fitted.json");
+        const QString figure = dir.filePath("fit.png");
         const CliResult r = run_hilbench({"identify", rec, "--config", "identify_excitation",
-                                          "--report", report, "--out", fitted},
+                                          "--report", report, "--out", fitted, "--plot", figure},
                                          300000);
         QVERIFY2(r.exit_code == 0, qPrintable(r.err));
         QVERIFY(r.err.contains("iteration"));  // progress on stderr
@@ -173,6 +177,16 @@ class TestCliIdentify : public QObject {
         const QJsonObject config = QJsonDocument::fromJson(file_bytes(fitted)).object();
         QVERIFY(config["description"].toString().contains("rig.csv"));
         QVERIFY(config["plant"].toObject()["parameters"].toObject().contains("beta_e"));
+        // The figure: a PNG of a title line and one 260 px row for each of the five channels.
+        const QByteArray png = file_bytes(figure);
+        QVERIFY(png.startsWith("\x89PNG\r\n\x1a\n"));
+        const auto be32 = [&png](int at) {
+            return (quint32(quint8(png[at])) << 24) | (quint32(quint8(png[at + 1])) << 16) |
+                   (quint32(quint8(png[at + 2])) << 8) | quint32(quint8(png[at + 3]));
+        };
+        QCOMPARE(be32(16), quint32(1500));
+        QCOMPARE(be32(20), quint32(40 + 5 * 260));
+        QVERIFY(png.size() > 100000);  // drawn, not blank
 
         // β_e with both dead volumes: only β_e/V reaches the data, so the three are flagged and
         // the report says so.
