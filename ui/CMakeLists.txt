@@ -52,6 +52,7 @@ add_library(hil_ui STATIC
   figure_file.cpp
   identify_figure.cpp
   tune_dialog.cpp
+  identify_dialog.cpp
   workbench.cpp
   about_box.cpp
   wheel_guard.cpp

@@ -30,6 +30,7 @@ class RunsPanel;
 class SensingPanel;
 class StatusPanel;
 class TuneDialog;
+class IdentifyDialog;
 class WaveEditor;
 class XyPlot;
 
@@ -161,6 +162,8 @@ class MainWindow : public QMainWindow {
   public:
     // Run ▸ Tune…: a TuneDialog over the checked config (null with a banner if it is invalid).
     TuneDialog* tune_dialog();
+    // Run ▸ Identify from recording…: an IdentifyDialog starting from the checked config.
+    IdentifyDialog* identify_dialog();
 
   private:
     bool save_dialog(bool ask);  // true when saved

@@ -18,7 +18,10 @@
 #include "ui/controller_panel.h"
 #include "ui/dialog_folder.h"
 #include "ui/exact_spin_box.h"
+#include "ui/identify_dialog.h"
 #include "ui/main_window.h"
+#include "ui/parameter_panel.h"
+#include "ui/parameter_table_model.h"
 #include "ui/plot_panel.h"
 #include "ui/recent_files.h"
 #include "ui/tune_dialog.h"
@@ -40,6 +43,44 @@ TuneDialog* MainWindow::tune_dialog() {
             if (ExactSpinBox* box = controller_->gain(kind, gain.key)) box->set_si(g[gain.member]);
         }
     });
+    dialog->show();
+    return dialog;
+}
+
+IdentifyDialog* MainWindow::identify_dialog() {
+    QStringList errors;
+    const auto config = checked_config(&errors);
+    if (!config) {
+        show_banner("Identify: the config is not valid: " + errors.join("; "), Severity::Error);
+        return nullptr;
+    }
+    auto* dialog = new IdentifyDialog(*config, run_.folder(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    // Apply: each fitted plant parameter into the Parameters dock through its cell's own check,
+    // exactly as typed (17 digits); the edit marks the config changed like any other.
+    connect(dialog, &IdentifyDialog::applied, this,
+            [this](const std::vector<ident::Estimate>& estimates, bool also_model,
+                   const QString& recording) {
+                ParameterTableModel* model = parameters_->model();
+                int taken = 0;
+                for (const ident::Estimate& e : estimates) {
+                    const int row = model->row_of(e.name);
+                    if (row < 0) continue;  // an offset: the sensors', not the plant's
+                    const QString value = QString::number(e.value, 'g', 17);
+                    taken += model->setData(model->index(row, ParameterTableModel::kPlant), value,
+                                            Qt::EditRole)
+                                 ? 1
+                                 : 0;
+                    if (also_model && !model->model_follows_plant())
+                        model->setData(model->index(row, ParameterTableModel::kModel), value,
+                                       Qt::EditRole);
+                }
+                statusBar()->showMessage(QString("%1 fitted values from %2 taken into the plant's "
+                                                 "parameters")
+                                             .arg(taken)
+                                             .arg(QFileInfo(recording).fileName()),
+                                         10000);
+            });
     dialog->show();
     return dialog;
 }
@@ -90,6 +131,8 @@ void MainWindow::build_menus() {
     update_run_actions();
     run->addSeparator();
     run->addAction("T&une…", this, [this] { tune_dialog(); })->setObjectName("action_tune");
+    run->addAction("&Identify from recording…", this, [this] { identify_dialog(); })
+        ->setObjectName("action_identify");
     QAction* ask_drop = run->addAction("&Ask before dropping unexported runs");
     ask_drop->setObjectName("action_ask_before_dropping");
     ask_drop->setCheckable(true);

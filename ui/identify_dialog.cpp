@@ -1,0 +1,240 @@
+#include "identify_dialog.h"
+
+#include <qcustomplot.h>
+
+#include <QCheckBox>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "app/sweep_pool.h"
+#include "core/units.h"
+
+namespace hil::ui {
+
+namespace {
+
+QString number(double v) { return QString::number(v, 'g', 6); }
+
+}  // namespace
+
+IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWidget* parent)
+    : QDialog(parent), base_(base), folder_(folder) {
+    setWindowTitle("Identify the plant from a recording");
+    recording_ = new QLineEdit;
+    recording_->setPlaceholderText("a run's CSV with t_s, u_A, theta_deg (docs/identify.md)");
+    auto* browse = new QPushButton("Browse…");
+    auto* file_row = new QHBoxLayout;
+    file_row->addWidget(recording_, 1);
+    file_row->addWidget(browse);
+    params_ = new QLineEdit(app::IdentifyRequest().params.join(','));
+    params_->setToolTip(
+        "plant parameters, offset.CHANNEL and delay[:N], comma-separated, as identify --params");
+    label_ =
+        new QLabel("Multiple shooting from the window's plant parameters, as hilbench identify.");
+    label_->setWordWrap(true);
+    label_->setMinimumHeight(fontMetrics().lineSpacing() * 4);
+    label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    table_ = new QTableWidget(0, 5);
+    table_->setHorizontalHeaderLabels({"parameter", "start", "estimate", "std. error", "95 %"});
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    // Rows of one line, so the default five parameters show without scrolling.
+    table_->verticalHeader()->setDefaultSectionSize(fontMetrics().lineSpacing() + 6);
+    table_->setMinimumHeight((fontMetrics().lineSpacing() + 6) * 7);
+    plot_ = new QCustomPlot;
+    plot_->setMinimumSize(560, 220);
+    plot_->xAxis->setLabel("t [s]");
+    plot_->yAxis->setLabel("θ [deg]");
+    plot_->legend->setVisible(false);  // until there is something to name
+    also_model_ = new QCheckBox("also into the controller's model");
+    also_model_->setToolTip(
+        "where the controller's model has values of its own; otherwise it "
+        "follows the plant anyway");
+    start_ = new QPushButton("Fit");
+    cancel_ = new QPushButton("Cancel");
+    apply_ = new QPushButton("Apply");
+    apply_->setEnabled(false);
+    start_->setDefault(true);  // Enter in the fields fits
+    auto* form = new QFormLayout;
+    form->addRow("Recording", file_row);
+    form->addRow("Parameters", params_);
+    auto* buttons = new QDialogButtonBox;
+    buttons->addButton(start_, QDialogButtonBox::ActionRole);
+    buttons->addButton(cancel_, QDialogButtonBox::RejectRole);
+    buttons->addButton(apply_, QDialogButtonBox::AcceptRole);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addWidget(label_);
+    layout->addWidget(table_);
+    layout->addWidget(plot_, 1);
+    layout->addWidget(also_model_);
+    layout->addWidget(buttons);
+    connect(browse, &QPushButton::clicked, this, &IdentifyDialog::browse);
+    connect(start_, &QPushButton::clicked, this, &IdentifyDialog::start);
+    // Cancel stops a fit at its next iteration (the report keeps the last iterate); idle, it
+    // closes.
+    disconnect(buttons, &QDialogButtonBox::rejected, nullptr, nullptr);
+    connect(cancel_, &QPushButton::clicked, this, [this] {
+        if (running())
+            cancel_flag_ = true;
+        else
+            reject();
+    });
+    connect(apply_, &QPushButton::clicked, this, [this] {
+        if (!outcome_) return;
+        emit applied(outcome_->fit.estimates, also_model_->isChecked(), recording_->text());
+        accept();
+    });
+}
+
+IdentifyDialog::~IdentifyDialog() {
+    cancel_flag_ = true;
+    join();
+}
+
+void IdentifyDialog::join() {
+    if (worker_.joinable()) worker_.join();
+}
+
+void IdentifyDialog::browse() {
+    const QString from =
+        recording_->text().isEmpty() ? folder_ : QFileInfo(recording_->text()).absolutePath();
+    const QString path =
+        QFileDialog::getOpenFileName(this, "Recording to fit", from, "CSV (*.csv)");
+    if (!path.isEmpty()) recording_->setText(path);
+}
+
+void IdentifyDialog::start() {
+    join();
+    app::IdentifyRequest request;
+    request.recording = recording_->text().trimmed();
+    request.base = base_;
+    request.base_name = "the window's config";
+    request.params = params_->text().split(',', Qt::SkipEmptyParts);
+    for (QString& p : request.params) p = p.trimmed();
+    request.jobs = app::all_cores();
+    if (request.recording.isEmpty()) {
+        label_->setText("Choose a recording first (Browse…).");
+        return;
+    }
+    finished_ = false;
+    outcome_.reset();
+    cancel_flag_ = false;
+    start_->setEnabled(false);
+    apply_->setEnabled(false);
+    recording_->setEnabled(false);
+    params_->setEnabled(false);
+    label_->setText("Fitting " + QFileInfo(request.recording).fileName() + "…");
+    // The worker reads only its own copy of the request and posts copies to this dialog's
+    // thread; the destructor cancels and joins it.
+    worker_ = std::thread([this, request] {
+        QStringList errors;
+        auto outcome = app::identify(
+            request,
+            [this](const app::IdentifyProgress& p) {
+                QMetaObject::invokeMethod(
+                    this, [this, p] { on_progress(p); }, Qt::QueuedConnection);
+            },
+            &cancel_flag_, &errors);
+        QMetaObject::invokeMethod(
+            this,
+            [this, outcome = std::move(outcome), errors]() mutable {
+                on_finished(std::move(outcome), errors);
+            },
+            Qt::QueuedConnection);
+    });
+}
+
+void IdentifyDialog::on_progress(const app::IdentifyProgress& p) {
+    if (finished_) return;
+    label_->setText(QString("delay %1 periods: iteration %2, %3 evaluations, cost %4")
+                        .arg(p.delay)
+                        .arg(p.iteration)
+                        .arg(p.evaluations)
+                        .arg(p.cost, 0, 'g', 6));
+}
+
+void IdentifyDialog::on_finished(std::optional<app::IdentifyOutcome> outcome,
+                                 const QStringList& errors) {
+    finished_ = true;
+    join();
+    start_->setEnabled(true);
+    recording_->setEnabled(true);
+    params_->setEnabled(true);
+    outcome_ = std::move(outcome);
+    if (!outcome_) {
+        label_->setText(cancel_flag_ ? QString("Cancelled before the first fit finished.")
+                                     : "Refused: " + errors.join("\n"));
+    } else {
+        show_outcome(*outcome_);
+        // A fit that did not converge can still be applied: the report says how far it got.
+        apply_->setEnabled(outcome_->fit.stopped != "cancelled");
+    }
+    emit finished_fitting();
+}
+
+void IdentifyDialog::show_outcome(const app::IdentifyOutcome& o) {
+    const ident::Result& r = o.fit;
+    table_->setRowCount(static_cast<int>(r.estimates.size()));
+    for (int i = 0; i < table_->rowCount(); ++i) {
+        const ident::Estimate& e = r.estimates[static_cast<std::size_t>(i)];
+        const QStringList cells{QString::fromStdString(e.name), number(e.start), number(e.value),
+                                number(e.std_error),
+                                "[" + number(e.low95) + ", " + number(e.high95) + "]"};
+        for (int c = 0; c < cells.size(); ++c)
+            table_->setItem(i, c, new QTableWidgetItem(cells[c]));
+    }
+    QStringList fits;
+    for (const ident::ChannelFit& c : r.channels)
+        fits << QString("%1 %2 %").arg(ident::channel_info(c.channel).column,
+                                       QString::number(c.nrmse_percent, 'f', 2));
+    QStringList pairs;
+    for (std::size_t i = 0; i < r.correlation.size(); ++i)
+        for (std::size_t j = i + 1; j < r.correlation.size(); ++j)
+            if (std::abs(r.correlation[i][j]) > 0.95)
+                pairs << QString("%1/%2 (%3)")
+                             .arg(QString::fromStdString(r.estimates[i].name),
+                                  QString::fromStdString(r.estimates[j].name))
+                             .arg(r.correlation[i][j], 0, 'f', 3);
+    label_->setText(
+        QString("%1 after %2 iterations, sensor delay %3 periods%4\nNRMSE fit: %5%6")
+            .arg(r.stopped == "cancelled" ? "Cancelled" : QString::fromStdString(r.stopped))
+            .arg(r.iterations)
+            .arg(o.delay_periods)
+            .arg(r.converged() || r.message.empty() ? QString()
+                                                    : ": " + QString::fromStdString(r.message))
+            .arg(fits.join(", "))
+            .arg(pairs.isEmpty() ? QString()
+                                 : "\nnot separately identifiable: " + pairs.join(", ")));
+    plot_->clearGraphs();
+    QVector<double> t, measured, simulated;
+    const std::vector<double>& theta = o.data.of(ident::Channel::Theta);
+    const std::vector<double>& model = r.simulated[static_cast<std::size_t>(ident::Channel::Theta)];
+    for (std::size_t k = 0; k < theta.size() && k < model.size(); ++k) {
+        t << static_cast<double>(k) * o.data.dt_s;
+        measured << theta[k] * kDegPerRad;
+        simulated << model[k] * kDegPerRad;
+    }
+    plot_->addGraph()->setData(t, measured, true);
+    plot_->graph(0)->setName("measured");
+    plot_->graph(0)->setPen(QPen(QColor(150, 150, 150), 1.2));
+    plot_->addGraph()->setData(t, simulated, true);
+    plot_->graph(1)->setName("simulated (multiple shooting)");
+    plot_->graph(1)->setPen(QPen(QColor(31, 119, 180), 1.2));
+    plot_->legend->setVisible(true);
+    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    plot_->rescaleAxes();
+    plot_->replot();
+}
+
+}  // namespace hil::ui
