@@ -143,10 +143,17 @@ class TestCliIdentify : public QObject {
         const QString rec = rig_recording(dir.filePath("rig.csv"), 6, 3);
         QVERIFY(!rec.isEmpty());
         const QString report = dir.filePath("report.json"), fitted = dir.filePath("fitted.json");
+        // The validation recording: another reference (a 6° chirp from 0.5 to 1 Hz), another
+        // noise seed.
+        const QString other = rig_recording(dir.filePath("other.csv"), 3, 9,
+                                            {"--set", "reference.amplitude_deg=6", "--set",
+                                             "reference.f0_hz=0.5", "--set", "reference.f1_hz=1"});
+        QVERIFY(!other.isEmpty());
         const QString figure = dir.filePath("fit.png");
-        const CliResult r = run_hilbench({"identify", rec, "--config", "identify_excitation",
-                                          "--report", report, "--out", fitted, "--plot", figure},
-                                         300000);
+        const CliResult r =
+            run_hilbench({"identify", rec, "--config", "identify_excitation", "--report", report,
+                          "--out", fitted, "--plot", figure, "--validate", other},
+                         300000);
         QVERIFY2(r.exit_code == 0, qPrintable(r.err));
         QVERIFY(r.err.contains("iteration"));  // progress on stderr
         const QJsonObject out = report_of(report);
@@ -174,6 +181,15 @@ class TestCliIdentify : public QObject {
         QCOMPARE(theta["column"].toString(), QString("theta_deg"));
         QVERIFY(theta["nrmse_fit_percent"].toDouble() > 95.0);
         QVERIFY(theta["autocorrelation_outside_fraction"].toDouble() <= 0.5);
+        // On the other recording, with the fitted parameters: θ fits by ≥ 95 % both by multiple
+        // shooting and in a free run from its first segment's states.
+        QCOMPARE(out["validation_recording"].toString(), other);
+        for (const char* how : {"multiple_shooting", "free_run"}) {
+            const QJsonObject v = out["validation"].toObject()[how].toArray()[0].toObject();
+            QCOMPARE(v["column"].toString(), QString("theta_deg"));
+            QVERIFY2(v["nrmse_fit_percent"].toDouble() >= 95.0,
+                     qPrintable(QString("%1 %2").arg(how).arg(v["nrmse_fit_percent"].toDouble())));
+        }
         const QJsonObject config = QJsonDocument::fromJson(file_bytes(fitted)).object();
         QVERIFY(config["description"].toString().contains("rig.csv"));
         QVERIFY(config["plant"].toObject()["parameters"].toObject().contains("beta_e"));
