@@ -68,10 +68,8 @@ IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWi
     auto* form = new QFormLayout;
     form->addRow("Recording", file_row);
     form->addRow("Parameters", params_);
-    auto* buttons = new QDialogButtonBox;
-    buttons->addButton(start_, QDialogButtonBox::ActionRole);
-    buttons->addButton(cancel_, QDialogButtonBox::RejectRole);
-    buttons->addButton(apply_, QDialogButtonBox::AcceptRole);
+    // Cancel stops the work at its next iteration (what it has so far stays); idle, it closes.
+    QDialogButtonBox* buttons = work_.buttons(this, start_, cancel_, apply_);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(label_);
@@ -81,29 +79,11 @@ IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWi
     layout->addWidget(buttons);
     connect(browse, &QPushButton::clicked, this, &IdentifyDialog::browse);
     connect(start_, &QPushButton::clicked, this, &IdentifyDialog::start);
-    // Cancel stops a fit at its next iteration (the report keeps the last iterate); idle, it
-    // closes.
-    disconnect(buttons, &QDialogButtonBox::rejected, nullptr, nullptr);
-    connect(cancel_, &QPushButton::clicked, this, [this] {
-        if (running())
-            cancel_flag_ = true;
-        else
-            reject();
-    });
     connect(apply_, &QPushButton::clicked, this, [this] {
         if (!outcome_) return;
         emit applied(outcome_->fit.estimates, also_model_->isChecked(), recording_->text());
         accept();
     });
-}
-
-IdentifyDialog::~IdentifyDialog() {
-    cancel_flag_ = true;
-    join();
-}
-
-void IdentifyDialog::join() {
-    if (worker_.joinable()) worker_.join();
 }
 
 void IdentifyDialog::browse() {
@@ -115,7 +95,6 @@ void IdentifyDialog::browse() {
 }
 
 void IdentifyDialog::start() {
-    join();
     app::IdentifyRequest request;
     request.recording = recording_->text().trimmed();
     request.base = base_;
@@ -127,17 +106,15 @@ void IdentifyDialog::start() {
         label_->setText("Choose a recording first (Browse…).");
         return;
     }
-    finished_ = false;
     outcome_.reset();
-    cancel_flag_ = false;
     start_->setEnabled(false);
     apply_->setEnabled(false);
     recording_->setEnabled(false);
     params_->setEnabled(false);
     label_->setText("Fitting " + QFileInfo(request.recording).fileName() + "…");
     // The worker reads only its own copy of the request and posts copies to this dialog's
-    // thread; the destructor cancels and joins it.
-    worker_ = std::thread([this, request] {
+    // thread; work_ cancels and joins it when the dialog goes.
+    work_.start([this, request] {
         QStringList errors;
         auto outcome = app::identify(
             request,
@@ -145,7 +122,7 @@ void IdentifyDialog::start() {
                 QMetaObject::invokeMethod(
                     this, [this, p] { on_progress(p); }, Qt::QueuedConnection);
             },
-            &cancel_flag_, &errors);
+            work_.cancel_flag(), &errors);
         QMetaObject::invokeMethod(
             this,
             [this, outcome = std::move(outcome), errors]() mutable {
@@ -156,7 +133,7 @@ void IdentifyDialog::start() {
 }
 
 void IdentifyDialog::on_progress(const app::IdentifyProgress& p) {
-    if (finished_) return;
+    if (!work_.running()) return;
     label_->setText(QString("delay %1 periods: iteration %2, %3 evaluations, cost %4")
                         .arg(p.delay)
                         .arg(p.iteration)
@@ -166,15 +143,14 @@ void IdentifyDialog::on_progress(const app::IdentifyProgress& p) {
 
 void IdentifyDialog::on_finished(std::optional<app::IdentifyOutcome> outcome,
                                  const QStringList& errors) {
-    finished_ = true;
-    join();
+    work_.finish();
     start_->setEnabled(true);
     recording_->setEnabled(true);
     params_->setEnabled(true);
     outcome_ = std::move(outcome);
     if (!outcome_) {
-        label_->setText(cancel_flag_ ? QString("Cancelled before the first fit finished.")
-                                     : "Refused: " + errors.join("\n"));
+        label_->setText(work_.cancelled() ? QString("Cancelled before the first fit finished.")
+                                          : "Refused: " + errors.join("\n"));
     } else {
         show_outcome(*outcome_);
         // A fit that did not converge can still be applied: the report says how far it got.

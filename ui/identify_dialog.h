@@ -2,13 +2,12 @@
 
 #include <QDialog>
 #include <QStringList>
-#include <atomic>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include "app/identify.h"
 #include "app/run_config.h"
+#include "ui/background_work.h"
 
 class QCheckBox;
 class QCustomPlot;
@@ -28,7 +27,6 @@ class IdentifyDialog : public QDialog {
   public:
     // folder: where Browse… starts (the window's recordings folder).
     IdentifyDialog(const RunConfig& base, const QString& folder, QWidget* parent = nullptr);
-    ~IdentifyDialog() override;  // cancels and waits for a fit under way
 
     QLineEdit* recording() const { return recording_; }
     QLineEdit* params() const { return params_; }
@@ -39,7 +37,7 @@ class IdentifyDialog : public QDialog {
     QLabel* progress_label() const { return label_; }
     QTableWidget* table() const { return table_; }
     QCustomPlot* plot() const { return plot_; }
-    bool running() const { return worker_.joinable() && !finished_; }
+    bool running() const { return work_.running(); }
     const std::optional<app::IdentifyOutcome>& outcome() const { return outcome_; }
 
   signals:
@@ -55,13 +53,9 @@ class IdentifyDialog : public QDialog {
     void on_progress(const app::IdentifyProgress& p);
     void on_finished(std::optional<app::IdentifyOutcome> outcome, const QStringList& errors);
     void show_outcome(const app::IdentifyOutcome& o);
-    void join();
 
     RunConfig base_;
     QString folder_;
-    std::thread worker_;
-    std::atomic<bool> cancel_flag_{false};
-    bool finished_ = false;
     std::optional<app::IdentifyOutcome> outcome_;
     QLineEdit* recording_;
     QLineEdit* params_;
@@ -72,6 +66,7 @@ class IdentifyDialog : public QDialog {
     QPushButton* start_;
     QPushButton* cancel_;
     QPushButton* apply_;
+    BackgroundWork work_;  // last: cancelled and joined before anything the fit reads goes
 };
 
 }  // namespace hil::ui

@@ -46,10 +46,8 @@ TuneDialog::TuneDialog(const RunConfig& config, QWidget* parent)
     auto* form = new QFormLayout;
     form->addRow("Objective", objective_);
     form->addRow("Max. evaluations", max_evals_);
-    auto* buttons = new QDialogButtonBox;
-    buttons->addButton(start_, QDialogButtonBox::ActionRole);
-    buttons->addButton(cancel_, QDialogButtonBox::RejectRole);
-    buttons->addButton(apply_, QDialogButtonBox::AcceptRole);
+    // Cancel stops the work at its next iteration (what it has so far stays); idle, it closes.
+    QDialogButtonBox* buttons = work_.buttons(this, start_, cancel_, apply_);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addWidget(bar_);
@@ -64,14 +62,6 @@ TuneDialog::TuneDialog(const RunConfig& config, QWidget* parent)
     bar_->setTextVisible(true);
     bar_->setValue(0);
     connect(start_, &QPushButton::clicked, this, &TuneDialog::start);
-    // Cancel stops a tuning at its next iteration (the best so far stays); idle, it closes.
-    disconnect(buttons, &QDialogButtonBox::rejected, nullptr, nullptr);
-    connect(cancel_, &QPushButton::clicked, this, [this] {
-        if (running())
-            cancel_flag_ = true;
-        else
-            reject();
-    });
     connect(apply_, &QPushButton::clicked, this, [this] {
         if (!result_) return;
         emit applied(result_->tuned.controller,
@@ -80,17 +70,7 @@ TuneDialog::TuneDialog(const RunConfig& config, QWidget* parent)
     });
 }
 
-TuneDialog::~TuneDialog() {
-    cancel_flag_ = true;
-    join();
-}
-
-void TuneDialog::join() {
-    if (worker_.joinable()) worker_.join();
-}
-
 void TuneDialog::start() {
-    join();
     app::TuneOptions options;
     options.objective = *app::objective_from_name(objective_->currentText());
     options.max_evals = max_evals_->value();
@@ -100,9 +80,7 @@ void TuneDialog::start() {
         label_->setText(errors.join("\n"));
         return;
     }
-    finished_ = false;
     result_.reset();
-    cancel_flag_ = false;
     bar_->setRange(0, options.max_evals);
     bar_->setValue(0);
     start_->setEnabled(false);
@@ -111,13 +89,14 @@ void TuneDialog::start() {
     objective_->setEnabled(false);
     max_evals_->setEnabled(false);
     label_->setText("Tuning…");
-    // The worker only reads tuner_ and posts copies to this dialog's thread; the destructor
-    // cancels and joins it before tuner_ goes.
-    worker_ = std::thread([this] {
-        const app::TuneResult r = tuner_->run(&cancel_flag_, [this](const app::TuneProgress& p) {
-            QMetaObject::invokeMethod(
-                this, [this, p] { on_progress(p); }, Qt::QueuedConnection);
-        });
+    // The worker only reads tuner_ and posts copies to this dialog's thread; work_ cancels and
+    // joins it before tuner_ goes.
+    work_.start([this] {
+        const app::TuneResult r =
+            tuner_->run(work_.cancel_flag(), [this](const app::TuneProgress& p) {
+                QMetaObject::invokeMethod(
+                    this, [this, p] { on_progress(p); }, Qt::QueuedConnection);
+            });
         QMetaObject::invokeMethod(
             this, [this, r] { on_finished(r); }, Qt::QueuedConnection);
     });
@@ -133,8 +112,7 @@ void TuneDialog::on_progress(const app::TuneProgress& p) {
 }
 
 void TuneDialog::on_finished(const app::TuneResult& r) {
-    finished_ = true;
-    join();
+    work_.finish();
     result_ = r;
     // The bar says how far it got: a cancelled or converged tune did not reach the maximum.
     bar_->setValue(std::min(r.evals, bar_->maximum()));

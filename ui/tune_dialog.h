@@ -1,13 +1,12 @@
 #pragma once
 
 #include <QDialog>
-#include <atomic>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include "app/run_config.h"
 #include "app/tuner.h"
+#include "ui/background_work.h"
 
 class QComboBox;
 class QLabel;
@@ -24,7 +23,6 @@ class TuneDialog : public QDialog {
     Q_OBJECT
   public:
     explicit TuneDialog(const RunConfig& config, QWidget* parent = nullptr);
-    ~TuneDialog() override;  // cancels and waits for a tuning under way
 
     QComboBox* objective() const { return objective_; }
     QSpinBox* max_evals() const { return max_evals_; }
@@ -32,7 +30,7 @@ class TuneDialog : public QDialog {
     QPushButton* cancel_button() const { return cancel_; }
     QPushButton* apply_button() const { return apply_; }
     QLabel* progress_label() const { return label_; }
-    bool running() const { return worker_.joinable() && !finished_; }
+    bool running() const { return work_.running(); }
     const std::optional<app::TuneResult>& result() const { return result_; }
 
   signals:
@@ -43,13 +41,9 @@ class TuneDialog : public QDialog {
     void start();
     void on_progress(const app::TuneProgress& p);
     void on_finished(const app::TuneResult& r);
-    void join();
 
     RunConfig config_;
     std::unique_ptr<app::Tuner> tuner_;
-    std::thread worker_;
-    std::atomic<bool> cancel_flag_{false};
-    bool finished_ = false;
     std::optional<app::TuneResult> result_;
     QComboBox* objective_;
     QSpinBox* max_evals_;
@@ -58,6 +52,7 @@ class TuneDialog : public QDialog {
     QPushButton* start_;
     QPushButton* cancel_;
     QPushButton* apply_;
+    BackgroundWork work_;  // last: cancelled and joined before tuner_ goes
 };
 
 }  // namespace hil::ui
