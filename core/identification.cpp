@@ -64,14 +64,14 @@ constexpr double kBadResidual = 1e6;  // a failed simulation's residuals: refuse
 // chance (three times in one of the 6 s test recordings, which then lost 2385 samples of p1);
 // a sensor driven past its range piles its readings up there (x_v: 917 of 6000).
 constexpr std::ptrdiff_t kRailSamples = 3, kRailPileUp = 3;
-// Convergence: a step below 1e-10 of every unknown, or a gradient below 1e-14 of the cost
-// (GSL's test scales it by the cost, which is large: a looser one stopped fits short).
+// The trust region's convergence: a step below 1e-6 of every unknown, or a gradient below
+// 1e-10 of the cost. It only has to bring the fit near the minimum; Gauss-Newton finishes it
+// (gauss_newton), where the trust region's last steps crawled.
 constexpr double kXtol = 1e-6, kGtol = 1e-10;
 constexpr int kPolishRounds = 4;  // joint solves, with the states solved alone between them
-constexpr int kNewtonSteps = 20;
-constexpr std::size_t kWarmUpSegments =
-    24;  // a long recording's warm-up fit (fit)   // Gauss-Newton steps after them (gauss_newton)
-constexpr double kLogStep = 1e-5;  // finite-difference step in ln(parameter)
+constexpr int kNewtonSteps = 20;  // at most, after the joint solves (gauss_newton)
+constexpr std::size_t kWarmUpSegments = 24;  // a long recording's warm-up fit (fit)
+constexpr double kLogStep = 1e-5;            // finite-difference step in ln(parameter)
 // Trials in a row refused for leaving a parameter's range before the fit stops: the data
 // push the parameter out of what the model allows.
 constexpr int kMaxRefused = 8;
@@ -606,10 +606,10 @@ double noise_sigma(const std::vector<double>& y) {
 
 namespace {
 
-// The joint problem solved by GSL's trust-region Levenberg–Marquardt with geodesic acceleration
-// (the multilarge interface: JᵀJ is formed from the Jacobian's segment blocks, which the dense
-// multifit interface would hold as an M × (P + S·L) matrix). Leaves the workspace at the last
-// iterate; returns what stopped it and, in `message`, why in words.
+// The joint problem solved by GSL's trust-region Levenberg–Marquardt (the multilarge interface: JᵀJ
+// is formed from the Jacobian's segment blocks, which the dense multifit interface would hold as an
+// M × (P + S·L) matrix). Leaves the workspace at the last iterate; returns what stopped it and, in
+// `message`, why in words.
 struct Solved {
     gsl_multilarge_nlinear_workspace* w = nullptr;
     std::string stopped, message;

@@ -113,9 +113,10 @@ double noise_sigma(const std::vector<double>& y);
 // Fits `unknowns` to `data` in two passes (the second weighs each channel whose σ was not
 // given by the first pass's residual RMS) by multiple shooting (docs/identify.md): segments of
 // segment_s, each started from its own free initial θ, θ̇ and pressures (the valve's states
-// simulated from u), residuals weighted by σ, solved jointly with the parameters by GSL's nonlinear
-// least squares (trust-region Levenberg–Marquardt with geodesic acceleration), parameters in
-// log space, Jacobian by finite differences.
+// simulated from u), residuals weighted by σ, solved jointly with the parameters by GSL's
+// trust-region Levenberg–Marquardt and finished by Gauss-Newton steps with the states
+// eliminated, parameters in log space, Jacobian by finite differences. A long recording is
+// fitted on its first 6 s first.
 // Throws std::invalid_argument for data or unknowns it cannot fit (too short, no channel).
 Result fit(const Data& data, const std::vector<Unknown>& unknowns, const Options& options);
 
