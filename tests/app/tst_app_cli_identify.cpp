@@ -108,6 +108,9 @@ class TestCliIdentify : public QObject {
             {{good, "--plot", dir.filePath("fig.txt")}, "expected a file ending in .png or .pdf"},
             {{good, "--plot", dir.filePath("no/such/fig.png")},
              "expected a file name in a folder that exists"},
+#ifndef HILBENCH_HAS_GUI
+            {{good, "--plot", dir.filePath("fig.png")}, "built without the GUI"},
+#endif
         };
         for (const Case& c : cases) {
             const CliResult r = run_hilbench(QStringList{"identify"} + c.args);
@@ -150,10 +153,14 @@ class TestCliIdentify : public QObject {
                                              "reference.f0_hz=0.5", "--set", "reference.f1_hz=1"});
         QVERIFY(!other.isEmpty());
         const QString figure = dir.filePath("fit.png");
-        const CliResult r =
-            run_hilbench({"identify", rec, "--config", "identify_excitation", "--report", report,
-                          "--out", fitted, "--plot", figure, "--validate", other},
-                         300000);
+        QStringList args{"identify", rec,     "--config", "identify_excitation", "--report",
+                         report,     "--out", fitted,     "--validate",          other};
+#ifdef HILBENCH_HAS_GUI
+        args << "--plot" << figure;
+#else
+        Q_UNUSED(figure);
+#endif
+        const CliResult r = run_hilbench(args, 300000);
         QVERIFY2(r.exit_code == 0, qPrintable(r.err));
         QVERIFY(r.err.contains("iteration"));  // progress on stderr
         const QJsonObject out = report_of(report);
@@ -193,6 +200,7 @@ class TestCliIdentify : public QObject {
         const QJsonObject config = QJsonDocument::fromJson(file_bytes(fitted)).object();
         QVERIFY(config["description"].toString().contains("rig.csv"));
         QVERIFY(config["plant"].toObject()["parameters"].toObject().contains("beta_e"));
+#ifdef HILBENCH_HAS_GUI
         // The figure: a PNG of a title line and one 260 px row for each of the five channels.
         const QByteArray png = file_bytes(figure);
         QVERIFY(png.startsWith("\x89PNG\r\n\x1a\n"));
@@ -203,6 +211,7 @@ class TestCliIdentify : public QObject {
         QCOMPARE(be32(16), quint32(1500));
         QCOMPARE(be32(20), quint32(40 + 5 * 260));
         QVERIFY(png.size() > 100000);  // drawn, not blank
+#endif
 
         // β_e with both dead volumes: only β_e/V reaches the data, so the three are flagged and
         // the report says so.
