@@ -59,8 +59,7 @@ std::optional<IdentifyArgs> parse_identify_args(const QStringList& args) {
             a.config = config_argument(value);
         } else if (arg == "--plot") {
             if (!output_path_ok(arg, value)) return std::nullopt;
-            if (!value.endsWith(".png", Qt::CaseInsensitive) &&
-                !value.endsWith(".pdf", Qt::CaseInsensitive)) {
+            if (!is_figure_path(value)) {
                 error_line("--plot \"" + value + "\": expected a file ending in .png or .pdf");
                 return std::nullopt;
             }
@@ -184,12 +183,17 @@ int identify_command(const QStringList& args, const IdentifyFigure& figure) {
         error_line("identify: " + QString::fromStdString(outcome->fit.stopped) + ": " +
                    QString::fromStdString(outcome->fit.message) +
                    " (the report holds the last iterate)");
+    // A file the fit's results could not be written to: exit 1 at least (a bad path is not
+    // bad input to the fit, which ran).
+    const auto failed_writing = [&status](int s) {
+        status = std::max(status, s == kExitBadInput ? int(kExitFailure) : s);
+    };
     QString error;
     if (!a->report.isEmpty()) {
         if (const int s = write_whole_file(
                 a->report, QByteArray::fromStdString(outcome->report_json + "\n"), &error)) {
             error_line("--report " + error);
-            status = std::max(status, s == kExitBadInput ? int(kExitFailure) : s);
+            failed_writing(s);
         }
     }
     if (!a->out.isEmpty() && !save_config(outcome->fitted, a->out, &error)) {
@@ -197,8 +201,7 @@ int identify_command(const QStringList& args, const IdentifyFigure& figure) {
         status = kExitFailure;
     }
     if (!a->plot.isEmpty()) {
-        if (const int s = figure(*outcome, a->plot); s != kExitOk)
-            status = std::max(status, s == kExitBadInput ? int(kExitFailure) : s);
+        if (const int s = figure(*outcome, a->plot); s != kExitOk) failed_writing(s);
     }
     std::printf("%s\n", outcome->report_json.c_str());
     if (std::fflush(stdout) != 0 || std::ferror(stdout)) {

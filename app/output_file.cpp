@@ -142,4 +142,9 @@ int write_whole_file(const QString& path, const QByteArray& bytes, QString* erro
     return file.path_refused() ? kExitBadInput : kExitFailure;
 }
 
+bool is_figure_path(const QString& path) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == "png" || suffix == "pdf";
+}
+
 }  // namespace hil::app

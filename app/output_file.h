@@ -73,4 +73,7 @@ class OutputFile {
 // status to give (2: the path is refused, 1: writing failed) with *error in words.
 int write_whole_file(const QString& path, const QByteArray& bytes, QString* error);
 
+// Whether `path` names a figure the plots write: it ends in .png or .pdf, in either case.
+bool is_figure_path(const QString& path);
+
 }  // namespace hil::app

@@ -93,8 +93,7 @@ std::optional<PlotArgs> parse_plot_args(const QStringList& args) {
         error_line("plot needs RESULTS.csv, --x KEY and -o FIG.png|FIG.pdf");
         return std::nullopt;
     }
-    const QString suffix = QFileInfo(a.out).suffix().toLower();
-    if (suffix != "png" && suffix != "pdf") {
+    if (!app::is_figure_path(a.out)) {
         error_line("-o " + a.out + ": expected a file name ending in .png or .pdf");
         return std::nullopt;
     }
