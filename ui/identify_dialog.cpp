@@ -64,7 +64,10 @@ IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWi
     cancel_ = new QPushButton("Cancel");
     apply_ = new QPushButton("Apply");
     apply_->setEnabled(false);
-    start_->setDefault(true);  // Enter in the fields fits
+    // Enter in the fields fits. A dialog's buttons are auto-default, and Browse…, the first of
+    // them, took Enter for itself (it opened the file dialog over a typed path).
+    for (QPushButton* b : {browse, start_, cancel_, apply_}) b->setAutoDefault(false);
+    start_->setDefault(true);
     auto* form = new QFormLayout;
     form->addRow("Recording", file_row);
     form->addRow("Parameters", params_);

@@ -123,7 +123,22 @@ class TestUiIdentify : public QObject {
         QVERIFY(dialog);
         dialog->recording()->setText(
             write_file(dir_.filePath("no_theta.csv"), "t_s,u_A\n0,0\n0.001,0\n"));
-        QTest::mouseClick(dialog->start_button(), Qt::LeftButton);
+        // Enter in the Recording field fits, as typing a path and pressing Enter asks (it
+        // opened Browse…'s file dialog: seen driving the window). A file dialog that opens
+        // anyway is closed and counted, so the test fails rather than waits on it.
+        int file_dialogs = 0;
+        QTimer closer;
+        connect(&closer, &QTimer::timeout, [&] {
+            if (QWidget* modal = QApplication::activeModalWidget()) {
+                ++file_dialogs;
+                modal->close();
+            }
+        });
+        closer.start(50);
+        dialog->recording()->setFocus();
+        QTest::keyClick(dialog->recording(), Qt::Key_Return);
+        closer.stop();
+        QCOMPARE(file_dialogs, 0);
         QVERIFY(QTest::qWaitFor([&] { return !dialog->running(); }, 30000));
         const QString said = dialog->progress_label()->text();
         QVERIFY2(said.startsWith("Refused: ") && said.contains("no column theta_deg"),
