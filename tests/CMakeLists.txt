@@ -40,7 +40,10 @@ function(hil_add_test name library)
   add_executable(tst_${name} ${ARGN})
   target_link_libraries(tst_${name} PRIVATE ${library} hil_test_support)
   add_test(NAME ${name} COMMAND tst_${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # Qt Test's watchdog aborts at 300 s: on CI under ASan it fired in a 153 s identify function
+  # when the test's total was 304 s. A hang is still stopped, after 20 min.
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+                       "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1200000")
   hil_set_labels(${name} unit)
 endfunction()
 

@@ -234,13 +234,21 @@ class TestUdpLink : public QObject {
     void aPeerSendingBeforeTheLinkOpensIsNeverForeign() {
         const RawSender peer;
         const std::uint16_t port = two_free_ports().first;
-        std::atomic<bool> stop{false};
+        std::atomic<bool> stop{false}, sending{false};
         std::thread blast([&] {
             const std::vector<std::uint8_t> bytes = datagram(1, {0.5});
-            while (!stop.load(std::memory_order_relaxed)) peer.send(port, bytes);
+            while (!stop.load(std::memory_order_relaxed)) {
+                peer.send(port, bytes);
+                sending.store(true, std::memory_order_relaxed);
+            }
         });
+        while (!sending.load()) std::this_thread::yield();
+        // 200 opens at least, and on until one has read (on a loaded machine the sender can be
+        // descheduled through all 200: seen once under ASan with the suite running beside it).
         std::uint64_t foreign = 0, read = 0;
-        for (int k = 0; k < 200; ++k) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        for (int k = 0; k < 200 || (read == 0 && std::chrono::steady_clock::now() < deadline);
+             ++k) {
             UdpLinkConfig config = receiver(1, peer);
             config.local_port = port;
             UdpLink link(config);
