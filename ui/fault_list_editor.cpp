@@ -32,12 +32,6 @@ namespace {
 
 QString number_or_empty(double v) { return std::isfinite(v) ? app::number_text(v) : QString(); }
 
-// The range as the form says it: 6 significant digits ("[-5.72958e+10, 5.72958e+10] deg"); the
-// check itself is on the exact bounds.
-QString shown_range_text(Range r, const QString& unit) {
-    return QString("[%1, %2] %3").arg(r.min, 0, 'g', 6).arg(r.max, 0, 'g', 6).arg(unit).trimmed();
-}
-
 }  // namespace
 
 FaultListEditor::FaultListEditor(QWidget* parent)

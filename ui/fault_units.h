@@ -35,6 +35,12 @@ inline ShownUnit shown_value_unit(FaultKind kind, FaultTarget target) {
     return kind == FaultKind::Drift ? ShownUnit{base.unit + "/s", base.scale, base.to_si} : base;
 }
 
+// The range as a form says it: 6 significant digits ("[-5.72958e+10, 5.72958e+10] deg"); the
+// check itself is on the exact bounds.
+inline QString shown_range_text(Range r, const QString& unit) {
+    return QString("[%1, %2] %3").arg(r.min, 0, 'g', 6).arg(r.max, 0, 'g', 6).arg(unit).trimmed();
+}
+
 // The value as shown: 12 significant digits, so 1.15 deg typed reads back as 1.15.
 inline QString shown_value(const FaultSpec& f) {
     const ShownUnit u = shown_value_unit(f.kind, f.target);

@@ -123,7 +123,7 @@ void FaultsPanel::read(const RunConfig& config) {
     if (!config.disturbance.torque_on) torque.shape.amplitude = 0.0;  // as the reader starts one
     torque_->read(torque);
     torque_->setVisible(config.disturbance.torque_on);
-    faults_->set_plant_model(config.plant_model);
+    set_plant_model(config.plant_model);
     faults_->read(config.faults);
     seed_->set_si(static_cast<double>(config.faults_seed));
     safety_->read(config.safety);
@@ -148,7 +148,10 @@ void FaultsPanel::set_running(bool running) {
     safety_->set_running(running);
 }
 
-void FaultsPanel::set_plant_model(PlantKind plant) { faults_->set_plant_model(plant); }
+void FaultsPanel::set_plant_model(PlantKind plant) {
+    faults_->set_plant_model(plant);
+    safety_->set_plant_model(plant);
+}
 
 void FaultsPanel::clear_events() { events_->clear(); }
 

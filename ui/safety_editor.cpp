@@ -13,6 +13,7 @@
 #include "app/json_reader.h"
 #include "ui/enum_combo.h"
 #include "ui/fault_list_editor.h"
+#include "ui/fault_units.h"
 
 namespace hil::ui {
 
@@ -28,11 +29,19 @@ const struct {
     {"max_speed_rad_s", "max |θ̇| [rad/s]", "fires when |θ̇| exceeds it"},
     {"max_error_deg", "max |θ − θ_d| [deg]", "fires when the error exceeds it (once armed)"},
     {"arm_after_s", "arm error after [s]", "the error rule is armed from this time on"},
-    {"pressure_min_Pa", "p min [Pa]", "fires when p1 or p2 (p_L reduced) reads below it"},
-    {"pressure_max_Pa", "p max [Pa]", "fires when p1 or p2 (p_L reduced) reads above it"},
+    {"pressure_min_Pa", "p min [MPa]",
+     "fires when p1 or p2 (p_L reduced) reads below it; typed in MPa, the config keeps Pa"},
+    {"pressure_max_Pa", "p max [MPa]",
+     "fires when p1 or p2 (p_L reduced) reads above it; typed in MPa, the config keeps Pa"},
 };
 
-// The limits as a saved config writes them (app::write_rig): degrees, Pa, rad/s.
+bool is_pressure(int f) {
+    return f == SafetyEditor::kPressureMin || f == SafetyEditor::kPressureMax;
+}
+constexpr double kPaPerMpa = 1e6;  // exact: shown = Pa / 1e6, taken = MPa * 1e6
+
+// The limits as a saved config writes them (app::write_rig): degrees, Pa, rad/s (the editor
+// shows the pressures in MPa).
 QJsonObject rig_json(const SafetyLimits& limits) {
     RunConfig c;
     c.safety = limits;
@@ -78,12 +87,32 @@ SafetyEditor::SafetyEditor(QWidget* parent)
     read(SafetyLimits{});
 }
 
-QJsonObject SafetyEditor::typed() const {
+QJsonObject SafetyEditor::typed(app::ConfigErrors& errors) const {
     QJsonObject o{{"reaction", app::qt_name(enum_value<SafetyReaction>(reaction_))}};
+    // The pressures are typed in MPa: checked there, so a refusal speaks the unit typed.
+    const Range range = plant_ == PlantKind::Reduced ? kPressureChangeRange : kPressureRange;
+    const Range shown{range.min / kPaPerMpa, range.max / kPaPerMpa};
+    double mpa[kCount] = {};
     for (int f = 0; f < kCount; ++f) {
         const QJsonValue v = typed_number(fields_[f]->text());
-        if (!v.isUndefined()) o[kFields[f].key] = v;
+        if (v.isUndefined()) continue;
+        if (!is_pressure(f) || !v.isDouble()) {
+            o[kFields[f].key] = v;
+        } else if (!shown.contains(v.toDouble())) {
+            errors.add(QString("safety.") + kFields[f].key,
+                       "value " + app::number_text(v.toDouble()) +
+                           " MPa is outside the allowed range " + shown_range_text(shown, "MPa"));
+        } else {
+            mpa[f] = v.toDouble();
+            o[kFields[f].key] = mpa[f] * kPaPerMpa;
+        }
     }
+    if (o.contains("pressure_min_Pa") && o.contains("pressure_max_Pa") &&
+        !(mpa[kPressureMin] < mpa[kPressureMax]))
+        errors.add("safety",
+                   "p min = " + app::number_text(mpa[kPressureMin]) +
+                       " MPa is not below p max = " + app::number_text(mpa[kPressureMax]) +
+                       " MPa: every pressure would trip the monitor");
     return o;
 }
 
@@ -91,9 +120,13 @@ void SafetyEditor::commit() {
     SafetyLimits next;  // off
     if (enabled_->isChecked()) {
         app::ConfigErrors errors("Refused");
-        app::ObjectReader top(QJsonObject{{"safety", typed()}}, {}, errors);
+        const QJsonObject safety = typed(errors);
         RunConfig parsed;
-        app::read_rig(top, parsed, QDir::currentPath());
+        parsed.plant_model = plant_;
+        if (errors.empty()) {
+            app::ObjectReader top(QJsonObject{{"safety", safety}}, {}, errors);
+            app::read_rig(top, parsed, QDir::currentPath());
+        }
         if (!errors.empty()) {
             message_->setText(errors.lines().join("\n") + " (the monitor keeps its limits)");
             message_->show();
@@ -131,8 +164,9 @@ void SafetyEditor::show_limits() {
     enabled_->setChecked(limits_.enabled);
     for (int f = 0; f < kCount; ++f) {
         const QJsonValue v = o.value(kFields[f].key);
+        const double shown = is_pressure(f) ? v.toDouble() / kPaPerMpa : v.toDouble();
         fields_[f]->setText(v.isDouble() && !(f == kArmAfter && v.toDouble() == 0.0)
-                                ? app::number_text(v.toDouble())
+                                ? app::number_text(shown)
                                 : QString());
         fields_[f]->setEnabled(limits_.enabled);
         accepted_[f] = fields_[f]->text();

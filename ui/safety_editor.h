@@ -4,12 +4,17 @@
 #include <QString>
 #include <QWidget>
 
+#include "core/plant_model.h"
 #include "core/safety_monitor.h"
 
 class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+
+namespace hil::app {
+class ConfigErrors;
+}
 
 namespace hil::ui {
 
@@ -35,6 +40,8 @@ class SafetyEditor : public QWidget {
     void read(const SafetyLimits& limits);
     const SafetyLimits& limits() const { return limits_; }
     void set_running(bool running);
+    // Which pressures the limits bound: p1 and p2 (absolute, ≥ 0) or, reduced, p_L (signed).
+    void set_plant_model(PlantKind plant) { plant_ = plant; }
 
     QCheckBox* enabled() const { return enabled_; }
     QLineEdit* field(Field f) const { return fields_[f]; }
@@ -48,9 +55,10 @@ class SafetyEditor : public QWidget {
   private:
     void commit();
     void show_limits();
-    QJsonObject typed() const;
+    QJsonObject typed(app::ConfigErrors& errors) const;
 
     SafetyLimits limits_;
+    PlantKind plant_ = PlantKind::TwoChamber;
     QString accepted_[kCount];  // the fields' text as last accepted (what a refusal goes back to)
     QCheckBox* enabled_;
     QLineEdit* fields_[kCount];

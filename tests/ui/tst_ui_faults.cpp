@@ -121,7 +121,7 @@ class TestUiFaults : public QObject {
         QCOMPARE(list->table()->rowCount(), 1);
         type_into(torque->field(hil::ui::WaveEditor::kAmplitude), "-7.25");
         safety->enabled()->setChecked(true);
-        type_line(safety->field(SafetyEditor::kPressureMax), "2.2e7");
+        type_line(safety->field(SafetyEditor::kPressureMax), "22");  // MPa
         hil::ui::set_enum_value(safety->reaction(), hil::SafetyReaction::CentreValve);
         type_into(w.faults_panel()->seed(), "42");
         QVERIFY(w.unsaved());
@@ -139,7 +139,7 @@ class TestUiFaults : public QObject {
         QVERIFY2(again.open_config(path, &error), qPrintable(error));
         QCOMPARE(again.faults_panel()->faults()->table()->rowCount(), 1);
         QCOMPARE(again.faults_panel()->safety()->field(SafetyEditor::kPressureMax)->text(),
-                 QString("2.2e+07"));
+                 QString("22"));
         QCOMPARE(hil::app::config_to_json(again.edited_config()),
                  hil::app::config_to_json(w.edited_config()));
 
@@ -215,6 +215,27 @@ class TestUiFaults : public QObject {
                  qPrintable(safety->message()->text()));
         QCOMPARE(safety->field(SafetyEditor::kMaxError)->text(), QString("1.5"));
         QCOMPARE(w.edited_config().safety.max_error_rad, 1.5 * hil::kRadPerDeg);
+
+        // Pressures are typed in MPa and refused in MPa: p1 and p2 are absolute (≥ 0), and the
+        // reduced model's p_L may be negative.
+        QLineEdit* p_min = safety->field(SafetyEditor::kPressureMin);
+        QLineEdit* p_max = safety->field(SafetyEditor::kPressureMax);
+        type_line(p_max, "21.5");
+        QCOMPARE(w.edited_config().safety.pressure_max_pa, 21.5e6);
+        type_line(p_min, "-2");
+        QVERIFY2(safety->message()->text().contains("safety.pressure_min_Pa") &&
+                     safety->message()->text().contains("value -2 MPa is outside") &&
+                     safety->message()->text().contains("[0, 100] MPa"),
+                 qPrintable(safety->message()->text()));
+        QVERIFY(p_min->text().isEmpty());
+        type_line(p_min, "25");
+        QVERIFY2(safety->message()->text().contains("p min = 25 MPa is not below p max = 21.5 MPa"),
+                 qPrintable(safety->message()->text()));
+        QVERIFY(std::isnan(w.edited_config().safety.pressure_min_pa));
+        safety->set_plant_model(hil::PlantKind::Reduced);
+        type_line(p_min, "-2");
+        QVERIFY(safety->message()->isHidden());
+        QCOMPARE(w.edited_config().safety.pressure_min_pa, -2e6);
         QCOMPARE(w.run().state(), hil::ui::RunBridge::State::Idle);
     }
 
