@@ -112,6 +112,15 @@ QPushButton* ControllerPanel::table_button(int table) const {
     return presets_[static_cast<std::size_t>(std::clamp(table - 4, 0, 2))].button;
 }
 
+int ControllerPanel::gains_height_hint() const {
+    std::size_t most = 0;
+    for (const ControllerInfo& row : controller_table()) most = std::max(most, row.gains.size());
+    const int spacing = std::max(form_->verticalSpacing(), 0);
+    const int row = std::max(kind_->sizeHint().height(), gains_.front().box->sizeHint().height());
+    return layout()->contentsMargins().top() + presets_.front().button->sizeHint().height() +
+           std::max(layout()->spacing(), 0) + static_cast<int>(most + 1) * (row + spacing);
+}
+
 void ControllerPanel::apply_preset(const PresetButton& preset) {
     if (!running_) set_enum_value(kind_, preset.kind);
     for (const GainField& field : gains_) {

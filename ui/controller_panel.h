@@ -35,6 +35,8 @@ class ControllerPanel : public QWidget {
     // The field of one gain of one controller (null if the table has none such).
     ExactSpinBox* gain(ControllerKind kind, std::string_view key) const;
     QPushButton* table_button(int table) const;  // the paper's Table 4, 5 or 6
+    // The height that shows the presets, the kind and every gain of the controller with the most.
+    int gains_height_hint() const;
     WaveEditor* stimulus() const { return stimulus_; }
     // Backstepping's derivatives (controller.derivatives) and its command filter's ω_n, ζ.
     QComboBox* derivatives() const { return derivatives_; }

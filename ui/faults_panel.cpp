@@ -67,8 +67,8 @@ FaultsPanel::FaultsPanel(QWidget* parent)
     seed_->set_integer(true);
     seed_->set_label("faults_seed");
     seed_->setToolTip("the noise faults' generator (GSL mt19937): the same seed repeats a run");
-    auto* faults_box = new QGroupBox("Scheduled faults (faults)", this);
-    auto* faults_layout = new QVBoxLayout(faults_box);
+    faults_box_ = new QGroupBox("Scheduled faults (faults)", this);
+    auto* faults_layout = new QVBoxLayout(faults_box_);
     faults_layout->setContentsMargins(4, 4, 4, 4);
     faults_layout->addWidget(faults_);
     auto* seed_row = new QFormLayout;
@@ -93,7 +93,7 @@ FaultsPanel::FaultsPanel(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     // What a run needs at hand first (the list, Inject now, the events); the setup below.
-    layout->addWidget(faults_box);
+    layout->addWidget(faults_box_);
     layout->addWidget(events_box);
     layout->addWidget(safety_box);
     layout->addWidget(torque_box_);
@@ -151,6 +151,10 @@ void FaultsPanel::set_running(bool running) {
 void FaultsPanel::set_plant_model(PlantKind plant) {
     faults_->set_plant_model(plant);
     safety_->set_plant_model(plant);
+}
+
+int FaultsPanel::inject_height_hint() const {
+    return layout()->contentsMargins().top() + faults_box_->sizeHint().height();
 }
 
 void FaultsPanel::clear_events() { events_->clear(); }

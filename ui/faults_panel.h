@@ -31,6 +31,8 @@ class FaultsPanel : public QWidget {
     // A running loop cannot take these (they are fixed when it starts): only Inject now works.
     void set_running(bool running);
     void set_plant_model(PlantKind plant);
+    // The height that shows the scheduled faults' list and form down to Inject now and the seed.
+    int inject_height_hint() const;
 
     // The events of a run: live from its samples, then the summary's exact list.
     void clear_events();
@@ -51,6 +53,7 @@ class FaultsPanel : public QWidget {
 
   private:
     QGroupBox* torque_box_;
+    QGroupBox* faults_box_;
     QCheckBox* torque_on_;
     WaveEditor* torque_;
     FaultListEditor* faults_;

@@ -11,6 +11,9 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStyle>
+#include <QTabBar>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -82,7 +85,8 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
         settings.value("recording/folder", RunBridge::default_folder()).toString());
     if (restore_layout) {
         restoreGeometry(settings.value("window/geometry").toByteArray());
-        restoreState(settings.value("window/state").toByteArray());
+        if (restoreState(settings.value("window/state").toByteArray()))
+            size_docks_pending_ = false;  // the user's own layout
         plots_->set_window_s(
             settings.value("plots/window_s", PlotPanel::kDefaultWindowS).toDouble());
     }
@@ -99,10 +103,16 @@ QSize MainWindow::default_size(const QSize& available, const QSize& minimum) {
 }
 
 void MainWindow::fit_to_screen() {
-    const QRect available = screen() ? screen()->availableGeometry() : QRect({0, 0}, kDefaultSize);
+    fit_to_screen(screen() ? screen()->availableGeometry() : QRect({0, 0}, kDefaultSize));
+}
+
+void MainWindow::fit_to_screen(const QRect& available) {
     const QSize size = default_size(available.size(), minimumSizeHint());
     resize(size);
-    size_docks();
+    // Sized once the window is laid out at its new size: resizeDocks before that is undone by
+    // the layout that the resize brings.
+    size_docks_pending_ = true;
+    if (isVisible()) QTimer::singleShot(0, this, &MainWindow::size_docks);
     move(available.center() -
          QPoint(size.width() / 2, (size.height() + kFrameAllowance.height()) / 2));
 }
@@ -150,9 +160,20 @@ void MainWindow::build_docks() {
     status->raise();
 }
 
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (size_docks_pending_) QTimer::singleShot(0, this, &MainWindow::size_docks);
+}
+
 void MainWindow::size_docks() {
+    if (!size_docks_pending_) return;
+    size_docks_pending_ = false;
     // At 1600×1000 the docks take 330 and 470 px and the plots the rest; on a smaller screen
-    // each side gives up the same share.
+    // each side gives up the same share. Down the columns, no dock's main action needs
+    // scrolling: the tabs show the Faults form down to Inject now, the Controller dock every
+    // gain of the controller with the most, the Reference its form, the Run dock the rest (and
+    // when that is too short for Start and the run's settings, the Reference goes behind the
+    // Controller, as a tab).
     auto* run = findChild<QDockWidget*>("dock_run");
     auto* controller = findChild<QDockWidget*>("dock_controller");
     auto* reference = findChild<QDockWidget*>("dock_reference");
@@ -161,10 +182,40 @@ void MainWindow::size_docks() {
     const double w = std::min(1.0, width() / double(kDefaultSize.width()));
     const double h = std::min(1.0, height() / double(kDefaultSize.height()));
     auto px = [](double v) { return static_cast<int>(v); };
+    // A dock's title bar and frame around its panel (the Status dock is shown: the window is).
+    const int around = status->height() - status->widget()->height();
+    const int column = height() - menuBar()->sizeHint().height() - statusBar()->sizeHint().height();
+    const auto* bar = findChild<QTabBar*>(QString(), Qt::FindDirectChildrenOnly);
+    const int tab_bar = bar ? bar->sizeHint().height() : fontMetrics().height() + 16;
     resizeDocks({run, status}, {px(330 * std::max(w, 0.9)), px(470 * w * w)}, Qt::Horizontal);
-    resizeDocks({status, parameters}, {px(430 * h), px(520 * h)}, Qt::Vertical);
-    resizeDocks({run, controller, reference}, {px(330 * h), px(300 * h), px(260 * h)},
-                Qt::Vertical);
+
+    const int tabs = std::max(px(430 * h), around + tab_bar + faults_->inject_height_hint());
+    resizeDocks({status, parameters}, {tabs, column - tabs}, Qt::Vertical);
+
+    const int gains = around + controller_->gains_height_hint();
+    const int reference_px =
+        around + static_cast<QScrollArea*>(reference->widget())->widget()->sizeHint().height();
+    const int run_share = px(330 * h);
+    // The Run dock takes what the gains, the reference and the two splitters between the three
+    // leave, up to its whole panel.
+    const int splitters =
+        2 * style()->pixelMetric(QStyle::PM_DockWidgetSeparatorExtent, nullptr, this);
+    const int run_px = std::min(around + run_panel_->sizeHint().height(),
+                                column - splitters - gains - reference_px);
+    if (run_px >= kMinRunDockPx) {
+        if (!tabifiedDockWidgets(reference).isEmpty()) {  // an earlier fit tabbed it
+            removeDockWidget(reference);
+            addDockWidget(Qt::LeftDockWidgetArea, reference);
+            splitDockWidget(controller, reference, Qt::Vertical);
+            reference->show();
+        }
+        resizeDocks({run, controller, reference},
+                    {run_px, gains, column - splitters - run_px - gains}, Qt::Vertical);
+    } else {
+        tabifyDockWidget(controller, reference);
+        controller->raise();
+        resizeDocks({run, controller}, {run_share, column - run_share}, Qt::Vertical);
+    }
 }
 
 void MainWindow::show_banner(const QString& text, Severity severity, BannerOwner owner) {

@@ -46,6 +46,7 @@ class MainWindow : public QMainWindow {
     enum class Severity { Info, Warning, Error };
     static constexpr QSize kDefaultSize{1600, 1000};  // where the screen has room
     static constexpr QSize kFrameAllowance{16, 48};   // title bar and borders of a window manager
+    static constexpr int kMinRunDockPx = 200;  // Start/Stop, the duration, the mode: else tabs
 
     // restore_layout: the window geometry and docks remembered in QSettings (off for tests and
     // screenshots, which want the default layout).
@@ -128,16 +129,20 @@ class MainWindow : public QMainWindow {
     void action_succeeded(BannerOwner owner, const QString& what);
     // "running in real time" or "running free ...", as the run's mode is.
     QString running_text() const;
-    // The default size (kDefaultSize) within the screen's available geometry, centred on it.
+    // The default size (kDefaultSize) within the screen's available geometry (or `available`),
+    // centred on it, and the docks sized for it.
     void fit_to_screen();
+    void fit_to_screen(const QRect& available);
     static QSize default_size(const QSize& available, const QSize& minimum);
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
   private:
     void build_docks();
-    void size_docks();
+    void size_docks();  // once, after fit_to_screen, unless a saved layout came back
+    bool size_docks_pending_ = false;
     void build_menus();
     void connect_panels();
     void connect_compare();

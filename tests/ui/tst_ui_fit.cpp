@@ -10,10 +10,16 @@
 #include <QScrollBar>
 #include <QSpinBox>
 
+#include "core/controllers/controller_info.h"
 #include "ui/controller_panel.h"
 #include "ui/dock_scroll.h"
+#include "ui/enum_combo.h"
+#include "ui/fault_list_editor.h"
+#include "ui/faults_panel.h"
 #include "ui/live_plot.h"
 #include "ui/plot_panel.h"
+#include "ui/runs_panel.h"
+#include "ui/sensing_panel.h"
 #include "ui/tune_dialog.h"
 #include "ui/wave_editor.h"
 #include "ui_test_support.h"
@@ -50,6 +56,22 @@ QStringList cut_off(QWidget* top) {
                        .arg(need.height());
     }
     return bad;
+}
+
+// `widget` shown whole and inside the window `top`, with no scrolling: a tabbed dock is raised
+// first, and a widget a scroll area's viewport cuts into counts as not shown.
+QString not_on_screen(QWidget* top, QWidget* widget) {
+    for (QWidget* p = widget; p; p = p->parentWidget())
+        if (auto* dock = qobject_cast<QDockWidget*>(p)) dock->raise();
+    QCoreApplication::processEvents();
+    const QString name = widget->objectName() + " '" + widget->property("text").toString() + "'";
+    if (!widget->isVisible()) return name + " hidden";
+    const QRect in_top(widget->mapTo(top, QPoint(0, 0)), widget->size());
+    if (!top->rect().contains(in_top)) return name + " outside the window";
+    if (widget->visibleRegion().boundingRect() != widget->rect())
+        return name + " cut by a scroll area (scroll to reach it)" +
+               (top->grab().save("/tmp/fit_" + widget->objectName() + ".png"), "");
+    return {};
 }
 
 }  // namespace
@@ -103,6 +125,43 @@ class TestUiFit : public QObject {
                 QVERIFY2(w.rect().contains(r), qPrintable(child->objectName()));
             }
         }
+    }
+
+    // Each dock's main action without scrolling, in the layout a new user gets on a 1366×768,
+    // 1600×1000 and 1920×1080 screen: Start and Stop, every gain of every controller, Inject
+    // now, the observer's choice, the runs table and its Overlay button.
+    void every_main_action_is_reachable_without_scrolling_data() {
+        QTest::addColumn<QSize>("screen");
+        QTest::newRow("1366x768") << QSize(1366, 768);
+        QTest::newRow("1600x1000") << QSize(1600, 1000);
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+    }
+    void every_main_action_is_reachable_without_scrolling() {
+        QFETCH(QSize, screen);
+        MainWindow w(false);
+        w.fit_to_screen(QRect({0, 0}, screen));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTest::qWait(50);
+        QStringList bad;
+        auto check = [&](QWidget* widget) {
+            QVERIFY(widget);
+            const QString why = not_on_screen(&w, widget);
+            if (!why.isEmpty()) bad << why;
+        };
+        check(w.run_panel()->start_button());
+        check(w.run_panel()->stop_button());
+        for (const hil::ControllerInfo& row : hil::controller_table()) {
+            hil::ui::set_enum_value(w.controller()->kind(), row.kind);
+            QCoreApplication::processEvents();
+            for (const hil::GainInfo& gain : row.gains)
+                check(w.controller()->gain(row.kind, gain.key));
+        }
+        check(w.faults_panel()->faults()->inject_button());
+        check(w.sensing_panel()->observer_type());
+        check(w.runs_panel()->table());
+        check(w.runs_panel()->overlay_button());
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join("\n")));
     }
 
     void the_tune_dialog_shows_its_title_and_progress_whole() {
