@@ -5,6 +5,9 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "ui/live_plot.h"
+#include "ui/plot_panel.h"
+
 namespace hil::ui {
 
 namespace {
@@ -16,27 +19,25 @@ QString number(double v, double scale = 1.0) {
 }  // namespace
 
 CompareTable::CompareTable(QWidget* parent)
-    : QWidget(parent), table_(new QTableWidget(2, kColumns, this)) {
+    : QWidget(parent), table_(new QTableWidget(1, kColumns, this)) {
     table_->setObjectName("compare_table");
     table_->setHorizontalHeaderLabels({"Run", "rms e [°]", "max e [°]", "ss max e [°]", "rise [ms]",
                                        "overshoot [%]", "settling [ms]", "ss error [°]"});
-    table_->setVerticalHeaderLabels({"now", "overlay"});
+    table_->setVerticalHeaderLabels({"now"});
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     table_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
-    table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
-                           2 * table_->verticalHeader()->defaultSectionSize() + 4);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(table_);
-    fill(0, Row{"(no run yet)", {}, {}});
-    hide();
+    fill(0, Row{"(no run yet)", {}, {}}, false);
+    set_overlays({});
 }
 
-void CompareTable::fill(int row, const Row& r) {
+void CompareTable::fill(int row, const Row& r, bool overlay) {
     QString cells[kColumns];
     for (QString& c : cells) c = "—";
     cells[kRun] = r.label;
@@ -53,20 +54,21 @@ void CompareTable::fill(int row, const Row& r) {
     }
     for (int c = 0; c < kColumns; ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
-        if (row == 1) item->setForeground(QColor(110, 110, 110));  // faded, as on the plots
+        if (overlay)  // named in the colour of the overlay's θ line
+            item->setForeground(c == kRun ? LivePlot::overlay_color(r.slot) : QColor(90, 90, 90));
         table_->setItem(row, c, item);
     }
 }
 
 void CompareTable::set_current(const Row& row) {
-    fill(0, row);
+    fill(0, row, false);
     show_step_columns();
 }
 
 void CompareTable::show_step_columns() {
     // The step figures only when a run has them: the labels keep the room otherwise.
     bool any = false;
-    for (int r = 0; r < 2; ++r) {
+    for (int r = 0; r < table_->rowCount(); ++r) {
         const QTableWidgetItem* item = table_->item(r, kRise);
         any = any || (item && item->text() != "—") ||
               (table_->item(r, kSsError) && table_->item(r, kSsError)->text() != "—");
@@ -74,14 +76,18 @@ void CompareTable::show_step_columns() {
     for (int c = kRise; c <= kSsError; ++c) table_->setColumnHidden(c, !any);
 }
 
-void CompareTable::set_overlay(const std::optional<Row>& row) {
-    if (!row) {
-        hide();
-        return;
+void CompareTable::set_overlays(const QList<Row>& rows) {
+    table_->setRowCount(1 + static_cast<int>(rows.size()));
+    QStringList headers{"now"};
+    for (int i = 0; i < rows.size(); ++i) {
+        headers << PlotPanel::short_label(rows[i].label);
+        fill(i + 1, rows[i], true);
     }
-    fill(1, *row);
+    table_->setVerticalHeaderLabels(headers);
+    table_->setFixedHeight(table_->horizontalHeader()->sizeHint().height() +
+                           table_->rowCount() * table_->verticalHeader()->defaultSectionSize() + 4);
     show_step_columns();
-    show();
+    setVisible(!rows.isEmpty());
 }
 
 }  // namespace hil::ui

@@ -134,7 +134,8 @@ int LivePlot::add_series(const Series& s) {
 
 void LivePlot::set_series_visible(int index, bool visible) {
     graphs_[index]->setVisible(visible);
-    if (QCPGraph* overlay = overlays_.value(index, nullptr)) overlay->setVisible(visible);
+    for (const auto& slot : overlays_)
+        if (QCPGraph* overlay = slot.value(index, nullptr)) overlay->setVisible(visible);
     if (specs_[index].right) update_right_axis(specs_[index].row);
     if (!legend && visible && specs_[index].row == 0) {
         int shown = 0;  // a second series in the first row: which is which needs a legend now
@@ -144,13 +145,14 @@ void LivePlot::set_series_visible(int index, bool visible) {
         return;
     }
     if (!legend) return;
-    QCPGraph* overlay = overlays_.value(index, nullptr);
-    if (visible) {
+    if (visible)
         graphs_[index]->addToLegend(legend);
-        if (overlay) overlay->addToLegend(legend);
-    } else {
+    else
         graphs_[index]->removeFromLegend(legend);
-        if (overlay) overlay->removeFromLegend(legend);
+    for (const auto& slot : overlays_) {
+        QCPGraph* overlay = slot.value(index, nullptr);
+        if (overlay && visible) overlay->addToLegend(legend);
+        if (overlay && !visible) overlay->removeFromLegend(legend);
     }
 }
 
@@ -291,12 +293,14 @@ QString LivePlot::readout(double t_s) const {
         if (it == graph->data()->constEnd()) --it;
         const QString unit = this->unit(i);
         parts << specs_[i].name + " " + value_text(it->value) + (unit.isEmpty() ? "" : " " + unit);
-        // The overlay's value at the same time beside it (the cursor reads both runs).
-        const QCPGraph* overlay = overlays_.value(i, nullptr);
-        if (!overlay || !overlay->visible() || overlay->data()->isEmpty()) continue;
-        auto o = overlay->data()->findBegin(t_s, false);
-        if (o == overlay->data()->constEnd()) --o;
-        parts << "(" + overlay->name() + " " + value_text(o->value) + ")";
+        // Each overlay's value at the same time beside it (the cursor reads every run).
+        for (const auto& slot : overlays_) {
+            const QCPGraph* overlay = slot.value(i, nullptr);
+            if (!overlay || !overlay->visible() || overlay->data()->isEmpty()) continue;
+            auto o = overlay->data()->findBegin(t_s, false);
+            if (o == overlay->data()->constEnd()) --o;
+            parts << "(" + overlay->name() + " " + value_text(o->value) + ")";
+        }
     }
     return parts.join("   ");
 }

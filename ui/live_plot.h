@@ -63,14 +63,21 @@ class LivePlot : public QCustomPlot {
     void add_event_marker(double t_s, const QColor& color);
     QVector<double> event_markers() const { return event_times_; }
 
-    // An earlier run drawn under series `index` (same axes), below the current run's lines, with
-    // a legend entry; not trimmed with the history. clear_overlay removes them all.
-    // `run` names the overlay in the legend ("Run 2"); its lines: the series' hue, darker,
-    // dashed and thinner than the current run's, below them.
-    void set_overlay(int index, const QVector<double>& t_s, const QVector<double>& values,
+    // Up to kMaxOverlays earlier runs, each in its slot, drawn under series `index` (same axes),
+    // below the current run's lines, with a legend entry; not trimmed with the history.
+    // clear_overlay removes them all. `run` names the overlay in the legend ("Run 2"); its lines
+    // are thinner than the current run's, in the series' hue darkened (slot 0) or mixed with the
+    // slot's own tint, each slot with its own dash (overlay_pen).
+    static constexpr int kMaxOverlays = 4;
+    void set_overlay(int slot, int index, const QVector<double>& t_s, const QVector<double>& values,
                      const QString& run = {});
     void clear_overlay();
-    QCPGraph* overlay_graph(int index) const { return overlays_.value(index, nullptr); }
+    QCPGraph* overlay_graph(int index, int slot = 0) const {
+        return overlays_[slot].value(index, nullptr);
+    }
+    static QPen overlay_pen(const QColor& series, Qt::PenStyle series_style, int slot);
+    // The colour of slot's θ line, opaque: what the Runs list and the compare table name it by.
+    static QColor overlay_color(int slot);
 
     // Two measuring cursors A and B (NaN hides one); dragged with the mouse when shown.
     void set_measure(double a_s, double b_s);
@@ -112,7 +119,7 @@ class LivePlot : public QCustomPlot {
     QList<QList<QCPItemStraightLine*>> event_items_;
     QVector<double> event_times_;
     QList<QCPItemStraightLine*> vertical_lines(double t_s, const QPen& pen);
-    QMap<int, QCPGraph*> overlays_;
+    QMap<int, QCPGraph*> overlays_[kMaxOverlays];   // per slot, by series index
     QList<QCPItemStraightLine*> measure_lines_[2];  // per cursor, one line per row
     double measure_s_[2] = {std::numeric_limits<double>::quiet_NaN(),
                             std::numeric_limits<double>::quiet_NaN()};

@@ -1,4 +1,4 @@
-// LivePlot: comparing — an earlier run drawn faded under the current one, and two measuring
+// LivePlot: comparing — up to four earlier runs drawn under the current one, and two measuring
 // cursors A and B the mouse can drag.
 #include <cmath>
 
@@ -13,20 +13,42 @@ const QColor kMeasureColors[2] = {QColor(0, 120, 90), QColor(170, 0, 140)};
 
 }  // namespace
 
-void LivePlot::set_overlay(int index, const QVector<double>& t_s, const QVector<double>& values,
-                           const QString& run) {
-    QCPGraph*& graph = overlays_[index];
+QPen LivePlot::overlay_pen(const QColor& series, Qt::PenStyle series_style, int slot) {
+    // Told apart by more than fading: darker or tinted, dashed, thin enough that a busy overlay
+    // (PID's bang-bang u) does not bury the current run. Slot 0 is the series' hue darkened;
+    // the others mix it half and half with their own tint, so four runs of one series differ.
+    static const QColor kTints[kMaxOverlays] = {QColor(), QColor(150, 90, 0), QColor(0, 130, 130),
+                                                QColor(120, 40, 160)};
+    static const Qt::PenStyle kDashes[kMaxOverlays] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
+                                                       Qt::DashDotDotLine};
+    QColor own = series.darker(160);
+    if (slot > 0) {
+        const QColor& t = kTints[slot];
+        own = QColor((series.red() + t.red()) / 2, (series.green() + t.green()) / 2,
+                     (series.blue() + t.blue()) / 2)
+                  .darker(120);
+    }
+    own.setAlpha(170);
+    Qt::PenStyle dash = kDashes[slot];
+    if (dash == series_style) dash = kDashes[(slot + 1) % kMaxOverlays];
+    return QPen(own, 1.1, dash);
+}
+
+QColor LivePlot::overlay_color(int slot) {
+    QColor c = overlay_pen(QColor(31, 102, 196), Qt::SolidLine, slot).color();  // θ's blue
+    c.setAlpha(255);
+    return c;
+}
+
+void LivePlot::set_overlay(int slot, int index, const QVector<double>& t_s,
+                           const QVector<double>& values, const QString& run) {
+    QCPGraph*& graph = overlays_[slot][index];
     if (!graph) {
         if (!layer("overlay")) addLayer("overlay", layer("main"), QCustomPlot::limBelow);
         const QCPGraph* current = graphs_[index];
         graph = addGraph(current->keyAxis(), current->valueAxis());
         graph->setLayer("overlay");
-        // Told apart by more than fading: darker, dashed (dotted if the series is dashed), thin
-        // enough that a busy overlay (PID's bang-bang u) does not bury the current run.
-        QColor own = specs_[index].color.darker(160);
-        own.setAlpha(170);
-        const Qt::PenStyle dash = specs_[index].style == Qt::SolidLine ? Qt::DashLine : Qt::DotLine;
-        graph->setPen(QPen(own, 1.1, dash));
+        graph->setPen(overlay_pen(specs_[index].color, specs_[index].style, slot));
         graph->setAdaptiveSampling(true);
         if (!legend) create_legend();
     }
@@ -39,8 +61,10 @@ void LivePlot::set_overlay(int index, const QVector<double>& t_s, const QVector<
 }
 
 void LivePlot::clear_overlay() {
-    for (QCPGraph* graph : overlays_) removeGraph(graph);
-    overlays_.clear();
+    for (auto& slot : overlays_) {
+        for (QCPGraph* graph : slot) removeGraph(graph);
+        slot.clear();
+    }
 }
 
 void LivePlot::set_measure(double a_s, double b_s) {

@@ -5,6 +5,7 @@
 #include <QSize>
 #include <QString>
 #include <QStringList>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -19,6 +20,7 @@ class QMenu;
 namespace hil::ui {
 
 class CompareTable;
+struct RunTrace;
 class ControllerPanel;
 class FaultsPanel;
 class ParameterPanel;
@@ -77,8 +79,15 @@ class MainWindow : public QMainWindow {
     bool export_plots(const QString& path, QString* error, QSize png_size = {}) const;
 
     // Comparing (main_window_compare.cpp): run `history_index` (or a run's CSV from disk, which
-    // joins the history as such) faded on the plots, its figures beside the current run's.
+    // joins the history as such) overlaid on the plots, its figures beside the current run's;
+    // up to LivePlot::kMaxOverlays at once (one more is refused in words).
     bool overlay_run(int history_index, QString* error);
+    bool is_overlaid(const QString& csv_path) const;
+    void remove_overlay(const QString& csv_path);
+    int overlay_count() const;
+    // A run's label as the user typed it (the Runs list's Run cell): in the list, the legends,
+    // the compare table and the next session's list. An empty one is refused in words.
+    void rename_run(int history_index, const QString& label);
     bool open_overlay_csv(const QString& path, QString* error);
     // The Runs list across restarts: closing keeps where each run's CSV is (QSettings
     // "runs/last_session"); the next window lists those still on disk again, as runs from disk
@@ -199,6 +208,8 @@ class MainWindow : public QMainWindow {
     BannerOwner banner_owner_ = BannerOwner::Run;
     bool was_paused_ = false;  // the last state the loop reported was Paused
     CompareTable* compare_;
+    QList<std::shared_ptr<const RunTrace>> overlays_;  // by slot; null: a free slot
+    void show_overlays();  // on the plots, the XY dock, the compare table and the Runs list
     XyPlot* xy_;
     RunsPanel* runs_panel_ = nullptr;
     FaultList run_faults_;           // the running loop's faults, injected ones included

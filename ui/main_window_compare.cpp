@@ -1,12 +1,14 @@
-// MainWindow: comparing runs — an earlier run of the history, or a run's CSV from disk, drawn
-// faded on the plots with its figures beside the current run's.
+// MainWindow: comparing runs — up to four earlier runs of the history, or runs' CSVs from disk,
+// drawn under the current run on the plots and the XY dock, with their figures beside its own.
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QSettings>
 #include <QStatusBar>
+#include <algorithm>
 
 #include "app/step_response_summary.h"
 #include "ui/compare_table.h"
+#include "ui/live_plot.h"
 #include "ui/main_window.h"
 #include "ui/plot_panel.h"
 #include "ui/run_history.h"
@@ -35,12 +37,20 @@ CompareTable::Row row_of(const RunRecord& record, const RunTrace& trace, double 
 }  // namespace
 
 void MainWindow::connect_compare() {
+    // Overlay on a run not overlaid adds it; on one that is (the button says Remove overlay)
+    // takes it off.
     connect(runs_panel_, &RunsPanel::overlay_requested, this, [this](int index) {
+        const RunRecord& record = history_->runs()[index];
+        if (is_overlaid(record.csv_path)) {
+            remove_overlay(record.csv_path);
+            action_succeeded(BannerOwner::Overlay, "Removed the overlay of " + record.label);
+            return;
+        }
         QString error;
         if (!overlay_run(index, &error))
             show_banner(error, Severity::Error, BannerOwner::Overlay);
         else
-            action_succeeded(BannerOwner::Overlay, "Overlaid " + history_->runs()[index].label);
+            action_succeeded(BannerOwner::Overlay, "Overlaid " + record.label);
     });
     connect(runs_panel_, &RunsPanel::open_csv_requested, this, [this] {
         const QString path =
@@ -48,6 +58,7 @@ void MainWindow::connect_compare() {
         if (!path.isEmpty()) overlay_csv_file(path);
     });
     connect(runs_panel_, &RunsPanel::clear_overlay_requested, this, &MainWindow::clear_overlay);
+    connect(runs_panel_, &RunsPanel::rename_requested, this, &MainWindow::rename_run);
 }
 
 void MainWindow::overlay_csv_file(const QString& path) {
@@ -64,16 +75,90 @@ bool MainWindow::overlay_run(int index, QString* error) {
         return false;
     }
     const RunRecord& record = history_->runs()[index];
+    if (is_overlaid(record.csv_path)) return true;  // drawn already
+    if (overlay_count() >= LivePlot::kMaxOverlays) {
+        *error = QString(
+                     "Cannot overlay %1: %2 runs are overlaid already, the most the plots "
+                     "draw (select one and press Remove overlay, or No overlay)")
+                     .arg(record.label)
+                     .arg(LivePlot::kMaxOverlays);
+        return false;
+    }
     const auto trace = read_run_trace(record.csv_path, record.label, error);
     if (!trace) {
         *error = "Cannot overlay " + record.label + ": " + *error;
         return false;
     }
-    plots_->set_overlay(*trace);
-    xy_->set_overlay(&*trace);
-    compare_->set_overlay(row_of(record, *trace, edited_config().t_ss_s));
-    statusBar()->showMessage("overlay: " + record.label + " (faded on the plots)", 5000);
+    // The first free slot: the runs overlaid already keep theirs, and their pens.
+    const auto shared = std::make_shared<const RunTrace>(*trace);
+    const qsizetype free = overlays_.indexOf(nullptr);
+    if (free >= 0)
+        overlays_[free] = shared;
+    else
+        overlays_ << shared;
+    show_overlays();
+    statusBar()->showMessage("overlay: " + record.label + " (under the current run)", 5000);
     return true;
+}
+
+bool MainWindow::is_overlaid(const QString& csv_path) const {
+    return std::any_of(overlays_.begin(), overlays_.end(),
+                       [&](const auto& trace) { return trace && trace->path == csv_path; });
+}
+
+int MainWindow::overlay_count() const {
+    return static_cast<int>(std::count_if(overlays_.begin(), overlays_.end(),
+                                          [](const auto& trace) { return trace != nullptr; }));
+}
+
+void MainWindow::remove_overlay(const QString& csv_path) {
+    for (auto& trace : overlays_)
+        if (trace && trace->path == csv_path) trace.reset();  // its slot is free again
+    while (!overlays_.isEmpty() && !overlays_.back()) overlays_.removeLast();
+    show_overlays();
+}
+
+void MainWindow::show_overlays() {
+    plots_->set_overlays(overlays_);
+    xy_->set_overlays(overlays_);
+    QList<CompareTable::Row> rows;
+    QStringList paths;
+    for (int slot = 0; slot < overlays_.size(); ++slot) {
+        const RunTrace* trace = overlays_[slot].get();
+        paths << (trace ? trace->path : QString());
+        if (!trace) continue;
+        const int index = history_->index_of(trace->path);
+        RunRecord record;
+        if (index >= 0) record = history_->runs()[index];
+        record.label = trace->label;
+        CompareTable::Row row = row_of(record, *trace, edited_config().t_ss_s);
+        row.slot = slot;
+        rows << row;
+    }
+    compare_->set_overlays(rows);
+    runs_panel_->set_overlaid(paths);
+}
+
+void MainWindow::rename_run(int index, const QString& typed) {
+    if (index < 0 || index >= history_->size()) return;
+    const RunRecord& record = history_->runs()[index];
+    const QString label = typed.simplified();
+    if (label.isEmpty()) {
+        show_banner("A run's label cannot be empty: \"" + record.label + "\" is kept",
+                    Severity::Error, BannerOwner::Overlay);
+        history_->rename(index, record.label);  // the cell shows the kept label again
+        return;
+    }
+    const QString path = record.csv_path, before = record.label;
+    history_->rename(index, label);
+    for (auto& trace : overlays_) {
+        if (!trace || trace->path != path) continue;
+        auto renamed = std::make_shared<RunTrace>(*trace);
+        renamed->label = label;
+        trace = renamed;
+    }
+    if (is_overlaid(path)) show_overlays();
+    action_succeeded(BannerOwner::Overlay, "\"" + before + "\" is now \"" + label + "\"");
 }
 
 bool MainWindow::add_run_from_disk(const QString& path, const QString& label, QString* error) {
@@ -136,9 +221,8 @@ int MainWindow::restore_session_runs() {
 }
 
 void MainWindow::clear_overlay() {
-    plots_->clear_overlay();
-    xy_->set_overlay(nullptr);
-    compare_->set_overlay(std::nullopt);
+    overlays_.clear();
+    show_overlays();
 }
 
 void MainWindow::show_current_figures(const QString& label, const app::RunSummary* summary) {

@@ -175,8 +175,7 @@ bool MainWindow::make_room_for_a_run() {
     QSettings settings;
     for (int victim = history_->would_drop(); victim >= 0; victim = history_->would_drop()) {
         const RunRecord& r = history_->runs()[victim];
-        const bool overlaid =
-            !plots_->overlay_label().isEmpty() && plots_->overlay_label() == r.label;
+        const bool overlaid = is_overlaid(r.csv_path);
         // Asked once: "don't ask again" drops the oldest unexported run quietly (said in the
         // status bar); never the overlay without asking (Run ▸ Ask before dropping runs undoes it).
         if (!settings.value(kAskBeforeDroppingKey, true).toBool() && !overlaid) {
@@ -190,9 +189,8 @@ bool MainWindow::make_room_for_a_run() {
             QString("The history keeps the last %1 runs: starting drops \"%2\", which was "
                     "never exported (%3).%4")
                 .arg(history_->capacity())
-                .arg(
-                    r.label, r.csv_path,
-                    overlaid ? " It is the current overlay: dropping it removes the overlay." : ""),
+                .arg(r.label, r.csv_path,
+                     overlaid ? " It is overlaid: dropping it removes its overlay." : ""),
             {"Export it first…", "Drop it", "Cancel"},
             "Don't ask again: drop the oldest unexported run when the history is full", &dont_ask);
         if (choice == 0) {
@@ -206,7 +204,7 @@ bool MainWindow::make_room_for_a_run() {
                     a->setChecked(false);  // the Run menu shows it
                 }
             }
-            if (overlaid) clear_overlay();
+            if (overlaid) remove_overlay(r.csv_path);
             history_->remove(victim);
         } else {
             return false;

@@ -75,12 +75,15 @@ class PlotPanel : public QWidget {
     QLabel* readout() const { return readout_; }
     QWidget* plot_area() const { return area_; }
 
-    // Comparing (plot_panel_compare.cpp): an earlier run faded under the current one, by its
-    // CSV's columns; it stays across new runs until cleared.
+    // Comparing (plot_panel_compare.cpp): up to LivePlot::kMaxOverlays earlier runs under the
+    // current one, by their CSVs' columns; they stay across new runs until cleared.
+    // set_overlays draws each in the slot of its index (a null one leaves its slot free),
+    // set_overlay just the one.
+    void set_overlays(const QList<std::shared_ptr<const RunTrace>>& traces);
     void set_overlay(const RunTrace& trace);
     void clear_overlay();
-    const QString& overlay_label() const { return overlay_label_; }
-    QString overlay_short_label() const;  // what the legends call it
+    QStringList overlay_labels() const;
+    static QString short_label(const QString& label);  // what the legends call a run: "Run 2"
     // Two measuring cursors on every plot, snapped to the nearest samples; the readout gives
     // Δt and Δy of every shown series. Cleared (hidden) by clear(), i.e. Reset and a new run.
     void set_measuring(bool on);
@@ -147,8 +150,8 @@ class PlotPanel : public QWidget {
     bool two_chamber_ = true;      // p1, p2 exist
     bool estimates_ = false;       // an observer runs: its estimates may be shown (set_estimates)
     bool measured_theta_ = false;  // the measured θ differs from the true one (set_measured_theta)
-    QString overlay_label_;
-    std::shared_ptr<const RunTrace> overlay_;  // re-applied when the internal plot is rebuilt
+    QList<std::shared_ptr<const RunTrace>>
+        overlays_;  // re-applied when the internal plot is rebuilt
     void apply_overlay(PlotIndex plot);
     double last_t_s_ = 0.0;
     bool have_samples_ = false;

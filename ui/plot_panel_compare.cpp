@@ -1,4 +1,4 @@
-// PlotPanel: comparing runs — the overlay of an earlier run and the two measuring cursors.
+// PlotPanel: comparing runs — the overlays of earlier runs and the two measuring cursors.
 #include <QCheckBox>
 #include <QLabel>
 #include <cmath>
@@ -21,48 +21,57 @@ QVector<double> scaled(const QVector<double>& values, double scale) {
 
 }  // namespace
 
-void PlotPanel::set_overlay(const RunTrace& trace) {
-    clear_overlay();
-    overlay_ = std::make_shared<const RunTrace>(trace);
-    overlay_label_ = trace.label;
+void PlotPanel::set_overlays(const QList<std::shared_ptr<const RunTrace>>& traces) {
+    for (LivePlot* p : plots_) p->clear_overlay();
+    overlays_ = traces.mid(0, LivePlot::kMaxOverlays);
     for (int p = 0; p < kPlotCount; ++p) apply_overlay(static_cast<PlotIndex>(p));
     dirty_ = true;
     refresh();
 }
 
+void PlotPanel::set_overlay(const RunTrace& trace) {
+    set_overlays({std::make_shared<const RunTrace>(trace)});
+}
+
 void PlotPanel::apply_overlay(PlotIndex plot) {
-    if (!overlay_) return;
-    const QVector<double>& t = *overlay_->values("t_s");
-    for (std::size_t channel = 0; channel < std::size(kPlotChannels); ++channel) {
-        const PlotChannel& c = kPlotChannels[channel];
-        const QVector<double>* v = overlay_->values(c.column);
-        const int series = plot < kFixedPlots ? series_[plot][channel] : -1;
-        if (series >= 0 && v)
-            plots_[plot]->set_overlay(series, t, scaled(*v, c.csv_scale), overlay_short_label());
-    }
-    if (plot != kInternal) return;
-    const ControllerInfo* info = find_controller(controller_);
-    int series = 0;
-    for (const SignalInfo& signal : info ? info->internal_signals : std::span<const SignalInfo>{}) {
-        if (!signal.plotted) continue;
-        if (const QVector<double>* v = overlay_->values(app::qt_text(signal.column)))
-            plots_[kInternal]->set_overlay(series, t, scaled(*v, signal.display_scale),
-                                           overlay_short_label());
-        ++series;
+    for (int slot = 0; slot < overlays_.size(); ++slot) {
+        if (!overlays_[slot]) continue;
+        const RunTrace& overlay = *overlays_[slot];
+        const QString run = short_label(overlay.label);
+        const QVector<double>& t = *overlay.values("t_s");
+        for (std::size_t channel = 0; channel < std::size(kPlotChannels); ++channel) {
+            const PlotChannel& c = kPlotChannels[channel];
+            const QVector<double>* v = overlay.values(c.column);
+            const int series = plot < kFixedPlots ? series_[plot][channel] : -1;
+            if (series >= 0 && v)
+                plots_[plot]->set_overlay(slot, series, t, scaled(*v, c.csv_scale), run);
+        }
+        if (plot != kInternal) continue;
+        const ControllerInfo* info = find_controller(controller_);
+        int series = 0;
+        for (const SignalInfo& signal :
+             info ? info->internal_signals : std::span<const SignalInfo>{}) {
+            if (!signal.plotted) continue;
+            if (const QVector<double>* v = overlay.values(app::qt_text(signal.column)))
+                plots_[kInternal]->set_overlay(slot, series, t, scaled(*v, signal.display_scale),
+                                               run);
+            ++series;
+        }
     }
 }
 
-QString PlotPanel::overlay_short_label() const {
-    return overlay_label_.section(" · ", 0, 0);  // "Run 2" of "Run 2 · preset ... · ..."
+QStringList PlotPanel::overlay_labels() const {
+    QStringList out;
+    for (const auto& trace : overlays_)
+        if (trace) out << trace->label;
+    return out;
 }
 
-void PlotPanel::clear_overlay() {
-    for (LivePlot* p : plots_) p->clear_overlay();
-    overlay_.reset();
-    overlay_label_.clear();
-    dirty_ = true;
-    refresh();
+QString PlotPanel::short_label(const QString& label) {
+    return label.section(" · ", 0, 0);  // "Run 2" of "Run 2 · preset ... · ..."
 }
+
+void PlotPanel::clear_overlay() { set_overlays({}); }
 
 bool PlotPanel::measuring() const { return measure_->isChecked(); }
 

@@ -67,4 +67,9 @@ int RunHistory::index_of(const QString& csv_path) const {
     return -1;
 }
 
+void RunHistory::rename(int index, const QString& label) {
+    runs_[index].label = label;
+    emit changed();
+}
+
 }  // namespace hil::ui

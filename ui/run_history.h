@@ -49,6 +49,7 @@ class RunHistory : public QObject {
     void add(const RunRecord& record);
     void remove(int index);  // deletes the file of a recorded run
     void mark_exported(const QString& csv_path);
+    void rename(int index, const QString& label);
     int index_of(const QString& csv_path) const;
 
   signals:

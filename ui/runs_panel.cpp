@@ -11,6 +11,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "ui/live_plot.h"
 #include "ui/run_history.h"
 
 namespace hil::ui {
@@ -56,7 +57,7 @@ RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
     table_->setHorizontalHeaderLabels({"Run", "Outcome", "Rows", "rms / ss max e [°]", "Exported"});
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     table_->verticalHeader()->hide();
     // The Run column names the run by its config, controller and gains: wide, and the user's to
     // widen (the full label is its tooltip too).
@@ -75,10 +76,11 @@ RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
     export_->setToolTip("copy the selected run's CSV to a file of your choice");
     folder_button_->setToolTip("where runs are recorded");
     overlay_->setToolTip(
-        "draw the selected run faded on the plots, its figures beside the current's");
+        "draw the selected run under the current one (up to four), its figures beside the "
+        "current's; on an overlaid run: remove its overlay");
     open_csv_->setToolTip(
         "a run's CSV from disk (as hilbench --batch --csv writes it), as the overlay");
-    no_overlay_->setToolTip("remove the overlay from the plots");
+    no_overlay_->setToolTip("remove every overlay from the plots");
 
     auto* row = new QHBoxLayout;
     row->addWidget(new QLabel("Keep the last", this));
@@ -114,7 +116,16 @@ RunsPanel::RunsPanel(RunHistory& history, QWidget* parent)
     connect(folder_button_, &QPushButton::clicked, this, &RunsPanel::folder_requested);
     connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
         export_->setEnabled(selected() >= 0);
-        overlay_->setEnabled(selected() >= 0);
+        update_overlay_button();
+    });
+    // Queued: the rename rebuilds the rows, which must wait until the delegate has closed the
+    // editor it is committing from.
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (refreshing_ || item->column() != 0) return;
+        QMetaObject::invokeMethod(
+            this,
+            [this, row = item->row(), text = item->text()] { emit rename_requested(row, text); },
+            Qt::QueuedConnection);
     });
     refresh();
 }
@@ -130,7 +141,20 @@ int RunsPanel::selected() const {
 
 void RunsPanel::select(int index) { table_->selectRow(index); }
 
+void RunsPanel::set_overlaid(const QStringList& csv_paths) {
+    overlaid_ = csv_paths;
+    refresh();
+}
+
+void RunsPanel::update_overlay_button() {
+    const int index = selected();
+    overlay_->setEnabled(index >= 0);
+    const bool on = index >= 0 && overlaid_.contains(history_.runs()[index].csv_path);
+    overlay_->setText(on ? "Remove overlay" : "Overlay");
+}
+
 void RunsPanel::refresh() {
+    refreshing_ = true;
     const int keep_selected = selected();
     const QList<RunRecord>& runs = history_.runs();
     table_->setRowCount(static_cast<int>(runs.size()));
@@ -147,9 +171,19 @@ void RunsPanel::refresh() {
                                   r.from_disk  ? QString("—")
                                   : r.exported ? "yes"
                                                : "no"};
+        const int slot = static_cast<int>(overlaid_.indexOf(r.csv_path));
         for (int c = 0; c < 5; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
-            item->setToolTip(c == 0 ? r.label + "\n" + r.csv_path : r.csv_path);
+            item->setToolTip(c == 0 ? r.label + "\n" + r.csv_path +
+                                          "\n(double-click or F2: your own label)"
+                                    : r.csv_path);
+            if (c != 0) item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+            if (c == 0 && slot >= 0) {
+                QFont bold = item->font();
+                bold.setBold(true);
+                item->setFont(bold);
+                item->setForeground(LivePlot::overlay_color(slot));
+            }
             table_->setItem(i, c, item);
         }
     }
@@ -157,7 +191,8 @@ void RunsPanel::refresh() {
     keep_->setValue(history_.capacity());
     if (keep_selected >= 0 && keep_selected < runs.size()) select(keep_selected);
     export_->setEnabled(selected() >= 0);
-    overlay_->setEnabled(selected() >= 0);
+    update_overlay_button();
+    refreshing_ = false;
 }
 
 }  // namespace hil::ui

@@ -9,6 +9,8 @@
 #include <QVBoxLayout>
 
 #include "ui/column_display.h"
+#include "ui/live_plot.h"
+#include "ui/plot_panel.h"
 #include "ui/run_trace.h"
 
 namespace hil::ui {
@@ -55,10 +57,22 @@ XyPlot::XyPlot(QWidget* parent)
     plot_->setObjectName("xy_plot");
     plot_->setMinimumSize(200, 160);
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    overlay_curve_ = new QCPCurve(plot_->xAxis, plot_->yAxis);
-    overlay_curve_->setPen(QPen(QColor(31, 102, 196, 85), 2.2));
+    const QColor current(31, 102, 196);
+    for (int slot = 0; slot < LivePlot::kMaxOverlays; ++slot) {
+        auto* overlay = new QCPCurve(plot_->xAxis, plot_->yAxis);
+        QPen pen = LivePlot::overlay_pen(current, Qt::SolidLine, slot);
+        pen.setWidthF(1.3);
+        overlay->setPen(pen);
+        overlay->setVisible(false);
+        overlay->removeFromLegend();
+        overlay_curves_ << overlay;
+    }
     curve_ = new QCPCurve(plot_->xAxis, plot_->yAxis);
-    curve_->setPen(QPen(QColor(31, 102, 196), 1.3));
+    curve_->setPen(QPen(current, 1.3));
+    curve_->setName("now");
+    plot_->legend->setVisible(false);
+    plot_->legend->setFont(font());
+    plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     source_->setWordWrap(true);
     auto* row = new QHBoxLayout;
     row->addWidget(new QLabel("x", this));
@@ -91,8 +105,8 @@ void XyPlot::set_run(const RunTrace& trace) {
     choose(x, y);
 }
 
-void XyPlot::set_overlay(const RunTrace* trace) {
-    overlay_ = trace ? std::make_unique<RunTrace>(*trace) : nullptr;
+void XyPlot::set_overlays(const QList<std::shared_ptr<const RunTrace>>& traces) {
+    overlays_ = traces.mid(0, LivePlot::kMaxOverlays);
     redraw();
 }
 
@@ -106,11 +120,25 @@ void XyPlot::choose(const QString& x_column, const QString& y_column) {
 void XyPlot::redraw() {
     const QString x = x_column_name(), y = y_column_name();
     set_curve(curve_, run_.get(), x, y);
-    set_curve(overlay_curve_, overlay_.get(), x, y);
+    QStringList overlaid;
+    for (int slot = 0; slot < overlay_curves_.size(); ++slot) {
+        QCPCurve* curve = overlay_curves_[slot];
+        const RunTrace* trace = overlays_.value(slot).get();
+        set_curve(curve, trace, x, y);
+        curve->setVisible(trace);
+        curve->removeFromLegend();
+        if (!trace) continue;
+        curve->setName(PlotPanel::short_label(trace->label));
+        curve->addToLegend();
+        overlaid << trace->label;
+    }
+    plot_->legend->setVisible(!overlaid.isEmpty());
     plot_->xAxis->setLabel(column_display(x).label);
     plot_->yAxis->setLabel(column_display(y).label);
-    source_->setText(run_ ? run_->label + (overlay_ ? " · overlay (faded): " + overlay_->label : "")
-                          : QString("no run yet"));
+    source_->setText(
+        run_
+            ? run_->label + (overlaid.isEmpty() ? QString() : " · overlaid: " + overlaid.join("; "))
+            : QString("no run yet"));
     plot_->rescaleAxes();
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }

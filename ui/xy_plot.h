@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QList>
 #include <QWidget>
 #include <memory>
 
@@ -13,8 +14,8 @@ namespace hil::ui {
 struct RunTrace;
 
 // The XY dock: any column of a run's CSV against any other (p_L vs x_v, θ vs θ̇, ...), in the
-// plots' units (θ in degrees, pressures in MPa, x_v in mm), as a curve in time order; the overlay's
-// run faded under it when there is one.
+// plots' units (θ in degrees, pressures in MPa, x_v in mm), as a curve in time order; the overlaid
+// runs (up to four) under it, each in its slot's pen as on the time plots, named in a legend.
 class XyPlot : public QWidget {
     Q_OBJECT
   public:
@@ -22,7 +23,7 @@ class XyPlot : public QWidget {
     ~XyPlot() override;
 
     void set_run(const RunTrace& trace);
-    void set_overlay(const RunTrace* trace);  // null: none
+    void set_overlays(const QList<std::shared_ptr<const RunTrace>>& traces);  // empty: none
     void choose(const QString& x_column, const QString& y_column);
 
     // The chosen CSV columns (the combos show them as "p_L [MPa]", the column as item data).
@@ -31,7 +32,7 @@ class XyPlot : public QWidget {
     QComboBox* x_column() const { return x_; }
     QComboBox* y_column() const { return y_; }
     QCPCurve* curve() const { return curve_; }
-    QCPCurve* overlay_curve() const { return overlay_curve_; }
+    QCPCurve* overlay_curve(int slot = 0) const { return overlay_curves_.value(slot, nullptr); }
     QCustomPlot* plot() const { return plot_; }
 
   private:
@@ -42,8 +43,9 @@ class XyPlot : public QWidget {
     QLabel* source_;
     QCustomPlot* plot_;
     QCPCurve* curve_;
-    QCPCurve* overlay_curve_;
-    std::unique_ptr<RunTrace> run_, overlay_;
+    QList<QCPCurve*> overlay_curves_;  // one per slot
+    std::unique_ptr<RunTrace> run_;
+    QList<std::shared_ptr<const RunTrace>> overlays_;
 };
 
 }  // namespace hil::ui

@@ -4,6 +4,10 @@
 // dock draws any CSV column against any other.
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QTableWidget>
 
 #include "test_files.h"
@@ -277,6 +281,122 @@ class TestUiCompare : public QObject {
         QVERIFY2(w.overlay_run(0, &error), qPrintable(error));
         QCOMPARE(xy->overlay_curve()->dataCount(), 500);
         QCOMPARE(xy->curve()->dataCount(), 300);
+    }
+
+    // Four earlier runs at once, each in its own pen, named in the legends, the compare table,
+    // the XY dock and the Runs list; a fifth is refused in words; Remove overlay takes one off.
+    void four_overlays_each_with_its_label_and_colour() {
+        MainWindow w(false);
+        w.show();
+        const char* presets[] = {"paper_pid", "paper_backstepping_1", "paper_backstepping_2",
+                                 "paper_backstepping_1", "paper_backstepping_2"};
+        for (const char* preset : presets) QVERIFY(run_preset(w, preset, 0.2));
+        QCOMPARE(w.history().size(), 5);
+        for (int i = 0; i < 4; ++i) {
+            w.runs_panel()->select(i);
+            QCOMPARE(w.runs_panel()->overlay_button()->text(), QString("Overlay"));
+            QTest::mouseClick(w.runs_panel()->overlay_button(), Qt::LeftButton);
+            QCOMPARE(w.runs_panel()->overlay_button()->text(), QString("Remove overlay"));
+        }
+        QCOMPARE(w.overlay_count(), 4);
+        LivePlot* theta = w.plots()->plot(PlotPanel::kTheta);
+        QSet<QRgb> colours;
+        QSet<int> dashes;
+        for (int slot = 0; slot < 4; ++slot) {
+            QCPGraph* g = theta->overlay_graph(0, slot);
+            QVERIFY(g);
+            QCOMPARE(g->dataCount(), 200);
+            QCOMPARE(g->name(), QString("θ · Run %1").arg(slot + 1));
+            QVERIFY(theta->legend->hasItemWithPlottable(g));
+            colours.insert(g->pen().color().rgb());
+            dashes.insert(static_cast<int>(g->pen().style()));
+            // The compare table: its label in its θ line's colour.
+            QTableWidgetItem* cell = w.compare()->table()->item(slot + 1, CompareTable::kRun);
+            QCOMPARE(cell->text(), w.history().runs()[slot].label);
+            QCOMPARE(cell->foreground().color().rgb(), g->pen().color().rgb());
+            QCOMPARE(w.runs_panel()->table()->item(slot, 0)->foreground().color().rgb(),
+                     g->pen().color().rgb());
+            QVERIFY(w.xy()->overlay_curve(slot)->visible());
+            QCOMPARE(w.xy()->overlay_curve(slot)->name(), QString("Run %1").arg(slot + 1));
+        }
+        QCOMPARE(colours.size(), 4);
+        QCOMPARE(dashes.size(), 4);
+        QCOMPARE(w.compare()->table()->rowCount(), 5);
+        QVERIFY(w.xy()->plot()->legend->visible());
+        const QString readout = theta->readout(0.1);
+        for (int run = 1; run <= 4; ++run)
+            QVERIFY2(readout.contains(QString("(θ · Run %1 ").arg(run)), qPrintable(readout));
+
+        // A fifth: refused in words, nothing changed.
+        w.runs_panel()->select(4);
+        QTest::mouseClick(w.runs_panel()->overlay_button(), Qt::LeftButton);
+        QVERIFY2(w.banner()->isVisible() && w.banner()->text().contains("4 runs are overlaid"),
+                 qPrintable(w.banner()->text()));
+        QCOMPARE(w.overlay_count(), 4);
+        // Remove overlay on Run 2: the others keep their slots and pens; Run 5 then takes the
+        // free slot.
+        const QPen run3 = theta->overlay_graph(0, 2)->pen();
+        w.runs_panel()->select(1);
+        QTest::mouseClick(w.runs_panel()->overlay_button(), Qt::LeftButton);
+        QCOMPARE(w.overlay_count(), 3);
+        QVERIFY(!w.is_overlaid(w.history().runs()[1].csv_path));
+        QVERIFY(!theta->overlay_graph(0, 1));
+        QVERIFY(!w.xy()->overlay_curve(1)->visible());
+        QCOMPARE(theta->overlay_graph(0, 2)->pen(), run3);
+        QCOMPARE(w.compare()->table()->rowCount(), 4);
+        QCOMPARE(w.compare()->table()->item(2, CompareTable::kRun)->text(),
+                 w.history().runs()[2].label);
+        w.runs_panel()->select(4);
+        QTest::mouseClick(w.runs_panel()->overlay_button(), Qt::LeftButton);
+        QCOMPARE(w.overlay_count(), 4);
+        QCOMPARE(theta->overlay_graph(0, 1)->name(), QString("θ · Run 5"));
+        QCOMPARE(w.compare()->table()->item(2, CompareTable::kRun)->text(),
+                 w.history().runs()[4].label);
+    }
+
+    // A run's label is typed in its Run cell: the legends, the compare table and the next
+    // session's list take it; an empty one is refused and the label kept.
+    void a_run_label_is_the_users_to_type() {
+        {
+            MainWindow w(false);
+            w.show();
+            QVERIFY(run_preset(w, "paper_backstepping_1", 0.2));
+            QVERIFY(run_preset(w, "paper_backstepping_2", 0.2));
+            QString error;
+            QVERIFY2(w.overlay_run(0, &error), qPrintable(error));
+            w.findChild<QDockWidget*>("dock_runs")->raise();
+            QTableWidget* runs = w.runs_panel()->table();
+            QTableWidgetItem* cell = runs->item(0, 0);
+            QVERIFY(cell->flags() & Qt::ItemIsEditable);
+            QVERIFY(!(runs->item(0, 1)->flags() & Qt::ItemIsEditable));
+            runs->editItem(cell);
+            auto* editor = qobject_cast<QLineEdit*>(runs->indexWidget(runs->model()->index(0, 0)));
+            QVERIFY(editor);
+            editor->selectAll();
+            QTest::keyClicks(editor, "Table 5 · stiff");
+            QTest::keyClick(editor, Qt::Key_Return);  // the delegate commits on the next loop
+            QTRY_COMPARE(w.history().runs()[0].label, QString("Table 5 · stiff"));
+            QCOMPARE(w.plots()->plot(PlotPanel::kTheta)->overlay_graph(0)->name(),
+                     QString("θ · Table 5"));
+            QCOMPARE(w.compare()->table()->item(1, CompareTable::kRun)->text(),
+                     QString("Table 5 · stiff"));
+            // Empty: refused, kept.
+            runs->editItem(runs->item(0, 0));
+            editor = qobject_cast<QLineEdit*>(runs->indexWidget(runs->model()->index(0, 0)));
+            QVERIFY(editor);
+            editor->selectAll();
+            QTest::keyClick(editor, Qt::Key_Delete);
+            QTest::keyClick(editor, Qt::Key_Return);
+            QTRY_VERIFY2(w.banner()->text().contains("cannot be empty"),
+                         qPrintable(w.banner()->text()));
+            QCOMPARE(w.history().runs()[0].label, QString("Table 5 · stiff"));
+            QCOMPARE(runs->item(0, 0)->text(), QString("Table 5 · stiff"));
+            w.save_session_runs();  // as closing the interactive window does
+        }
+        MainWindow again(false);
+        QCOMPARE(again.restore_session_runs(), 2);
+        QVERIFY2(again.history().runs()[0].label.startsWith("Table 5 (last session)"),
+                 qPrintable(again.history().runs()[0].label));
     }
 };
 

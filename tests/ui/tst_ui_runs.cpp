@@ -235,8 +235,9 @@ class TestUiRuns : public QObject {
         });
         timer->start(20);
         QVERIFY(run_to_end(w));
-        QVERIFY2(question.contains("It is the current overlay"), qPrintable(question));
-        QVERIFY(w.plots()->overlay_label().isEmpty());
+        QVERIFY2(question.contains("It is overlaid"), qPrintable(question));
+        QCOMPARE(w.overlay_count(), 0);
+        QVERIFY(w.plots()->overlay_labels().isEmpty());
         QCOMPARE(QSettings().value(hil::ui::kAskBeforeDroppingKey).toBool(), false);
         // Asked no more: the next start drops the unexported run without a dialog.
         const QString before = w.run().csv_path();
