@@ -26,8 +26,11 @@ CompareTable::CompareTable(QWidget* parent)
     table_->setVerticalHeaderLabels({"now"});
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionMode(QAbstractItemView::NoSelection);
+    // The figures whole, the labels (long: config, controller, gains) in the width left, elided
+    // (their tooltip has them whole): five rows of labels never push the figures out of view.
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->horizontalHeader()->setSectionResizeMode(kRun, QHeaderView::Stretch);
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     table_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
     auto* layout = new QVBoxLayout(this);
@@ -54,6 +57,7 @@ void CompareTable::fill(int row, const Row& r, bool overlay) {
     }
     for (int c = 0; c < kColumns; ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
+        if (c == kRun) item->setToolTip(r.label);
         if (overlay)  // named in the colour of the overlay's θ line
             item->setForeground(c == kRun ? LivePlot::overlay_color(r.slot) : QColor(90, 90, 90));
         table_->setItem(row, c, item);

@@ -25,6 +25,16 @@ LivePlot::LivePlot(const QList<Row>& rows, const QList<Series>& series, QWidget*
     plotLayout()->clear();
     QFont tick_font = font();
     tick_font.setPointSizeF(tick_font.pointSizeF() * 0.9);
+    // As many value ticks as a row has room for, two and a half label heights apart: a short row
+    // (1366×768 with overlays) gets two or three, never labels drawn over each other.
+    connect(this, &QCustomPlot::afterLayout, this,
+            [this, spacing = QFontMetrics(tick_font).height() * 5 / 2] {
+                for (QCPAxisRect* r : rects_) {
+                    const int ticks = std::clamp(r->height() / spacing, 2, 5);
+                    for (auto side : {QCPAxis::atLeft, QCPAxis::atRight})
+                        r->axis(side)->ticker()->setTickCount(ticks);
+                }
+            });
     for (int r = 0; r < rows.size(); ++r) {
         auto* axis_rect = new QCPAxisRect(this);
         plotLayout()->addElement(r, 0, axis_rect);
@@ -120,9 +130,31 @@ void LivePlot::create_legend() {
     legend->setBrush(Qt::NoBrush);
     legend->setMargins(QMargins(kLeftMarginPx, 0, 0, 0));
     legend->setColumnSpacing(16);
-    for (int i = 0; i < graphs_.size(); ++i) {
+    update_legend();
+}
+
+void LivePlot::update_legend() {
+    if (!legend) return;
+    legend->clearItems();
+    for (int i = 0; i < graphs_.size(); ++i)
         if (specs_[i].row == 0 && graphs_[i]->visible()) graphs_[i]->addToLegend(legend);
+    // One entry per overlaid run, its first shown series: four runs of three pressures would be
+    // twelve entries that no plot has the width for.
+    for (const auto& slot : overlays_) {
+        for (auto it = slot.begin(); it != slot.end(); ++it) {
+            if (!graphs_[it.key()]->visible()) continue;
+            it.value()->addToLegend(legend);
+            break;
+        }
     }
+    fit_legend();
+}
+
+void LivePlot::fit_legend() {
+    // Five entries or more (overlays) in two rows: one row of them is wider than a plot at
+    // 1366×768 and QCustomPlot would widen the plot past its widget rather than cut names.
+    const int items = legend->itemCount();
+    legend->setWrap(items >= 5 ? (items + 1) / 2 : 0);
     legend->setMaximumSize(QWIDGETSIZE_MAX, legend->minimumOuterSizeHint().height());
 }
 
@@ -142,18 +174,8 @@ void LivePlot::set_series_visible(int index, bool visible) {
         for (int i = 0; i < graphs_.size(); ++i)
             shown += specs_[i].row == 0 && graphs_[i]->visible();
         if (shown > 1) create_legend();
-        return;
     }
-    if (!legend) return;
-    if (visible)
-        graphs_[index]->addToLegend(legend);
-    else
-        graphs_[index]->removeFromLegend(legend);
-    for (const auto& slot : overlays_) {
-        QCPGraph* overlay = slot.value(index, nullptr);
-        if (overlay && visible) overlay->addToLegend(legend);
-        if (overlay && !visible) overlay->removeFromLegend(legend);
-    }
+    update_legend();
 }
 
 void LivePlot::update_right_axis(int row) {

@@ -53,11 +53,9 @@ void LivePlot::set_overlay(int slot, int index, const QVector<double>& t_s,
         if (!legend) create_legend();
     }
     graph->setName(specs_[index].name + " · " + (run.isEmpty() ? QString("overlay") : run));
-    if (legend && !legend->hasItemWithPlottable(graph)) graph->addToLegend(legend);
-    if (legend && !legend->hasItemWithPlottable(graphs_[index]) && graphs_[index]->visible())
-        graphs_[index]->addToLegend(legend);
     graph->setVisible(graphs_[index]->visible());
     graph->setData(t_s, values, true);
+    update_legend();
 }
 
 void LivePlot::clear_overlay() {
@@ -65,6 +63,7 @@ void LivePlot::clear_overlay() {
         for (QCPGraph* graph : slot) removeGraph(graph);
         slot.clear();
     }
+    update_legend();
 }
 
 void LivePlot::set_measure(double a_s, double b_s) {

@@ -119,7 +119,9 @@ class TestUiScreenshot : public QObject {
         const int overlaid = overlay_pixels(with, without), none = overlay_pixels(without, with);
         qInfo("pixels in an overlay colour only with the overlay: %d (only without it: %d)",
               overlaid, none);
-        QVERIFY2(overlaid > 500 && overlaid > 2 * none,
+        // (405 on 2026-12-25, a legend entry per overlaid run: 500+ when each overlaid series
+        // had its own.)
+        QVERIFY2(overlaid > 300 && overlaid > 2 * none,
                  qPrintable(QString("%1 with the overlay, %2 without").arg(overlaid).arg(none)));
         QCOMPARE(run({"--screenshot", png, "--view", "0.5:0.3"}, env, &err), 2);
         QVERIFY2(err.contains("--view 0.5:0.3") && err.contains("T0 < T1"), qPrintable(err));
