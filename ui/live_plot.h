@@ -76,6 +76,7 @@ class LivePlot : public QCustomPlot {
         return overlays_[slot].value(index, nullptr);
     }
     static QPen overlay_pen(const QColor& series, Qt::PenStyle series_style, int slot);
+    void set_overlay_dashes(bool dashed);  // off: every overlay solid, its colour and width kept
     // The colour of slot's θ line, opaque: what the Runs list and the compare table name it by.
     static QColor overlay_color(int slot);
 
@@ -121,7 +122,8 @@ class LivePlot : public QCustomPlot {
     QList<QList<QCPItemStraightLine*>> event_items_;
     QVector<double> event_times_;
     QList<QCPItemStraightLine*> vertical_lines(double t_s, const QPen& pen);
-    QMap<int, QCPGraph*> overlays_[kMaxOverlays];   // per slot, by series index
+    QMap<int, QCPGraph*> overlays_[kMaxOverlays];  // per slot, by series index
+    bool overlay_dashes_ = true;
     QList<QCPItemStraightLine*> measure_lines_[2];  // per cursor, one line per row
     double measure_s_[2] = {std::numeric_limits<double>::quiet_NaN(),
                             std::numeric_limits<double>::quiet_NaN()};

@@ -48,7 +48,9 @@ void LivePlot::set_overlay(int slot, int index, const QVector<double>& t_s,
         const QCPGraph* current = graphs_[index];
         graph = addGraph(current->keyAxis(), current->valueAxis());
         graph->setLayer("overlay");
-        graph->setPen(overlay_pen(specs_[index].color, specs_[index].style, slot));
+        QPen pen = overlay_pen(specs_[index].color, specs_[index].style, slot);
+        if (!overlay_dashes_) pen.setStyle(Qt::SolidLine);
+        graph->setPen(pen);
         graph->setAdaptiveSampling(true);
         if (!legend) create_legend();
     }
@@ -56,6 +58,17 @@ void LivePlot::set_overlay(int slot, int index, const QVector<double>& t_s,
     graph->setVisible(graphs_[index]->visible());
     graph->setData(t_s, values, true);
     update_legend();
+}
+
+void LivePlot::set_overlay_dashes(bool dashed) {
+    overlay_dashes_ = dashed;
+    for (int slot = 0; slot < kMaxOverlays; ++slot) {
+        for (auto it = overlays_[slot].begin(); it != overlays_[slot].end(); ++it) {
+            QPen pen = overlay_pen(specs_[it.key()].color, specs_[it.key()].style, slot);
+            if (!dashed) pen.setStyle(Qt::SolidLine);
+            it.value()->setPen(pen);
+        }
+    }
 }
 
 void LivePlot::clear_overlay() {

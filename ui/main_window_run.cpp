@@ -204,6 +204,7 @@ void MainWindow::on_state(RunBridge::State state) {
     reference_->set_running(active);
     faults_->set_running(active);
     sensing_->set_running(active);
+    plots_->set_overlay_dashes(state != RunBridge::State::Running);
     if (state == RunBridge::State::Running || state == RunBridge::State::Paused)
         status_->show_live(run_);
     // The status bar tells the state the loop is in now, not the one it started in.

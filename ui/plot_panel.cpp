@@ -276,6 +276,7 @@ void PlotPanel::set_controller(ControllerKind kind) {
     delete old;
     wire(fresh);
     fresh->set_streaming(following());
+    fresh->set_overlay_dashes(overlay_dashes_);
     const QCPRange r = plots_[kTheta]->time_range();
     fresh->set_time_range(r.lower, r.upper);
     apply_overlay(kInternal);

@@ -83,6 +83,10 @@ class PlotPanel : public QWidget {
     void set_overlay(const RunTrace& trace);
     void clear_overlay();
     QStringList overlay_labels() const;
+    // Dashed overlays cost a frame 3-4 ms per plot more than solid ones (gui-bench, 1366×768):
+    // while a run streams they are drawn solid (colour and width still tell them apart), dashed
+    // once it ends or pauses.
+    void set_overlay_dashes(bool dashed);
     static QString short_label(const QString& label);  // what the legends call a run: "Run 2"
     // Two measuring cursors on every plot, snapped to the nearest samples; the readout gives
     // Δt and Δy of every shown series. Cleared (hidden) by clear(), i.e. Reset and a new run.
@@ -151,7 +155,8 @@ class PlotPanel : public QWidget {
     bool estimates_ = false;       // an observer runs: its estimates may be shown (set_estimates)
     bool measured_theta_ = false;  // the measured θ differs from the true one (set_measured_theta)
     QList<std::shared_ptr<const RunTrace>>
-        overlays_;  // re-applied when the internal plot is rebuilt
+        overlays_;                // re-applied when the internal plot is rebuilt
+    bool overlay_dashes_ = true;  // set_overlay_dashes
     void apply_overlay(PlotIndex plot);
     double last_t_s_ = 0.0;
     bool have_samples_ = false;

@@ -60,6 +60,14 @@ void PlotPanel::apply_overlay(PlotIndex plot) {
     }
 }
 
+void PlotPanel::set_overlay_dashes(bool dashed) {
+    if (dashed == overlay_dashes_) return;
+    overlay_dashes_ = dashed;
+    for (LivePlot* p : plots_) p->set_overlay_dashes(dashed);
+    dirty_ = true;
+    refresh();
+}
+
 QStringList PlotPanel::overlay_labels() const {
     QStringList out;
     for (const auto& trace : overlays_)

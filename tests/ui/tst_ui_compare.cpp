@@ -352,6 +352,25 @@ class TestUiCompare : public QObject {
         QCOMPARE(theta->overlay_graph(0, 1)->name(), QString("θ · Run 5"));
         QCOMPARE(w.compare()->table()->item(2, CompareTable::kRun)->text(),
                  w.history().runs()[4].label);
+
+        // While a run streams the overlays are drawn solid (a dashed line costs a frame 3-4 ms
+        // per plot more: gui-bench), in their colours; dashed again once it has ended.
+        w.runs_panel()->keep()->setValue(10);    // a sixth run without the history-full question
+        w.run_panel()->set_mode({true, false});  // paced: it stays Running long enough to look
+        type_into(w.run_panel()->duration(), "1");
+        QTest::mouseClick(w.run_panel()->start_button(), Qt::LeftButton);
+        QVERIFY(wait_for_state(w, hil::ui::RunBridge::State::Running, 10000));
+        for (int slot = 0; slot < 4; ++slot) {
+            QCOMPARE(theta->overlay_graph(0, slot)->pen().style(), Qt::SolidLine);
+            QCOMPARE(
+                theta->overlay_graph(0, slot)->pen().color().rgb(),
+                LivePlot::overlay_pen(theta->series(0).color, Qt::SolidLine, slot).color().rgb());
+        }
+        QVERIFY(wait_for_state(w, hil::ui::RunBridge::State::Ended, 30000));
+        QSet<int> after;
+        for (int slot = 0; slot < 4; ++slot)
+            after.insert(static_cast<int>(theta->overlay_graph(0, slot)->pen().style()));
+        QCOMPARE(after, dashes);
     }
 
     // A run's label is typed in its Run cell: the legends, the compare table and the next
