@@ -10,6 +10,7 @@ find_package(QCustomPlotQt6 REQUIRED)
 add_library(hil_ui STATIC
   run_session.cpp
   run_bridge.cpp
+  frame_rate.cpp
   run_history.cpp
   runs_panel.cpp
   config_diff.cpp

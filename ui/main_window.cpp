@@ -80,6 +80,7 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
     QString error;
     open_config(app::preset_path("paper_backstepping_2"), &error);  // the paper's Table 6 case
     fit_to_screen();
+    if (screen()) run_.set_display_hz(qRound(screen()->refreshRate()));  // the plots follow it
     QSettings settings;
     set_recordings_folder(
         settings.value("recording/folder", RunBridge::default_folder()).toString());

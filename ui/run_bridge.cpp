@@ -13,12 +13,22 @@ namespace hil::ui {
 
 RunBridge::RunBridge(QObject* parent) : QObject(parent) {
     timer_.setTimerType(Qt::PreciseTimer);
-    timer_.setInterval(1000 / kDefaultTickHz);
+    timer_.setInterval(1000 / rate_.hz());
     connect(&timer_, &QTimer::timeout, this, &RunBridge::on_tick);
     batch_.reserve(RunSession::kLiveRingCapacity);
 }
 
 RunBridge::~RunBridge() { session_.reset(); }
+
+void RunBridge::set_tick_hz(int hz) {
+    rate_.hold(hz);
+    timer_.setInterval(1000 / rate_.hz());
+}
+
+void RunBridge::set_display_hz(int hz) {
+    rate_ = FrameRate(hz);
+    timer_.setInterval(1000 / rate_.hz());
+}
 
 QString RunBridge::csv_path() const {
     return session_ ? QString::fromStdString(session_->csv_path()) : QString();
@@ -89,7 +99,10 @@ bool RunBridge::start(const RunConfig& config, RunMode mode, QString* error) {
     samples_seen_ = 0;
     ticks_ = 0;
     warned_disk_ = false;
+    rate_.restart();
+    timer_.setInterval(1000 / rate_.hz());
     timer_.start();
+    since_tick_.start();
     set_state(State::Running);
     return true;
 }
@@ -169,13 +182,15 @@ void RunBridge::on_tick() {
         return;
     }
     ++ticks_;
+    if (rate_.tick(static_cast<double>(since_tick_.restart())))
+        timer_.setInterval(1000 / rate_.hz());
     if (session_->ended()) {
         end_run();
         return;
     }
     drain();
     emit samples_arrived(batch_);
-    if (ticks_ % 20 == 0) check_disk();  // twice a second at 40 Hz
+    if (ticks_ % 20 == 0) check_disk();  // two or three times a second
 }
 
 void RunBridge::end_run() {

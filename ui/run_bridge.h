@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -9,6 +10,7 @@
 #include "core/metrics.h"
 #include "core/step_response.h"
 #include "rt_worker/sequence_checker.h"
+#include "ui/frame_rate.h"
 #include "ui/run_session.h"
 
 namespace hil::ui {
@@ -20,7 +22,7 @@ class RunBridge : public QObject {
     Q_OBJECT
   public:
     enum class State { Idle, Running, Paused, Ended };
-    static constexpr int kDefaultTickHz = 40;  // 30–60 Hz; 40 leaves the RT loop more room
+    static constexpr int kDefaultTickHz = 60;  // a screen's rate, where the window has no screen
 
     explicit RunBridge(QObject* parent = nullptr);
     ~RunBridge() override;
@@ -71,7 +73,11 @@ class RunBridge : public QObject {
     // The step response so far (from the drained samples), for a step or square reference.
     StepResponse live_step() const { return step_.result(); }
     std::uint64_t ticks() const { return ticks_; }
-    void set_tick_hz(int hz) { timer_.setInterval(1000 / hz); }
+    // The drain (and redraw) rate: the display's, stepped down when the window falls behind
+    // (frame_rate.h); set_tick_hz holds one (gui-bench --tick-hz), set_display_hz follows a screen.
+    void set_tick_hz(int hz);
+    void set_display_hz(int hz);
+    const FrameRate& frame_rate() const { return rate_; }
 
   signals:
     void state_changed(hil::ui::RunBridge::State state);
@@ -94,6 +100,8 @@ class RunBridge : public QObject {
     bool warned_disk_ = false;
     std::unique_ptr<RunSession> session_;
     QTimer timer_;
+    FrameRate rate_{kDefaultTickHz};
+    QElapsedTimer since_tick_;
     State state_ = State::Idle;
     std::vector<Sample> batch_;
     rt::SequenceChecker checker_;

@@ -167,10 +167,16 @@ void StatusPanel::show_common(const RunBridge& run, bool final) {
     fields_[kClipped]->setText(QString("%1 s (%2 %)")
                                    .arg(m.clipped_time_s, 0, 'g', 4)
                                    .arg(100.0 * m.clipped_time_s / run_s, 0, 'f', 1));
+    const FrameRate& rate = run.frame_rate();
     fields_[kView]->setText(
-        QString("%1 samples, %2")
+        QString("%1 samples, %2 · drawn at %3 Hz%4")
             .arg(run.samples_seen())
-            .arg(run.view_lost() ? QString("%1 lost").arg(run.view_lost()) : QString("none lost")));
+            .arg(run.view_lost() ? QString("%1 lost").arg(run.view_lost()) : QString("none lost"))
+            .arg(rate.hz())
+            .arg(rate.slowed() ? QString(" (the display's %1 Hz was more than this machine "
+                                         "could draw)")
+                                     .arg(rate.target_hz())
+                               : QString()));
     fields_[kMetrics]->setText(metrics_text(m));
     const bool step = app::reports_step_metrics(config);
     show_step_row(step);

@@ -5,9 +5,11 @@
 #include <QToolButton>
 #include <string_view>
 
+#include "ui/frame_rate.h"
 #include "ui/live_plot.h"
 #include "ui/plot_channels.h"
 #include "ui/plot_panel.h"
+#include "ui/status_panel.h"
 #include "ui_test_support.h"
 
 using hil::ui::LivePlot;
@@ -56,6 +58,36 @@ class TestUiPlots : public QObject {
     QTemporaryDir dir_;
 
   private slots:
+    // The plots follow the display (60 Hz), step down to 40 and 30 Hz when more than half the
+    // ticks of a second come late, and a rate set by hand is held.
+    void the_redraw_rate_follows_the_display_and_steps_down_when_behind() {
+        using hil::ui::FrameRate;
+        FrameRate rate(75);
+        QCOMPARE(rate.hz(), 60);                                                // clamped
+        for (int i = 0; i < 60; ++i) QVERIFY(!rate.tick(i % 2 ? 17.0 : 30.0));  // half late: not
+        bool changed = false;
+        for (int i = 0; i < 60; ++i) changed = rate.tick(i < 31 ? 30.0 : 16.7) || changed;
+        QVERIFY(changed);
+        QCOMPARE(rate.hz(), 40);
+        QVERIFY(rate.slowed());
+        for (int i = 0; i < 40; ++i) rate.tick(80.0);
+        QCOMPARE(rate.hz(), 30);
+        for (int i = 0; i < 100; ++i) QVERIFY(!rate.tick(500.0));  // no lower than 30
+        rate.restart();
+        QCOMPARE(rate.hz(), 60);
+        rate.hold(45);
+        for (int i = 0; i < 200; ++i) QVERIFY(!rate.tick(500.0));
+        QCOMPARE(rate.hz(), 45);
+
+        // The window: Status says the rate it draws at.
+        MainWindow w(false);
+        w.show();
+        QVERIFY(run_to_end(w));
+        const QString plots = w.status()->field(hil::ui::StatusPanel::kView)->text();
+        QVERIFY2(plots.contains(QString("drawn at %1 Hz").arg(w.run().frame_rate().hz())),
+                 qPrintable(plots));
+    }
+
     void initTestCase() { isolate_settings(dir_); }
 
     void history_is_bounded_and_the_window_follows() {
