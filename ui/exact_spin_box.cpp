@@ -78,7 +78,7 @@ void ExactSpinBox::fixup(QString& input) const {
     if (typed.isEmpty() || typed == plain(textFromValue(value()))) return;
     double v = 0;
     const QString name = label_.isEmpty() ? objectName() : label_;
-    const QString unit = suffix().trimmed();
+    const QString unit = unit_.isEmpty() ? suffix().trimmed() : unit_;
     const QString range =
         QString("[%1, %2]%3")
             .arg(shortest(minimum()), shortest(maximum()), unit.isEmpty() ? QString() : " " + unit);

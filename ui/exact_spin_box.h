@@ -22,6 +22,8 @@ class ExactSpinBox : public QDoubleSpinBox {
     double si() const;
     // The name refusals use ("k_2", "Amplitude"); the object name when not set.
     void set_label(const QString& label) { label_ = label; }
+    // The unit refusals name where the field shows none (it is by the row's label instead).
+    void set_unit(const QString& unit) { unit_ = unit; }
     // Whole numbers only (sub-steps, delays in periods): 2.5 is refused, not rounded.
     void set_integer(bool integer) { integer_ = integer; }
     // Display decimals are not a limit here: every ExactSpinBox keeps what was typed.
@@ -50,6 +52,7 @@ class ExactSpinBox : public QDoubleSpinBox {
     double shown_ = std::numeric_limits<double>::quiet_NaN();
     double last_edited_ = std::numeric_limits<double>::quiet_NaN();
     QString label_;
+    QString unit_;
     bool integer_ = false;
     bool wheeling_ = false;  // inside a wheel step: its value waits for the commit
 };

@@ -70,8 +70,10 @@ SensingPanel::SensingPanel(QWidget* parent)
     grid->setContentsMargins(0, 0, 0, 0);
     grid->addWidget(new QLabel("Sensed"), 0, 0);
     grid->addWidget(new QLabel("Own σ"), 0, 1);
-    grid->addWidget(new QLabel("Measurement σ"), 0, 2);
-    grid->addWidget(new QLabel("Process σ / period"), 0, 3);
+    grid->addWidget(new QLabel("Measured σ"), 0, 2);
+    auto* process = new QLabel("Process σ");
+    process->setToolTip("each state's σ per control period");
+    grid->addWidget(process, 0, 3);
     for (int i = 0; i < kSensorCount; ++i) {
         build_filter_row(filter_grid, static_cast<Sensor>(i));
         build_observer_row(grid, static_cast<Sensor>(i));
@@ -131,16 +133,26 @@ void SensingPanel::build_observer_row(QGridLayout* grid, Sensor s) {
     const QString key = key_of(s);
     const QString unit = app::qt_text(si_unit(s));
     const int line = static_cast<int>(s) + 1;
-    r.sensed = new QCheckBox(app::qt_text(sensor_symbol(s)), this);
+    // The unit once, by the channel ("dθ/dt [rad/s]"), not in both σ cells: at 1366×768 the
+    // cells had no room for "8.81e-05 rad/s".
+    r.sensed = new QCheckBox(app::qt_text(sensor_symbol(s)) + " [" + unit + "]", this);
     r.sensed->setObjectName("observer.sensors." + key);
     r.sensed->setToolTip("the rig senses " + key + " (the DAQ wires only the sensed channels)");
     r.own = new QCheckBox(this);
     r.own->setObjectName("observer.measurement_noise." + key + ".typed");
     r.own->setToolTip("unchecked: the DAQ channel's σ (its quantisation and daq.ai_noise_V)");
-    r.measurement = number_box("observer.measurement_noise." + key,
-                               "observer.measurement_noise." + key, app::kNoiseSigmaRange, unit);
+    r.measurement =
+        number_box("observer.measurement_noise." + key, "observer.measurement_noise." + key,
+                   app::kNoiseSigmaRange, QString());
     r.process = number_box("observer.process_noise." + key, "observer.process_noise." + key,
-                           app::kNoiseSigmaRange, unit);
+                           app::kNoiseSigmaRange, QString());
+    // Typed, not stepped (an arrow's step means nothing across decades): the arrows' width
+    // goes to the text.
+    for (ExactSpinBox* box : {r.measurement, r.process}) {
+        box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+        box->set_unit(unit);
+        box->setToolTip(box->toolTip() + (box->toolTip().isEmpty() ? "" : "; ") + "in " + unit);
+    }
     grid->addWidget(r.sensed, line, 0);
     grid->addWidget(r.own, line, 1, Qt::AlignCenter);
     grid->addWidget(r.measurement, line, 2);

@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QScrollBar>
 #include <QSpinBox>
@@ -162,6 +163,41 @@ class TestUiFit : public QObject {
         check(w.runs_panel()->table());
         check(w.runs_panel()->overlay_button());
         QVERIFY2(bad.isEmpty(), qPrintable(bad.join("\n")));
+    }
+
+    // At 1366×768 the observer's σ cells show their values and units whole ("8.8e-05 rad/s"
+    // was cut to "8.8e-05 rad/").
+    void the_sensing_sigmas_are_whole_at_1366_by_768() {
+        MainWindow w(false);
+        w.fit_to_screen(QRect({0, 0}, QSize(1366, 768)));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        hil::ui::SensingPanel* sensing = w.sensing_panel();
+        hil::ui::set_enum_value(sensing->observer_type(), hil::ObserverKind::Ekf);
+        w.findChild<QDockWidget*>("dock_sensing")->raise();
+        QTest::qWait(50);
+        QStringList cut;
+        for (hil::Sensor s : {hil::Sensor::theta, hil::Sensor::theta_dot, hil::Sensor::p1,
+                              hil::Sensor::p2, hil::Sensor::x_v}) {
+            for (hil::ui::ExactSpinBox* box :
+                 {sensing->measurement_sigma(s), sensing->process_sigma(s)}) {
+                if (!box || !box->isVisible()) continue;
+                const auto* edit = box->findChild<QLineEdit*>();  // the text's own field
+                const int need = box->fontMetrics().horizontalAdvance(box->text()) + 4;
+                if (edit->width() < need)
+                    cut << QString("%1 '%2' %3 < %4 px")
+                               .arg(box->objectName(), box->text())
+                               .arg(edit->width())
+                               .arg(need);
+            }
+        }
+        QVERIFY2(cut.isEmpty(), qPrintable(cut.join("\n")));
+        // And the panel no wider than its dock (a dock never scrolls sideways).
+        auto* scroll = w.findChild<hil::ui::DockScroll*>("dock_sensing_scroll");
+        QVERIFY2(scroll->widget()->minimumSizeHint().width() <= scroll->viewport()->width(),
+                 qPrintable(QString("%1 > %2")
+                                .arg(scroll->widget()->minimumSizeHint().width())
+                                .arg(scroll->viewport()->width())));
     }
 
     void the_tune_dialog_shows_its_title_and_progress_whole() {
