@@ -70,8 +70,7 @@ QString not_on_screen(QWidget* top, QWidget* widget) {
     const QRect in_top(widget->mapTo(top, QPoint(0, 0)), widget->size());
     if (!top->rect().contains(in_top)) return name + " outside the window";
     if (widget->visibleRegion().boundingRect() != widget->rect())
-        return name + " cut by a scroll area (scroll to reach it)" +
-               (top->grab().save("/tmp/fit_" + widget->objectName() + ".png"), "");
+        return name + " cut by a scroll area (scroll to reach it)";
     return {};
 }
 
