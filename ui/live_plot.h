@@ -107,6 +107,7 @@ class LivePlot : public QCustomPlot {
   private:
     QCPGraph* new_graph(const Series& s);
     void create_legend();
+    QPen current_overlay_pen(int slot, int index) const;  // overlay_pen, solid if dashes are off
     void update_legend();  // the shown series of the first row, then one entry per overlay
     void fit_legend();     // in one row, or two for five entries or more
     void update_right_axis(int row);

@@ -48,9 +48,7 @@ void LivePlot::set_overlay(int slot, int index, const QVector<double>& t_s,
         const QCPGraph* current = graphs_[index];
         graph = addGraph(current->keyAxis(), current->valueAxis());
         graph->setLayer("overlay");
-        QPen pen = overlay_pen(specs_[index].color, specs_[index].style, slot);
-        if (!overlay_dashes_) pen.setStyle(Qt::SolidLine);
-        graph->setPen(pen);
+        graph->setPen(current_overlay_pen(slot, index));
         graph->setAdaptiveSampling(true);
         if (!legend) create_legend();
     }
@@ -60,15 +58,17 @@ void LivePlot::set_overlay(int slot, int index, const QVector<double>& t_s,
     update_legend();
 }
 
+QPen LivePlot::current_overlay_pen(int slot, int index) const {
+    QPen pen = overlay_pen(specs_[index].color, specs_[index].style, slot);
+    if (!overlay_dashes_) pen.setStyle(Qt::SolidLine);
+    return pen;
+}
+
 void LivePlot::set_overlay_dashes(bool dashed) {
     overlay_dashes_ = dashed;
-    for (int slot = 0; slot < kMaxOverlays; ++slot) {
-        for (auto it = overlays_[slot].begin(); it != overlays_[slot].end(); ++it) {
-            QPen pen = overlay_pen(specs_[it.key()].color, specs_[it.key()].style, slot);
-            if (!dashed) pen.setStyle(Qt::SolidLine);
-            it.value()->setPen(pen);
-        }
-    }
+    for (int slot = 0; slot < kMaxOverlays; ++slot)
+        for (auto it = overlays_[slot].begin(); it != overlays_[slot].end(); ++it)
+            it.value()->setPen(current_overlay_pen(slot, it.key()));
 }
 
 void LivePlot::clear_overlay() {
