@@ -3,11 +3,13 @@
 #include <QCoreApplication>
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "cli_args.h"
 #include "command_table.h"
 #include "exit_status.h"
+#include "rt_worker/thread_stacks.h"
 #include "stop_signals.h"
 
 namespace {
@@ -15,6 +17,9 @@ namespace {
 using namespace hil::app;
 
 int run(int argc, char** argv) {
+    // Before any thread exists: each would otherwise get (and, locked, hold) 8 MiB of stack.
+    if (const std::string why = hil::rt::limit_default_thread_stack(); !why.empty())
+        error_line(QString::fromStdString(why));
     const QString first = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QString();
     const CommandInfo* command = find_command(first, argc < 2);
     if (!command) {

@@ -9,7 +9,9 @@ add_library(hil_rt_worker STATIC
   rt_status.cpp
   rt_thread.cpp
   run_engine.cpp
+  memory_lock.cpp
   sequence_checker.cpp
+  thread_stacks.cpp
   timing_stats.cpp
   usable_cpus.cpp
   waveform_timer_test.cpp

@@ -1,11 +1,10 @@
 #include "rt_worker/phased_start.h"
 
-#include <sys/mman.h>
-
 #include <cerrno>
 #include <ctime>
 #include <memory>
 
+#include "rt_worker/memory_lock.h"
 #include "rt_worker/monotonic_clock.h"
 #include "rt_worker/tick_phase.h"
 
@@ -45,7 +44,7 @@ PhasedStartResult start_in_phase(PeriodicThread& thread, const RtConfig& rt,
     const std::int64_t period_ns = rt.period_ns;
     RtConfig config = rt;
     bool locked_here = false;
-    if (rt.lock_memory && !kSanitizerBuild && mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
+    if (rt.lock_memory && !kSanitizerBuild && lock_loop_memory() == 0) {
         locked_here = true;
         config.lock_memory = false;  // done; a second mlockall would only cost time
     }

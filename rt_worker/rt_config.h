@@ -17,7 +17,7 @@ struct RtConfig {
     int priority = 80;                   // SCHED_FIFO priority [1, 99]
     int cpu = -1;                        // -1 = no affinity, else a CPU index of this machine
     bool paced = true;        // false = free-running: same loop, no sleeping, SCHED_OTHER
-    bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE) before starting
+    bool lock_memory = true;  // lock_loop_memory() (memory_lock.h) before starting
 
     // One message per bad field ("period_ns = 50000 is out of range [100000, 10000000]").
     // Empty when the configuration is valid.

@@ -85,8 +85,9 @@ std::string explain_sched_fifo_refusal(int error_number, int priority) {
 }
 
 std::string explain_mlockall_refusal(int error_number) {
-    std::string msg = "mlockall(MCL_CURRENT|MCL_FUTURE) refused: " + errno_text(error_number) +
-                      "; " + who_am_i() + "; ";
+    std::string msg =
+        "mlockall(MCL_CURRENT|MCL_FUTURE|MCL_ONFAULT) refused: " + errno_text(error_number) + "; " +
+        who_am_i() + "; ";
     const bool lock_cap = has_effective_capability(CAP_IPC_LOCK);
     msg += std::string("CAP_IPC_LOCK ") + (lock_cap ? "present" : "missing") + ", " +
            rlimit_text(RLIMIT_MEMLOCK, "RLIMIT_MEMLOCK", " KiB", 1024);

@@ -12,7 +12,7 @@ namespace hil::rt {
 // ..."
 std::string explain_sched_fifo_refusal(int error_number, int priority);
 
-// "mlockall(MCL_CURRENT|MCL_FUTURE) refused: ...; missing: ...; grant it with ..."
+// "mlockall(MCL_CURRENT|MCL_FUTURE|MCL_ONFAULT) refused: ...; missing: ...; grant it with ..."
 std::string explain_mlockall_refusal(int error_number);
 
 // True when the effective capability set holds `capability` (e.g. CAP_SYS_NICE = 23).

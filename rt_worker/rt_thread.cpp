@@ -12,6 +12,7 @@
 #include <system_error>
 #include <utility>
 
+#include "rt_worker/memory_lock.h"
 #include "rt_worker/monotonic_clock.h"
 #include "rt_worker/rt_privileges.h"
 
@@ -99,10 +100,10 @@ void PeriodicThread::start(const RtConfig& config, Step step) {
             "mlockall not attempted: in a sanitizer build it is a no-op (the sanitizer's shadow "
             "memory cannot be locked); use lock_memory = false there";
     } else if (config_.lock_memory) {
-        if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
+        if (const int error_number = lock_loop_memory(); error_number == 0) {
             status_.memory_locked = true;
         } else {
-            refusal = explain_mlockall_refusal(errno);
+            refusal = explain_mlockall_refusal(error_number);
         }
     }
     // Allocated after mlockall so that MCL_FUTURE locks it; zero-filled, so already touched.

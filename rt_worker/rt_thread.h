@@ -17,7 +17,7 @@ namespace hil::rt {
 
 // One periodic thread, the only place the project sleeps on a real-time deadline.
 //
-// start() locks memory (mlockall(MCL_CURRENT|MCL_FUTURE)), allocates the timing statistics and
+// start() locks memory (lock_loop_memory(), memory_lock.h), allocates the timing statistics and
 // creates a thread with PTHREAD_EXPLICIT_SCHED, SCHED_FIFO at config.priority and the optional
 // CPU affinity. If either privilege is refused the reason is put, once, into status() and the
 // thread runs as an ordinary SCHED_OTHER thread ("not real-time"). The thread pre-faults its stack,

@@ -166,8 +166,10 @@ int LivePlot::add_series(const Series& s) {
 
 void LivePlot::set_series_visible(int index, bool visible) {
     graphs_[index]->setVisible(visible);
-    for (const auto& slot : overlays_)
-        if (QCPGraph* overlay = slot.value(index, nullptr)) overlay->setVisible(visible);
+    // A hidden series' overlays go with it (60 s of a run: 1 MB each); PlotPanel draws them
+    // again from the run's trace when the series is shown.
+    for (auto& slot : overlays_)
+        if (!visible && slot.contains(index)) removeGraph(slot.take(index));
     if (specs_[index].right) update_right_axis(specs_[index].row);
     if (!legend && visible && specs_[index].row == 0) {
         int shown = 0;  // a second series in the first row: which is which needs a legend now

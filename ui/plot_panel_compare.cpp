@@ -19,6 +19,11 @@ QVector<double> scaled(const QVector<double>& values, double scale) {
     return out;
 }
 
+// Only a shown series gets its overlay drawn (and held), once.
+bool needs_overlay(const LivePlot& plot, int slot, int series) {
+    return plot.series_graph(series)->visible() && !plot.overlay_graph(series, slot);
+}
+
 }  // namespace
 
 void PlotPanel::set_overlays(const QList<std::shared_ptr<const RunTrace>>& traces) {
@@ -43,7 +48,7 @@ void PlotPanel::apply_overlay(PlotIndex plot) {
             const PlotChannel& c = kPlotChannels[channel];
             const QVector<double>* v = overlay.values(c.column);
             const int series = plot < kFixedPlots ? series_[plot][channel] : -1;
-            if (series >= 0 && v)
+            if (series >= 0 && v && needs_overlay(*plots_[plot], slot, series))
                 plots_[plot]->set_overlay(slot, series, t, scaled(*v, c.csv_scale), run);
         }
         if (plot != kInternal) continue;
@@ -52,7 +57,8 @@ void PlotPanel::apply_overlay(PlotIndex plot) {
         for (const SignalInfo& signal :
              info ? info->internal_signals : std::span<const SignalInfo>{}) {
             if (!signal.plotted) continue;
-            if (const QVector<double>* v = overlay.values(app::qt_text(signal.column)))
+            const QVector<double>* v = overlay.values(app::qt_text(signal.column));
+            if (v && needs_overlay(*plots_[kInternal], slot, series))
                 plots_[kInternal]->set_overlay(slot, series, t, scaled(*v, signal.display_scale),
                                                run);
             ++series;

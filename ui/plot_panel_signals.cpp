@@ -95,6 +95,7 @@ void PlotPanel::apply_signal_visibility() {
             action->setChecked(chosen_[p][ch]);
             action->setEnabled(exists);
         }
+        apply_overlay(static_cast<PlotIndex>(p));  // the overlays of series shown just now
     }
     dirty_ = true;
 }

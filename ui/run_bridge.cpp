@@ -15,7 +15,6 @@ RunBridge::RunBridge(QObject* parent) : QObject(parent) {
     timer_.setTimerType(Qt::PreciseTimer);
     timer_.setInterval(1000 / rate_.hz());
     connect(&timer_, &QTimer::timeout, this, &RunBridge::on_tick);
-    batch_.reserve(RunSession::kLiveRingCapacity);
 }
 
 RunBridge::~RunBridge() { session_.reset(); }

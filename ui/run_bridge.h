@@ -103,7 +103,8 @@ class RunBridge : public QObject {
     FrameRate rate_{kDefaultTickHz};
     QElapsedTimer since_tick_;
     State state_ = State::Idle;
-    std::vector<Sample> batch_;
+    std::vector<Sample>
+        batch_;  // one tick's samples; grows to the largest tick, never reserved whole
     rt::SequenceChecker checker_;
     std::unique_ptr<MetricsAccumulator> metrics_;
     StepResponseAccumulator step_;

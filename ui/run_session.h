@@ -29,7 +29,10 @@ struct RunMode {
 // caller drains the live ring on a timer and calls finish() once ended() says so.
 class RunSession {
   public:
-    static constexpr std::size_t kLiveRingCapacity = 1 << 16;  // 65 s at 1 kHz
+    // 16 s at 1 kHz: the window drains it 30-60 times a second, so only a window stalled that
+    // long loses plotted samples (counted; the CSV has its own 65 s ring). A sample is ~390 bytes
+    // and the ring is locked memory: 1 << 16 held 24.5 MiB of the window's RSS.
+    static constexpr std::size_t kLiveRingCapacity = 1 << 14;
 
     // Builds the engine, opens the CSV and starts the loop. Throws std::exception with a
     // readable message when the run cannot start (card set, RT config, unwritable CSV).

@@ -24,6 +24,8 @@ hil_rt_test(fallback)
 hil_rt_test(waveform_timer)
 hil_rt_test(live_latency)
 hil_rt_test(engine_live)
+hil_rt_test(thread_stacks)
+hil_rt_test(memory_lock)
 
 target_compile_definitions(tst_rt_fallback PRIVATE RT_PROBE_PATH="$<TARGET_FILE:rt_probe>")
 add_dependencies(tst_rt_fallback rt_probe)

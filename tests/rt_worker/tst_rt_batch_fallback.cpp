@@ -59,7 +59,8 @@ class TestBatchFallback : public QObject {
         QVERIFY2(status.contains("RLIMIT_RTPRIO"), qPrintable(status));
         QVERIFY2(status.contains("running as an ordinary SCHED_OTHER thread"), qPrintable(status));
 #if !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
-        QVERIFY2(status.contains("mlockall(MCL_CURRENT|MCL_FUTURE) refused"), qPrintable(status));
+        QVERIFY2(status.contains("mlockall(MCL_CURRENT|MCL_FUTURE|MCL_ONFAULT) refused"),
+                 qPrintable(status));
         QVERIFY2(status.contains("RLIMIT_MEMLOCK"), qPrintable(status));
 #endif
         // It still ran, paced, to the end: every period, every row.

@@ -71,7 +71,7 @@ class TestFallback : public QObject {
         QVERIFY2(!out.isEmpty() && !out.startsWith("failed") && out != "timeout", qPrintable(out));
         QVERIFY(
             out.contains("rt_probe: not real-time: SCHED_OTHER, memory not locked: "
-                         "mlockall(MCL_CURRENT|MCL_FUTURE) refused"));
+                         "mlockall(MCL_CURRENT|MCL_FUTURE|MCL_ONFAULT) refused"));
         QVERIFY(out.contains("CAP_IPC_LOCK missing, RLIMIT_MEMLOCK soft 0 KiB, hard 0 KiB"));
         QVERIFY(out.contains("ulimit -l unlimited"));
         QVERIFY(out.contains("SCHED_FIFO priority 80 refused"));  // both problems, one message

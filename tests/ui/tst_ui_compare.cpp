@@ -14,6 +14,7 @@
 #include "ui/compare_table.h"
 #include "ui/controller_panel.h"
 #include "ui/live_plot.h"
+#include "ui/plot_channels.h"
 #include "ui/plot_panel.h"
 #include "ui/run_history.h"
 #include "ui/runs_panel.h"
@@ -153,6 +154,33 @@ class TestUiCompare : public QObject {
         QVERIFY(!w.open_overlay_csv(bad, &error));
         QVERIFY2(error.contains("no column t_s"), qPrintable(error));
         QCOMPARE(w.history().size(), before);
+    }
+
+    // An overlay holds 60 s of a run per series (1 MB): only the series shown get theirs.
+    void an_overlay_is_held_only_for_the_series_shown() {
+        MainWindow w(false);
+        w.show();
+        QVERIFY(run_preset(w, "paper_backstepping_1", 0.5));
+        const QString path = dir_.filePath("held.csv");
+        QString error;
+        QVERIFY2(w.export_csv(path, &error), qPrintable(error));
+        QVERIFY(run_preset(w, "paper_backstepping_2", 0.5));
+        QVERIFY2(w.open_overlay_csv(path, &error), qPrintable(error));
+        PlotPanel& plots = *w.plots();
+        const int p_L = 3;  // kPlotChannels: p_L, which the θ plot can show but does not
+        QCOMPARE(QString(hil::ui::kPlotChannels[p_L].column), QString("p_L_Pa"));
+        LivePlot& theta = *plots.plot(PlotPanel::kTheta);
+        const int series = plots.series_of(PlotPanel::kTheta, p_L);
+        QVERIFY(!plots.signal_shown(PlotPanel::kTheta, p_L));
+        QVERIFY(!theta.overlay_graph(series));
+        plots.set_signal_shown(PlotPanel::kTheta, p_L, true);
+        QVERIFY(theta.overlay_graph(series));
+        QCOMPARE(theta.overlay_graph(series)->dataCount(), 500);
+        QCOMPARE(theta.overlay_graph(series)->data()->at(10)->value,
+                 plots.plot(PlotPanel::kPressure)->overlay_graph(0)->data()->at(10)->value);
+        plots.set_signal_shown(PlotPanel::kTheta, p_L, false);
+        QVERIFY(!theta.overlay_graph(series));
+        QCOMPARE(theta.overlay_graph(0)->dataCount(), 500);  // θ's own stays
     }
 
     void a_step_csv_from_disk_has_the_step_figures_of_its_run() {
