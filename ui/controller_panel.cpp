@@ -2,13 +2,17 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QLineEdit>
 #include <QPushButton>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 
 #include "app/json_reader.h"
+#include "ui/dialog_folder.h"
 #include "ui/enum_combo.h"
 #include "ui/exact_spin_box.h"
 #include "ui/units.h"
@@ -88,6 +92,8 @@ ControllerPanel::ControllerPanel(QWidget* parent)
         emit changed();
     });
 
+    add_recording_rows();
+
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addLayout(buttons);
@@ -98,6 +104,49 @@ ControllerPanel::ControllerPanel(QWidget* parent)
         emit changed();
     });
     show_rows();
+}
+
+// controller.replay: the recording whose column the replay controller plays back as u. The
+// window checks it (rows, t_s, ±i_max) as --batch would, when it is chosen and at Start.
+void ControllerPanel::add_recording_rows() {
+    recording_row_ = new QWidget(this);
+    auto* row = new QHBoxLayout(recording_row_);
+    row->setContentsMargins(0, 0, 0, 0);
+    recording_ = new QLineEdit(recording_row_);
+    recording_->setObjectName("controller.replay.path");
+    recording_->setPlaceholderText("a recording's CSV (t_s, u_A)");
+    recording_->setToolTip(
+        "the CSV whose u column is played back as the valve command "
+        "(docs/identify.md: Replay)");
+    auto* browse = new QToolButton(recording_row_);
+    browse->setText("…");
+    browse->setToolTip("choose the recording");
+    row->addWidget(recording_, 1);
+    row->addWidget(browse);
+    form_->addRow("Recording", recording_row_);
+    recording_column_ = new QLineEdit("u_A", this);
+    recording_column_->setObjectName("controller.replay.column");
+    recording_column_->setToolTip("the column of u in amperes (the project's CSV: u_A)");
+    form_->addRow("u column", recording_column_);
+    connect(browse, &QToolButton::clicked, this, [this] {
+        const QString from =
+            recording_->text().isEmpty() ? dialog_folder("recording") : recording_->text();
+        const QString path = QFileDialog::getOpenFileName(this, "Recording to replay", from,
+                                                          "CSV (*.csv);;All files (*)");
+        if (path.isEmpty()) return;
+        remember_dialog_folder("recording", path);
+        recording_->setText(path);
+        emit changed();
+        emit recording_chosen();
+    });
+    for (QLineEdit* edit : {recording_, recording_column_}) {
+        connect(edit, &QLineEdit::editingFinished, this, [this, edit] {
+            if (!edit->isModified()) return;
+            edit->setModified(false);
+            emit changed();
+            emit recording_chosen();
+        });
+    }
 }
 
 ExactSpinBox* ControllerPanel::gain(ControllerKind kind, std::string_view key) const {
@@ -135,6 +184,8 @@ void ControllerPanel::show_rows() {
     for (const GainField& field : gains_) form_->setRowVisible(field.box, field.kind == kind);
     const ControllerInfo* info = find_controller(kind);
     form_->setRowVisible(stimulus_, info && info->uses_stimulus);
+    form_->setRowVisible(recording_row_, info && info->uses_replay);
+    form_->setRowVisible(recording_column_, info && info->uses_replay);
     const bool derivatives = info && info->uses_derivatives;
     const bool filtered = enum_value<DerivativeKind>(derivatives_) == DerivativeKind::CommandFilter;
     form_->setRowVisible(derivatives_, derivatives);
@@ -161,6 +212,8 @@ void ControllerPanel::read(const RunConfig& config) {
         const QSignalBlocker block_compensation(cf_compensation_);
         cf_compensation_->setChecked(config.derivatives.command_filter.compensation);
     }
+    recording_->setText(QString::fromStdString(config.replay.path));
+    recording_column_->setText(QString::fromStdString(config.replay.column));
     show_rows();
 }
 
@@ -172,6 +225,12 @@ void ControllerPanel::write(RunConfig& config) const {
     config.derivatives.kind = enum_value<DerivativeKind>(derivatives_);
     config.derivatives.command_filter = {cf_omega_->si(), cf_zeta_->si(),
                                          cf_compensation_->isChecked()};
+    if (config.replay.path != recording_->text().toStdString() ||
+        config.replay.column != recording_column_->text().toStdString()) {
+        config.replay = ReplayConfig{};  // another file: its track is read when checked
+        config.replay.path = recording_->text().toStdString();
+        config.replay.column = recording_column_->text().toStdString();
+    }
 }
 
 void ControllerPanel::set_running(bool running) {
@@ -182,6 +241,8 @@ void ControllerPanel::set_running(bool running) {
         preset.button->setEnabled(!running || kind == preset.kind);
     }
     stimulus_->setEnabled(!running);  // the open-loop stimulus is not a live setting
+    recording_row_->setEnabled(!running);
+    recording_column_->setEnabled(!running);
     for (QWidget* w : {static_cast<QWidget*>(derivatives_), static_cast<QWidget*>(cf_omega_),
                        static_cast<QWidget*>(cf_zeta_), static_cast<QWidget*>(cf_compensation_)})
         w->setEnabled(!running);  // the controller is built with them: not live either

@@ -9,6 +9,7 @@
 class QCheckBox;
 class QComboBox;
 class QFormLayout;
+class QLineEdit;
 class QPushButton;
 
 namespace hil::ui {
@@ -43,10 +44,14 @@ class ControllerPanel : public QWidget {
     ExactSpinBox* command_filter_omega() const { return cf_omega_; }
     ExactSpinBox* command_filter_zeta() const { return cf_zeta_; }
     QCheckBox* command_filter_compensation() const { return cf_compensation_; }
+    // The replay controller's recording (controller.replay.path) and its u column.
+    QLineEdit* recording() const { return recording_; }
+    QLineEdit* recording_column() const { return recording_column_; }
 
   signals:
-    void changed();        // anything (kind, stimulus, gains)
-    void gains_changed();  // gains only: a running loop can take these
+    void changed();           // anything (kind, stimulus, gains)
+    void gains_changed();     // gains only: a running loop can take these
+    void recording_chosen();  // a replay's file or column was set: worth checking now
 
   private:
     struct GainField {
@@ -63,6 +68,7 @@ class ControllerPanel : public QWidget {
 
     void show_rows();
     void apply_preset(const PresetButton& preset);
+    void add_recording_rows();
 
     QFormLayout* form_;
     QComboBox* kind_;
@@ -73,6 +79,9 @@ class ControllerPanel : public QWidget {
     ExactSpinBox* cf_omega_;
     ExactSpinBox* cf_zeta_;
     QCheckBox* cf_compensation_;
+    QWidget* recording_row_;
+    QLineEdit* recording_;
+    QLineEdit* recording_column_;
     bool running_ = false;
 };
 

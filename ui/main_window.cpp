@@ -84,6 +84,7 @@ MainWindow::MainWindow(bool restore_layout, QWidget* parent)
     QSettings settings;
     set_recordings_folder(
         settings.value("recording/folder", RunBridge::default_folder()).toString());
+    first_layout_ = saveState();
     if (restore_layout) {
         restoreGeometry(settings.value("window/geometry").toByteArray());
         if (restoreState(settings.value("window/state").toByteArray()))
@@ -164,6 +165,16 @@ void MainWindow::build_docks() {
 void MainWindow::showEvent(QShowEvent* event) {
     QMainWindow::showEvent(event);
     if (size_docks_pending_) QTimer::singleShot(0, this, &MainWindow::size_docks);
+}
+
+void MainWindow::reset_layout() {
+    reset_layout(screen() ? screen()->availableGeometry() : QRect({0, 0}, kDefaultSize));
+}
+
+void MainWindow::reset_layout(const QRect& available) {
+    restoreState(first_layout_);
+    fit_to_screen(available);
+    statusBar()->showMessage("layout reset: the docks as at a first start", 10000);
 }
 
 void MainWindow::size_docks() {

@@ -142,6 +142,10 @@ class MainWindow : public QMainWindow {
     // centred on it, and the docks sized for it.
     void fit_to_screen();
     void fit_to_screen(const QRect& available);
+    // View ▸ Reset layout: every dock back where a first start puts it (shown, docked, tabbed
+    // as at first), the window at its default size and the docks sized for the screen.
+    void reset_layout();
+    void reset_layout(const QRect& available);
     static QSize default_size(const QSize& available, const QSize& minimum);
 
   protected:
@@ -152,6 +156,7 @@ class MainWindow : public QMainWindow {
     void build_docks();
     void size_docks();  // once, after fit_to_screen, unless a saved layout came back
     bool size_docks_pending_ = false;
+    QByteArray first_layout_;  // saveState() before a saved layout is restored
     void build_menus();
     void connect_panels();
     void connect_compare();
@@ -171,6 +176,9 @@ class MainWindow : public QMainWindow {
     void on_state(RunBridge::State state);
     void on_ended(const app::RunSummary& summary);
     void refresh_setup_status();
+    // The replay's recording just chosen, checked as Start would: refused in the banner, or its
+    // rows and length in the status bar.
+    void check_recording();
     void open_dialog();
 
   public:

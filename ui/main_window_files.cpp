@@ -142,6 +142,9 @@ void MainWindow::build_menus() {
 
     QMenu* view = menuBar()->addMenu("&View");
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    view->addSeparator();
+    view->addAction("&Reset layout", this, qOverload<>(&MainWindow::reset_layout))
+        ->setObjectName("action_reset_layout");
 
     QMenu* help = menuBar()->addMenu("&Help");
     help->addAction("&About HIL Bench", this, [this] { show_about(this); })
@@ -155,13 +158,14 @@ bool MainWindow::open_config(const QString& path, QString* error) {
         *error = "Cannot open " + path + ":\n" + errors.join("\n");
         return false;
     }
-    if (config->reference.shape.kind == WaveKind::Table &&
-        QFileInfo(QString::fromStdString(config->reference.table_file)).isRelative()) {
-        // Keep the trajectory found wherever the config is saved next.
-        const QDir base = path.startsWith(":") ? QDir::current() : QFileInfo(path).absoluteDir();
-        config->reference.table_file =
-            base.absoluteFilePath(QString::fromStdString(config->reference.table_file))
-                .toStdString();
+    // The files a config names relative to itself (a trajectory, a stimulus table, a replay's
+    // recording) made absolute: the window checks its settings from its working folder, and
+    // they stay found wherever the config is saved next.
+    const QDir base = path.startsWith(":") ? QDir::current() : QFileInfo(path).absoluteDir();
+    for (std::string* file :
+         {&config->reference.table_file, &config->stimulus.table_file, &config->replay.path}) {
+        if (!file->empty() && QFileInfo(QString::fromStdString(*file)).isRelative())
+            *file = base.absoluteFilePath(QString::fromStdString(*file)).toStdString();
     }
     load(*config, path);
     if (recent_) recent_->add(path);

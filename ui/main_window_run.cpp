@@ -4,12 +4,14 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QStatusBar>
 
 #include "app/config_json.h"
 #include "app/json_reader.h"
 #include "core/controllers/controller_info.h"
+#include "core/controllers/replay.h"
 #include "core/enum_names.h"
 #include "core/units.h"
 #include "ui/config_diff.h"
@@ -64,6 +66,7 @@ void MainWindow::connect_panels() {
             QFileDialog::getExistingDirectory(this, "Recordings folder", run_.folder());
         if (!folder.isEmpty()) set_recordings_folder(folder);
     });
+    connect(controller_, &ControllerPanel::recording_chosen, this, &MainWindow::check_recording);
     // Anything edited: the title's unsaved mark follows.
     connect(controller_, &ControllerPanel::changed, this, &MainWindow::update_title);
     connect(reference_, &WaveEditor::changed, this, &MainWindow::update_title);
@@ -296,6 +299,26 @@ void MainWindow::update_run_actions() {
                                     run_panel_->reset_button()};
     for (int i = 0; i < run_actions_.size() && i < 5; ++i)
         run_actions_[i]->setEnabled(buttons[i]->isEnabled());
+}
+
+void MainWindow::check_recording() {
+    QStringList errors;
+    const auto config = checked_config(&errors);
+    const QStringList refused = errors.filter("controller.replay");
+    if (!refused.isEmpty()) {
+        show_banner("The recording cannot be replayed:\n" + refused.join("\n"), Severity::Error,
+                    BannerOwner::Edit);
+        return;
+    }
+    QString what = "replay: " + controller_->recording()->text();
+    if (config && config->replay.track) {
+        const ReplayTrack& track = *config->replay.track;
+        what += QString(", %1 rows at %2 s (%3 s)")
+                    .arg(track.u_a.size())
+                    .arg(track.dt_s)
+                    .arg(track.covered_s());
+    }
+    action_succeeded(BannerOwner::Edit, what);
 }
 
 void MainWindow::refresh_setup_status() {

@@ -10,6 +10,7 @@
 #include <QProgressBar>
 #include <QScrollBar>
 #include <QSpinBox>
+#include <QStatusBar>
 
 #include "core/controllers/controller_info.h"
 #include "ui/controller_panel.h"
@@ -72,6 +73,28 @@ QString not_on_screen(QWidget* top, QWidget* widget) {
     if (widget->visibleRegion().boundingRect() != widget->rect())
         return name + " cut by a scroll area (scroll to reach it)";
     return {};
+}
+
+// Start/Stop, every gain of every controller, Inject now, the observer's choice and the runs
+// table with its Overlay button: what of them is out of sight (not_on_screen's words).
+QStringList main_actions_out_of_reach(MainWindow& w) {
+    QStringList bad;
+    auto check = [&](QWidget* widget) {
+        const QString why = widget ? not_on_screen(&w, widget) : QString("a widget is missing");
+        if (!why.isEmpty()) bad << why;
+    };
+    check(w.run_panel()->start_button());
+    check(w.run_panel()->stop_button());
+    for (const hil::ControllerInfo& row : hil::controller_table()) {
+        hil::ui::set_enum_value(w.controller()->kind(), row.kind);
+        QCoreApplication::processEvents();
+        for (const hil::GainInfo& gain : row.gains) check(w.controller()->gain(row.kind, gain.key));
+    }
+    check(w.faults_panel()->faults()->inject_button());
+    check(w.sensing_panel()->observer_type());
+    check(w.runs_panel()->table());
+    check(w.runs_panel()->overlay_button());
+    return bad;
 }
 
 }  // namespace
@@ -143,25 +166,35 @@ class TestUiFit : public QObject {
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QTest::qWait(50);
-        QStringList bad;
-        auto check = [&](QWidget* widget) {
-            QVERIFY(widget);
-            const QString why = not_on_screen(&w, widget);
-            if (!why.isEmpty()) bad << why;
-        };
-        check(w.run_panel()->start_button());
-        check(w.run_panel()->stop_button());
-        for (const hil::ControllerInfo& row : hil::controller_table()) {
-            hil::ui::set_enum_value(w.controller()->kind(), row.kind);
-            QCoreApplication::processEvents();
-            for (const hil::GainInfo& gain : row.gains)
-                check(w.controller()->gain(row.kind, gain.key));
-        }
-        check(w.faults_panel()->faults()->inject_button());
-        check(w.sensing_panel()->observer_type());
-        check(w.runs_panel()->table());
-        check(w.runs_panel()->overlay_button());
+        const QStringList bad = main_actions_out_of_reach(w);
         QVERIFY2(bad.isEmpty(), qPrintable(bad.join("\n")));
+    }
+
+    // A saved layout wins over the first one; View ▸ Reset layout brings the first one back.
+    void reset_layout_brings_the_first_layout_back() {
+        MainWindow w(false);
+        w.fit_to_screen(QRect(0, 0, 1366, 768));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QDockWidget* controller = nullptr;
+        QDockWidget* faults = nullptr;
+        for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
+            if (d->isAncestorOf(w.faults_panel())) faults = d;
+            if (d->isAncestorOf(w.controller())) controller = d;
+        }
+        QVERIFY(controller && faults);
+        controller->hide();
+        faults->setFloating(true);
+        QTest::qWait(50);
+        QVERIFY(!main_actions_out_of_reach(w).isEmpty());
+        QAction* reset = w.findChild<QAction*>("action_reset_layout");
+        QVERIFY(reset);
+        w.reset_layout(QRect(0, 0, 1366, 768));
+        QTest::qWait(50);
+        QVERIFY(controller->isVisible() && !faults->isFloating());
+        const QStringList bad = main_actions_out_of_reach(w);
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join("\n")));
+        QVERIFY(w.statusBar()->currentMessage().contains("layout reset"));
     }
 
     // At 1366×768 the observer's σ cells show their values and units whole ("8.8e-05 rad/s"

@@ -5,9 +5,14 @@
 #include <qcustomplot.h>
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
+#include <QStatusBar>
 #include <QTableWidget>
 
+#include "core/enum_names.h"
+#include "ui/controller_panel.h"
 #include "ui/identify_dialog.h"
 #include "ui_test_support.h"
 
@@ -114,6 +119,50 @@ class TestUiIdentify : public QObject {
         QVERIFY2(dialog->progress_label()->text().startsWith("Cancelled"),
                  qPrintable(dialog->progress_label()->text()));
         QVERIFY(dialog->start_button()->isEnabled());  // ready for another go
+    }
+
+    // The replay controller's recording is chosen in the Controller dock, checked at once as
+    // --batch would check it, and played back: the run's u is the recording's, row for row.
+    void the_controller_dock_replays_a_recording() {
+        MainWindow w(false);
+        w.show();
+        hil::ui::ControllerPanel& panel = *w.controller();
+        QVERIFY(!panel.recording()->isVisible());
+        free_running(w, 2.0);  // within the recording's 3 s
+        panel.kind()->setCurrentIndex(panel.kind()->findText("Replay a recording"));
+        QVERIFY(panel.recording()->isVisible());
+        QLineEdit* file = panel.recording();
+        file->setFocus();
+        QTest::keyClicks(file, recording_);
+        QTest::keyClick(file, Qt::Key_Return);
+        QTRY_VERIFY2(w.statusBar()->currentMessage().contains("3000 rows at 0.001 s (3 s)"),
+                     qPrintable(w.statusBar()->currentMessage() + " | " + w.banner()->text()));
+        QVERIFY(!w.banner()->isVisible());
+        QVERIFY(run_to_end(w));
+        const QString csv = w.run().csv_path();
+        const int u_run = csv_column(csv, "u_A"), u_rec = csv_column(recording_, "u_A");
+        const QStringList run_rows = csv_rows(csv), rec_rows = csv_rows(recording_);
+        QCOMPARE(run_rows.size(), 2000);
+        for (int i = 0; i < run_rows.size(); ++i)
+            QCOMPARE(run_rows[i].split(',')[u_run], rec_rows[i].split(',')[u_rec]);
+
+        // Longer than the recording, or a file that is not one: refused in words at once.
+        type_into(w.run_panel()->duration(), "5");
+        file->setModified(true);
+        emit file->editingFinished();
+        QTRY_VERIFY(w.banner()->isVisible());
+        QVERIFY2(w.banner()->text().contains("covers 3 s") &&
+                     w.banner()->text().contains("simulation.duration_s = 5 s"),
+                 qPrintable(w.banner()->text()));
+        const QString bad = dir_.filePath("no_u.csv");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("t_s,theta_deg\n0,0\n0.001,0\n");
+        f.close();
+        file->clear();
+        QTest::keyClicks(file, bad);
+        QTest::keyClick(file, Qt::Key_Return);
+        QTRY_VERIFY2(w.banner()->text().contains("u_A"), qPrintable(w.banner()->text()));
     }
 
     void a_bad_recording_is_refused_in_words() {
