@@ -17,6 +17,7 @@
 
 #include "app/sweep_pool.h"
 #include "core/units.h"
+#include "ui/exact_spin_box.h"
 
 namespace hil::ui {
 
@@ -29,19 +30,34 @@ QString number(double v) { return QString::number(v, 'g', 6); }
 IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWidget* parent)
     : QDialog(parent), base_(base), folder_(folder) {
     setWindowTitle("Identify the plant from a recording");
+    const auto file_row = [](QLineEdit* field, QPushButton* browse) {
+        auto* row = new QHBoxLayout;
+        row->addWidget(field, 1);
+        row->addWidget(browse);
+        return row;
+    };
     recording_ = new QLineEdit;
     recording_->setPlaceholderText("a run's CSV with t_s, u_A, theta_deg (docs/identify.md)");
     auto* browse = new QPushButton("Browse…");
-    auto* file_row = new QHBoxLayout;
-    file_row->addWidget(recording_, 1);
-    file_row->addWidget(browse);
+    validation_ = new QLineEdit;
+    validation_->setPlaceholderText("optional: a second recording to check the fit on");
+    auto* browse_validation = new QPushButton("Browse…");
+    segment_ = new ExactSpinBox(1.0);
+    segment_->setRange(app::kSegmentRange.min, app::kSegmentRange.max);
+    segment_->setDecimals(3);
+    segment_->setSuffix(" s");
+    segment_->set_label("segment");
+    segment_->set_si(app::IdentifyRequest().segment_s);
+    segment_->setToolTip(
+        "multiple shooting: each segment is simulated from the recorded state "
+        "at its start (identify --segment)");
     params_ = new QLineEdit(app::IdentifyRequest().params.join(','));
     params_->setToolTip(
         "plant parameters, offset.CHANNEL and delay[:N], comma-separated, as identify --params");
     label_ =
         new QLabel("Multiple shooting from the window's plant parameters, as hilbench identify.");
     label_->setWordWrap(true);
-    label_->setMinimumHeight(fontMetrics().lineSpacing() * 4);
+    label_->setMinimumHeight(fontMetrics().lineSpacing() * 5);
     label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     table_ = new QTableWidget(0, 5);
     table_->setHorizontalHeaderLabels({"parameter", "start", "estimate", "std. error", "95 %"});
@@ -66,11 +82,14 @@ IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWi
     apply_->setEnabled(false);
     // Enter in the fields fits. A dialog's buttons are auto-default, and Browse…, the first of
     // them, took Enter for itself (it opened the file dialog over a typed path).
-    for (QPushButton* b : {browse, start_, cancel_, apply_}) b->setAutoDefault(false);
+    for (QPushButton* b : {browse, browse_validation, start_, cancel_, apply_})
+        b->setAutoDefault(false);
     start_->setDefault(true);
     auto* form = new QFormLayout;
-    form->addRow("Recording", file_row);
+    form->addRow("Recording", file_row(recording_, browse));
     form->addRow("Parameters", params_);
+    form->addRow("Segment", segment_);
+    form->addRow("Validate on", file_row(validation_, browse_validation));
     // Cancel stops the work at its next iteration (what it has so far stays); idle, it closes.
     QDialogButtonBox* buttons = work_.buttons(this, start_, cancel_, apply_);
     auto* layout = new QVBoxLayout(this);
@@ -80,7 +99,10 @@ IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWi
     layout->addWidget(plot_, 1);
     layout->addWidget(also_model_);
     layout->addWidget(buttons);
-    connect(browse, &QPushButton::clicked, this, &IdentifyDialog::browse);
+    connect(browse, &QPushButton::clicked, this,
+            [this] { this->browse(recording_, "Recording to fit"); });
+    connect(browse_validation, &QPushButton::clicked, this,
+            [this] { this->browse(validation_, "Recording to validate on"); });
     connect(start_, &QPushButton::clicked, this, &IdentifyDialog::start);
     connect(apply_, &QPushButton::clicked, this, [this] {
         if (!outcome_) return;
@@ -89,12 +111,11 @@ IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWi
     });
 }
 
-void IdentifyDialog::browse() {
+void IdentifyDialog::browse(QLineEdit* field, const QString& title) {
     const QString from =
-        recording_->text().isEmpty() ? folder_ : QFileInfo(recording_->text()).absolutePath();
-    const QString path =
-        QFileDialog::getOpenFileName(this, "Recording to fit", from, "CSV (*.csv)");
-    if (!path.isEmpty()) recording_->setText(path);
+        field->text().isEmpty() ? folder_ : QFileInfo(field->text()).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(this, title, from, "CSV (*.csv)");
+    if (!path.isEmpty()) field->setText(path);
 }
 
 void IdentifyDialog::start() {
@@ -105,6 +126,8 @@ void IdentifyDialog::start() {
     request.params = params_->text().split(',', Qt::SkipEmptyParts);
     for (QString& p : request.params) p = p.trimmed();
     request.jobs = app::all_cores();
+    request.validate = validation_->text().trimmed();
+    request.segment_s = segment_->si();
     if (request.recording.isEmpty()) {
         label_->setText("Choose a recording first (Browse…).");
         return;
@@ -112,8 +135,8 @@ void IdentifyDialog::start() {
     outcome_.reset();
     start_->setEnabled(false);
     apply_->setEnabled(false);
-    recording_->setEnabled(false);
-    params_->setEnabled(false);
+    for (QWidget* w : std::initializer_list<QWidget*>{recording_, params_, validation_, segment_})
+        w->setEnabled(false);
     label_->setText("Fitting " + QFileInfo(request.recording).fileName() + "…");
     // The worker reads only its own copy of the request and posts copies to this dialog's
     // thread; work_ cancels and joins it when the dialog goes.
@@ -148,8 +171,8 @@ void IdentifyDialog::on_finished(std::optional<app::IdentifyOutcome> outcome,
                                  const QStringList& errors) {
     work_.finish();
     start_->setEnabled(true);
-    recording_->setEnabled(true);
-    params_->setEnabled(true);
+    for (QWidget* w : std::initializer_list<QWidget*>{recording_, params_, validation_, segment_})
+        w->setEnabled(true);
     outcome_ = std::move(outcome);
     if (!outcome_) {
         label_->setText(work_.cancelled() ? QString("Cancelled before the first fit finished.")
@@ -185,14 +208,30 @@ void IdentifyDialog::show_outcome(const app::IdentifyOutcome& o) {
                              .arg(QString::fromStdString(r.estimates[i].name),
                                   QString::fromStdString(r.estimates[j].name))
                              .arg(r.correlation[i][j], 0, 'f', 3);
+    QStringList validated;
+    if (o.validation) {
+        for (std::size_t i = 0; i < o.validation->shooting.size(); ++i) {
+            const ident::ChannelFit& c = o.validation->shooting[i];
+            validated << QString("%1 %2 % (free run %3 %)")
+                             .arg(ident::channel_info(c.channel).column,
+                                  QString::number(c.nrmse_percent, 'f', 2),
+                                  i < o.validation->free_run.size()
+                                      ? QString::number(o.validation->free_run[i].nrmse_percent,
+                                                        'f', 2)
+                                      : QString("—"));
+        }
+    }
     label_->setText(
-        QString("%1 after %2 iterations, sensor delay %3 periods%4\nNRMSE fit: %5%6")
+        QString("%1 after %2 iterations, sensor delay %3 periods%4\nNRMSE fit: %5%6%7")
             .arg(r.stopped == "cancelled" ? "Cancelled" : QString::fromStdString(r.stopped))
             .arg(r.iterations)
             .arg(o.delay_periods)
             .arg(r.converged() || r.message.empty() ? QString()
                                                     : ": " + QString::fromStdString(r.message))
             .arg(fits.join(", "))
+            .arg(validated.isEmpty() ? QString()
+                                     : "\non " + QFileInfo(validation_->text()).fileName() + ": " +
+                                           validated.join(", "))
             .arg(pairs.isEmpty() ? QString()
                                  : "\nnot separately identifiable: " + pairs.join(", ")));
     plot_->clearGraphs();

@@ -18,6 +18,8 @@ class QTableWidget;
 
 namespace hil::ui {
 
+class ExactSpinBox;
+
 // Run ▸ Identify from recording…: `hilbench identify` on a recording, from the window's config
 // (its plant parameters as the starts), on a thread of its own with progress and Cancel; the
 // report's estimates in a table, θ measured against simulated in a plot, and Apply, which hands
@@ -30,6 +32,8 @@ class IdentifyDialog : public QDialog {
 
     QLineEdit* recording() const { return recording_; }
     QLineEdit* params() const { return params_; }
+    QLineEdit* validation() const { return validation_; }  // optional: a second recording
+    ExactSpinBox* segment() const { return segment_; }     // multiple shooting's segment, s
     QPushButton* start_button() const { return start_; }
     QPushButton* cancel_button() const { return cancel_; }
     QPushButton* apply_button() const { return apply_; }
@@ -48,7 +52,7 @@ class IdentifyDialog : public QDialog {
     void finished_fitting();
 
   private:
-    void browse();
+    void browse(QLineEdit* field, const QString& title);
     void start();
     void on_progress(const app::IdentifyProgress& p);
     void on_finished(std::optional<app::IdentifyOutcome> outcome, const QStringList& errors);
@@ -59,6 +63,8 @@ class IdentifyDialog : public QDialog {
     std::optional<app::IdentifyOutcome> outcome_;
     QLineEdit* recording_;
     QLineEdit* params_;
+    QLineEdit* validation_;
+    ExactSpinBox* segment_;
     QLabel* label_;
     QTableWidget* table_;
     QCustomPlot* plot_;

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/plot_colors.h"
+
 namespace hil::ui {
 
 namespace {
@@ -26,7 +28,7 @@ LatencyChart::LatencyChart(QWidget* parent)
     chart->setMargins(QMargins(2, 2, 2, 2));
     chart->setBackgroundRoundness(0);
     chart->addSeries(series_);
-    QPen pen(QColor(31, 102, 196));
+    QPen pen(plot_colors::kBlue);
     pen.setWidthF(1.5);
     series_->setPen(pen);
     x_->setTitleText("wake-up latency [µs]");

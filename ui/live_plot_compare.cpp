@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ui/live_plot.h"
+#include "ui/plot_colors.h"
 
 namespace hil::ui {
 
@@ -35,7 +36,7 @@ QPen LivePlot::overlay_pen(const QColor& series, Qt::PenStyle series_style, int 
 }
 
 QColor LivePlot::overlay_color(int slot) {
-    QColor c = overlay_pen(QColor(31, 102, 196), Qt::SolidLine, slot).color();  // θ's blue
+    QColor c = overlay_pen(plot_colors::kBlue, Qt::SolidLine, slot).color();  // θ's
     c.setAlpha(255);
     return c;
 }

@@ -20,14 +20,14 @@
 #include "ui/dock_scroll.h"
 #include "ui/live_plot.h"
 #include "ui/plot_channels.h"
+#include "ui/plot_colors.h"
 #include "ui/units.h"
 
 namespace hil::ui {
 
 namespace {
 
-const QColor kBlue(31, 102, 196), kRed(200, 40, 40), kBlack(30, 30, 30), kGreen(30, 140, 70),
-    kPurple(130, 60, 170), kOrange(225, 120, 20);
+using namespace plot_colors;
 
 // One row per plotted internal signal of the controller (a placeholder row if it has none).
 LivePlot* internal_plot(const ControllerInfo* info, QWidget* parent) {

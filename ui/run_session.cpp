@@ -19,6 +19,7 @@ RunSession::RunSession(const RunConfig& config, RunMode mode, const std::string&
     if (mode.continuous) options.periods = 0;
     options.record = true;
     options.live_ring_capacity = kLiveRingCapacity;
+    options.record_ring_capacity = kRecordRingCapacity;
     engine_ = std::make_unique<rt::RunEngine>(app::make_wired_setup(config), options);
     csv_.add_columns_for(config);
     std::string error;

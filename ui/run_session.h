@@ -33,6 +33,9 @@ class RunSession {
     // long loses plotted samples (counted; the CSV has its own 65 s ring). A sample is ~390 bytes
     // and the ring is locked memory: 1 << 16 held 24.5 MiB of the window's RSS.
     static constexpr std::size_t kLiveRingCapacity = 1 << 14;
+    // 33 s at 1 kHz for the recorder to write the CSV through a stalled disk (a batch run keeps
+    // 65 s); an overrun is counted and said in the summary, never silent. 12 MiB less locked.
+    static constexpr std::size_t kRecordRingCapacity = 1 << 15;
 
     // Builds the engine, opens the CSV and starts the loop. Throws std::exception with a
     // readable message when the run cannot start (card set, RT config, unwritable CSV).

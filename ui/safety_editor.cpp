@@ -99,7 +99,8 @@ QJsonObject SafetyEditor::typed(app::ConfigErrors& errors) const {
         if (!is_pressure(f) || !v.isDouble()) {
             o[kFields[f].key] = v;
         } else if (!shown.contains(v.toDouble())) {
-            errors.add(QString("safety.") + kFields[f].key,
+            // Named as the form shows it: the config key says Pa, the value typed is MPa.
+            errors.add(QString("safety ") + kFields[f].label,
                        "value " + app::number_text(v.toDouble()) +
                            " MPa is outside the allowed range " + shown_range_text(shown, "MPa"));
         } else {

@@ -10,6 +10,7 @@
 
 #include "ui/column_display.h"
 #include "ui/live_plot.h"
+#include "ui/plot_colors.h"
 #include "ui/plot_panel.h"
 #include "ui/run_trace.h"
 
@@ -57,7 +58,7 @@ XyPlot::XyPlot(QWidget* parent)
     plot_->setObjectName("xy_plot");
     plot_->setMinimumSize(200, 160);
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    const QColor current(31, 102, 196);
+    const QColor current = plot_colors::kBlue;
     for (int slot = 0; slot < LivePlot::kMaxOverlays; ++slot) {
         auto* overlay = new QCPCurve(plot_->xAxis, plot_->yAxis);
         QPen pen = LivePlot::overlay_pen(current, Qt::SolidLine, slot);

@@ -223,7 +223,7 @@ class TestUiFaults : public QObject {
         type_line(p_max, "21.5");
         QCOMPARE(w.edited_config().safety.pressure_max_pa, 21.5e6);
         type_line(p_min, "-2");
-        QVERIFY2(safety->message()->text().contains("safety.pressure_min_Pa") &&
+        QVERIFY2(safety->message()->text().contains("safety p min [MPa]: value -2 MPa") &&
                      safety->message()->text().contains("value -2 MPa is outside") &&
                      safety->message()->text().contains("[0, 100] MPa"),
                  qPrintable(safety->message()->text()));

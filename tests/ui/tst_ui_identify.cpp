@@ -67,6 +67,8 @@ class TestUiIdentify : public QObject {
         QCOMPARE(dialog->params()->text(), QString("beta_e,F_N,mu_c,c_li,k_v"));
         dialog->recording()->setText(recording_);
         dialog->params()->setText("beta_e,k_v");
+        dialog->validation()->setText(recording_);
+        type_into(dialog->segment(), "0.5");
         QTest::mouseClick(dialog->start_button(), Qt::LeftButton);
         QVERIFY(dialog->running());
         QVERIFY(!dialog->apply_button()->isEnabled());
@@ -81,6 +83,10 @@ class TestUiIdentify : public QObject {
         QVERIFY2(fit.converged(), qPrintable(dialog->progress_label()->text()));
         QVERIFY(dialog->progress_label()->text().startsWith("converged after"));
         QVERIFY(dialog->progress_label()->text().contains("theta_deg 99."));
+        QVERIFY2(dialog->progress_label()->text().contains("on rig.csv: theta_deg 9"),
+                 qPrintable(dialog->progress_label()->text()));
+        QCOMPARE(fit.segments, std::size_t{6});  // 3 s in segments of 0.5 s
+        QVERIFY(dialog->outcome()->report_json.find("\"segment_s\":0.5") != std::string::npos);
         QCOMPARE(dialog->table()->rowCount(), 2);
         QCOMPARE(dialog->table()->item(0, 0)->text(), QString("beta_e"));
         QCOMPARE(dialog->table()->item(0, 1)->text(), QString("7e+08"));
