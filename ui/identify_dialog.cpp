@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -57,7 +58,13 @@ IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWi
     label_ =
         new QLabel("Multiple shooting from the window's plant parameters, as hilbench identify.");
     label_->setWordWrap(true);
-    label_->setMinimumHeight(fontMetrics().lineSpacing() * 5);
+    // The result's words (status, fits, validation, flagged pairs) scroll in a fixed height:
+    // grown with them, the label pushed the plot over the rows below it.
+    auto* label_area = new QScrollArea;
+    label_area->setWidget(label_);
+    label_area->setWidgetResizable(true);
+    label_area->setFrameShape(QFrame::NoFrame);
+    label_area->setFixedHeight(fontMetrics().lineSpacing() * 6 + 4);
     label_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     table_ = new QTableWidget(0, 5);
     table_->setHorizontalHeaderLabels({"parameter", "start", "estimate", "std. error", "95 %"});
@@ -94,7 +101,7 @@ IdentifyDialog::IdentifyDialog(const RunConfig& base, const QString& folder, QWi
     QDialogButtonBox* buttons = work_.buttons(this, start_, cancel_, apply_);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
-    layout->addWidget(label_);
+    layout->addWidget(label_area);
     layout->addWidget(table_);
     layout->addWidget(plot_, 1);
     layout->addWidget(also_model_);
