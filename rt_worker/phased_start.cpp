@@ -6,17 +6,12 @@
 
 #include "rt_worker/memory_lock.h"
 #include "rt_worker/monotonic_clock.h"
+#include "rt_worker/sanitizer_build.h"
 #include "rt_worker/tick_phase.h"
 
 namespace hil::rt {
 
 namespace {
-
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitizerBuild = true;  // PeriodicThread does not lock there either
-#else
-constexpr bool kSanitizerBuild = false;
-#endif
 
 // start() until the grid begins, as measured on the development machine: the first start in a
 // process (its statistics' memory faulted in, locked) ~1.5 ms, a restart ~0.3 ms.

@@ -15,6 +15,7 @@
 #include "rt_worker/memory_lock.h"
 #include "rt_worker/monotonic_clock.h"
 #include "rt_worker/rt_privileges.h"
+#include "rt_worker/sanitizer_build.h"
 
 namespace hil::rt {
 namespace {
@@ -24,12 +25,6 @@ namespace {
     volatile unsigned char buffer[PeriodicThread::kPrefaultStackBytes];
     for (std::size_t i = 0; i < sizeof buffer; i += 4096) buffer[i] = 0;
 }
-
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitizerBuild = true;  // their interceptor turns mlockall into a no-op
-#else
-constexpr bool kSanitizerBuild = false;
-#endif
 
 // glibc carves static TLS and the guard page out of the requested stack size (about 800 KiB of TLS
 // under ThreadSanitizer), so ask for that on top of the stack the loop needs, as Rust's std does.

@@ -4,17 +4,9 @@
 
 #include <cstring>
 
+#include "rt_worker/sanitizer_build.h"
+
 namespace hil::rt {
-
-namespace {
-
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitizerBuild = true;
-#else
-constexpr bool kSanitizerBuild = false;
-#endif
-
-}  // namespace
 
 std::string limit_default_thread_stack(std::size_t bytes) {
     if (kSanitizerBuild) return {};

@@ -104,9 +104,11 @@ QSize MainWindow::default_size(const QSize& available, const QSize& minimum) {
     return kDefaultSize.boundedTo(available - kFrameAllowance).expandedTo(minimum);
 }
 
-void MainWindow::fit_to_screen() {
-    fit_to_screen(screen() ? screen()->availableGeometry() : QRect({0, 0}, kDefaultSize));
+QRect MainWindow::available_geometry() const {
+    return screen() ? screen()->availableGeometry() : QRect({0, 0}, kDefaultSize);
 }
+
+void MainWindow::fit_to_screen() { fit_to_screen(available_geometry()); }
 
 void MainWindow::fit_to_screen(const QRect& available) {
     const QSize size = default_size(available.size(), minimumSizeHint());
@@ -167,9 +169,7 @@ void MainWindow::showEvent(QShowEvent* event) {
     if (size_docks_pending_) QTimer::singleShot(0, this, &MainWindow::size_docks);
 }
 
-void MainWindow::reset_layout() {
-    reset_layout(screen() ? screen()->availableGeometry() : QRect({0, 0}, kDefaultSize));
-}
+void MainWindow::reset_layout() { reset_layout(available_geometry()); }
 
 void MainWindow::reset_layout(const QRect& available) {
     restoreState(first_layout_);

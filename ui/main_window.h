@@ -154,7 +154,8 @@ class MainWindow : public QMainWindow {
 
   private:
     void build_docks();
-    void size_docks();  // once, after fit_to_screen, unless a saved layout came back
+    void size_docks();                 // once, after fit_to_screen, unless a saved layout came back
+    QRect available_geometry() const;  // the screen's, or kDefaultSize without a screen
     bool size_docks_pending_ = false;
     QByteArray first_layout_;  // saveState() before a saved layout is restored
     void build_menus();

@@ -5,14 +5,11 @@
 #include <QtTest>
 
 #include "cli_runner.h"
+#include "rt_worker/sanitizer_build.h"
 
 namespace {
 
-#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitizerBuild = true;
-#else
-constexpr bool kSanitizerBuild = false;
-#endif
+using hil::rt::kSanitizerBuild;
 
 struct TableRow {
     bool found = false;
