@@ -103,7 +103,12 @@ class TestNodeSplitRig : public QObject {
             r.p["measured_ss_max_error_deg"].toDouble());
         QVERIFY2(std::abs(true_mean + 0.1) < 0.04, qPrintable(QString::number(true_mean)));
         QVERIFY2(std::abs(measured_mean) < 0.04, qPrintable(QString::number(measured_mean)));
-        QVERIFY(r.p["rms_error_deg"].toDouble() > r.p["measured_rms_error_deg"].toDouble());
+        // Over the steady state, as the means: the rms of the whole run also holds the start's
+        // transient, which the link's timing (under ASan, once) made the larger part of both.
+        QVERIFY2(r.p["ss_max_error_deg"].toDouble() > r.p["measured_ss_max_error_deg"].toDouble(),
+                 qPrintable(QString("true ss max %1, measured %2")
+                                .arg(r.p["ss_max_error_deg"].toDouble())
+                                .arg(r.p["measured_ss_max_error_deg"].toDouble())));
     }
 
     // The monitor in the controller node, centre_valve at the plant's valve: θ within 51° of an
