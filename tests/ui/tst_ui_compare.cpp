@@ -47,6 +47,15 @@ bool run_preset(MainWindow& w, const QString& name, double seconds) {
     return run_to_end(w);
 }
 
+// A Table 5 run exported to `path`, then a Table 6 run with that CSV opened as its overlay;
+// *table5_rms: the Table 5 run's rms error.
+bool table5_csv_over_table6(MainWindow& w, const QString& path, double* table5_rms = nullptr) {
+    QString error;
+    if (!run_preset(w, "paper_backstepping_1", 0.5) || !w.export_csv(path, &error)) return false;
+    if (table5_rms) *table5_rms = w.run().summary()->metrics().rms_error_deg;
+    return run_preset(w, "paper_backstepping_2", 0.5) && w.open_overlay_csv(path, &error);
+}
+
 }  // namespace
 
 class TestUiCompare : public QObject {
@@ -126,13 +135,10 @@ class TestUiCompare : public QObject {
     void a_csv_from_disk_is_an_overlay_too() {
         MainWindow w(false);
         w.show();
-        QVERIFY(run_preset(w, "paper_backstepping_1", 0.5));
         const QString path = dir_.filePath("table5.csv");
+        double rms = 0.0;
+        QVERIFY(table5_csv_over_table6(w, path, &rms));
         QString error;
-        QVERIFY2(w.export_csv(path, &error), qPrintable(error));
-        const double rms = w.run().summary()->metrics().rms_error_deg;
-        QVERIFY(run_preset(w, "paper_backstepping_2", 0.5));
-        QVERIFY2(w.open_overlay_csv(path, &error), qPrintable(error));
         const hil::ui::RunRecord& record = w.history().runs().back();
         QVERIFY(record.from_disk);
         QCOMPARE(w.plots()->plot(PlotPanel::kTheta)->overlay_graph(0)->dataCount(), 500);
@@ -160,12 +166,7 @@ class TestUiCompare : public QObject {
     void an_overlay_is_held_only_for_the_series_shown() {
         MainWindow w(false);
         w.show();
-        QVERIFY(run_preset(w, "paper_backstepping_1", 0.5));
-        const QString path = dir_.filePath("held.csv");
-        QString error;
-        QVERIFY2(w.export_csv(path, &error), qPrintable(error));
-        QVERIFY(run_preset(w, "paper_backstepping_2", 0.5));
-        QVERIFY2(w.open_overlay_csv(path, &error), qPrintable(error));
+        QVERIFY(table5_csv_over_table6(w, dir_.filePath("held.csv")));
         PlotPanel& plots = *w.plots();
         const int p_L = 3;  // kPlotChannels: p_L, which the θ plot can show but does not
         QCOMPARE(QString(hil::ui::kPlotChannels[p_L].column), QString("p_L_Pa"));
